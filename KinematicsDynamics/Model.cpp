@@ -1,0 +1,438 @@
+#include "Model.h"
+
+#include <console_bridge/console.h>
+#include <urdf_parser/urdf_parser.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <limits>
+#include <map>
+#include <mutex>
+#include <set>
+#include <sstream>
+
+namespace RAPTOR {
+
+const char* to_string(JointType type) {
+    switch (type) {
+        case JointType::Revolute:
+            return "revolute";
+        case JointType::Continuous:
+            return "continuous";
+        case JointType::Prismatic:
+            return "prismatic";
+    }
+    return "unknown";
+}
+
+namespace {
+
+const double kInf = std::numeric_limits<double>::infinity();
+
+/// Collects urdfdom's console_bridge errors, which it reports only on the console, so that they
+/// end up in the exception message instead.
+class CapturingOutputHandler : public console_bridge::OutputHandler {
+  public:
+    void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+        if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR) {
+            errors.push_back(text);
+        }
+    }
+    std::vector<std::string> errors;
+};
+
+std::string join(const std::vector<std::string>& parts) {
+    std::string out;
+    for (const auto& part : parts) {
+        out += (out.empty() ? "" : "; ") + part;
+    }
+    return out;
+}
+
+Transform to_transform(const urdf::Pose& pose) {
+    const Eigen::Quaterniond q(pose.rotation.w, pose.rotation.x, pose.rotation.y, pose.rotation.z);
+    return Transform(q.normalized().toRotationMatrix(),
+                     Eigen::Vector3d(pose.position.x, pose.position.y, pose.position.z));
+}
+
+bool finite_pose(const urdf::Pose& pose) {
+    return std::isfinite(pose.position.x) && std::isfinite(pose.position.y) &&
+           std::isfinite(pose.position.z) && std::isfinite(pose.rotation.x) &&
+           std::isfinite(pose.rotation.y) && std::isfinite(pose.rotation.z) &&
+           std::isfinite(pose.rotation.w);
+}
+
+}  // namespace
+
+/// Walks the urdfdom tree, validates it and fills a Model.
+class ModelBuilder {
+  public:
+    explicit ModelBuilder(const std::string& path) : path_(path) {}
+
+    Model build() {
+        auto urdf = parse();
+        model_.name_ = urdf->getName();
+        model_.source_ = path_;
+        check_single_tree(*urdf);
+        for (const auto& [name, link] : urdf->links_) {
+            check_inertial(*link);
+        }
+        for (const auto& [name, joint] : urdf->joints_) {
+            check_joint(*joint);
+        }
+        add_link(*urdf, *urdf->getRoot(), -1, Transform());
+        finish();
+        return std::move(model_);
+    }
+
+  private:
+    [[noreturn]] void fail(const std::string& reason) const {
+        throw RaptorError(path_ + ": " + reason);
+    }
+
+    urdf::ModelInterfaceSharedPtr parse() {
+        std::error_code ec;
+        if (!std::filesystem::exists(path_, ec)) {
+            fail("file does not exist");
+        }
+        if (!std::filesystem::is_regular_file(path_, ec)) {
+            fail("is not a regular file");
+        }
+        std::ifstream in(path_);
+        if (!in) {
+            fail("cannot be opened for reading");
+        }
+        std::stringstream buffer;
+        buffer << in.rdbuf();
+
+        // console_bridge's handler is process-wide: serialize parses.
+        static std::mutex parse_mutex;
+        std::lock_guard<std::mutex> lock(parse_mutex);
+        CapturingOutputHandler handler;
+        console_bridge::useOutputHandler(&handler);
+        urdf::ModelInterfaceSharedPtr urdf;
+        try {
+            urdf = urdf::parseURDF(buffer.str());
+        } catch (const std::exception& e) {
+            handler.errors.push_back(e.what());
+        }
+        console_bridge::restorePreviousOutputHandler();
+
+        // urdfdom returns a model for some bad values (mass="abc" becomes 0) and only logs the
+        // error: any logged error fails the load.
+        if (!handler.errors.empty()) {
+            fail("invalid URDF: " + join(handler.errors));
+        }
+        if (!urdf) {
+            fail("invalid URDF (urdfdom returned no model)");
+        }
+        if (urdf->links_.empty()) {
+            fail("no links");
+        }
+        return urdf;
+    }
+
+    /// urdfdom lets a link be the child of two joints (the last one wins), which hides a
+    /// kinematic loop; it also tolerates joints naming links that are never reached.
+    void check_single_tree(const urdf::ModelInterface& urdf) const {
+        std::map<std::string, std::string> parent_joint_of;
+        for (const auto& [name, joint] : urdf.joints_) {
+            const auto [it, inserted] = parent_joint_of.emplace(joint->child_link_name, name);
+            if (!inserted) {
+                fail("kinematic loop: link '" + joint->child_link_name +
+                     "' is the child of two joints ('" + it->second + "' and '" + name +
+                     "'); RAPTOR needs a tree");
+            }
+        }
+        std::vector<std::string> roots;
+        for (const auto& [name, link] : urdf.links_) {
+            if (parent_joint_of.count(name) == 0) {
+                roots.push_back(name);
+            }
+        }
+        if (roots.size() != 1) {
+            fail(roots.empty() ? "kinematic loop: no root link"
+                               : "several root links ('" + roots[0] + "' and '" + roots[1] +
+                                     "'); RAPTOR needs a single tree");
+        }
+    }
+
+    void check_inertial(const urdf::Link& link) const {
+        if (!link.inertial) {
+            return;
+        }
+        const urdf::Inertial& in = *link.inertial;
+        const std::string where = "link '" + link.name + "': ";
+        const double values[] = {in.mass, in.ixx, in.ixy, in.ixz, in.iyy, in.iyz, in.izz};
+        for (double v : values) {
+            if (!std::isfinite(v)) {
+                fail(where + "inertial holds a non-finite value");
+            }
+        }
+        if (!finite_pose(in.origin)) {
+            fail(where + "inertial origin holds a non-finite value");
+        }
+        Eigen::Matrix3d I;
+        I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+        const double scale = std::max(1e-12, I.cwiseAbs().maxCoeff());
+        if (in.mass < 0.0) {
+            fail(where + "negative mass " + RAPTOR::to_string(in.mass));
+        }
+        if (in.mass == 0.0 && I.cwiseAbs().maxCoeff() > 0.0) {
+            fail(where + "zero mass but non-zero inertia");
+        }
+        const Eigen::Vector3d moments =
+            Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(I).eigenvalues();
+        const double tol = 1e-9 * scale;
+        if (moments.minCoeff() < -tol) {
+            fail(where + "inertia is not positive semi-definite (smallest principal moment " +
+                 RAPTOR::to_string(moments.minCoeff()) + ")");
+        }
+        for (int k = 0; k < 3; k++) {
+            if (moments(k) > moments((k + 1) % 3) + moments((k + 2) % 3) + tol) {
+                fail(where + "inertia breaks the triangle inequality (principal moments " +
+                     RAPTOR::to_string(moments(0)) + ", " + RAPTOR::to_string(moments(1)) + ", " +
+                     RAPTOR::to_string(moments(2)) + ")");
+            }
+        }
+    }
+
+    void check_joint(const urdf::Joint& joint) const {
+        const std::string where = "joint '" + joint.name + "': ";
+        switch (joint.type) {
+            case urdf::Joint::REVOLUTE:
+            case urdf::Joint::CONTINUOUS:
+            case urdf::Joint::PRISMATIC:
+            case urdf::Joint::FIXED:
+                break;
+            case urdf::Joint::FLOATING:
+                fail(where +
+                     "unsupported joint type 'floating' (RAPTOR models fixed-base arms: "
+                     "revolute, continuous, prismatic and fixed joints)");
+            case urdf::Joint::PLANAR:
+                fail(where +
+                     "unsupported joint type 'planar' (RAPTOR supports revolute, "
+                     "continuous, prismatic and fixed joints)");
+            default:
+                fail(where + "unknown joint type");
+        }
+        if (joint.mimic) {
+            fail(where + "mimic joints are not supported");
+        }
+        if (!finite_pose(joint.parent_to_joint_origin_transform)) {
+            fail(where + "origin holds a non-finite value");
+        }
+        if (joint.type == urdf::Joint::FIXED) {
+            return;
+        }
+        const Eigen::Vector3d axis(joint.axis.x, joint.axis.y, joint.axis.z);
+        if (!axis.allFinite() || axis.norm() < 1e-12) {
+            fail(where + "axis must be a finite non-zero vector");
+        }
+        if (joint.limits) {
+            const urdf::JointLimits& lim = *joint.limits;
+            if (joint.type != urdf::Joint::CONTINUOUS) {
+                if (std::isnan(lim.lower) || std::isnan(lim.upper)) {
+                    fail(where + "position limit is NaN");
+                }
+                if (lim.lower > lim.upper) {
+                    fail(where + "lower limit " + RAPTOR::to_string(lim.lower) +
+                         " is above upper limit " + RAPTOR::to_string(lim.upper));
+                }
+            }
+            if (std::isnan(lim.velocity) || lim.velocity < 0.0) {
+                fail(where + "velocity limit must be >= 0, got " + RAPTOR::to_string(lim.velocity));
+            }
+            if (std::isnan(lim.effort) || lim.effort < 0.0) {
+                fail(where + "effort limit must be >= 0, got " + RAPTOR::to_string(lim.effort));
+            }
+        }
+        if (joint.dynamics) {
+            const urdf::JointDynamics& dyn = *joint.dynamics;
+            if (!std::isfinite(dyn.damping) || dyn.damping < 0.0) {
+                fail(where + "damping must be finite and >= 0, got " +
+                     RAPTOR::to_string(dyn.damping));
+            }
+            if (!std::isfinite(dyn.friction) || dyn.friction < 0.0) {
+                fail(where + "friction must be finite and >= 0, got " +
+                     RAPTOR::to_string(dyn.friction));
+            }
+        }
+    }
+
+    /// Adds a link's frame and inertia to body `body` (-1: base), where X_body_link is the pose
+    /// of the link frame in that body's joint frame, then recurses into the link's children.
+    void add_link(const urdf::ModelInterface& urdf, const urdf::Link& link, int body,
+                  const Transform& X_body_link) {
+        model_.frames_.push_back(Frame{link.name, body, X_body_link});
+        if (link.inertial && link.inertial->mass > 0.0) {
+            const urdf::Inertial& in = *link.inertial;
+            RigidBodyInertia local;
+            local.mass = in.mass;
+            local.inertia_com << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz,
+                in.izz;
+            // The inertia tensor is given in the inertial frame, placed by <origin> in the link.
+            const RigidBodyInertia in_link = local.transformed(to_transform(in.origin));
+            RigidBodyInertia& target = body < 0 ? model_.base_inertia_ : inertias_[body];
+            target = target + in_link.transformed(X_body_link);
+        }
+
+        // Siblings in name order, so the tree order does not depend on urdfdom's containers.
+        std::vector<urdf::JointSharedPtr> children = link.child_joints;
+        std::sort(children.begin(), children.end(),
+                  [](const auto& a, const auto& b) { return a->name < b->name; });
+        for (const auto& joint : children) {
+            const urdf::LinkConstSharedPtr child = urdf.getLink(joint->child_link_name);
+            const Transform X_body_joint =
+                X_body_link * to_transform(joint->parent_to_joint_origin_transform);
+            if (joint->type == urdf::Joint::FIXED) {
+                add_link(urdf, *child, body, X_body_joint);
+                continue;
+            }
+            const int index = static_cast<int>(joint_names_.size());
+            joint_names_.push_back(joint->name);
+            body_names_.push_back(child->name);
+            parents_.push_back(body);
+            placements_.push_back(X_body_joint);
+            axes_.push_back(
+                Eigen::Vector3d(joint->axis.x, joint->axis.y, joint->axis.z).normalized());
+            inertias_.push_back(RigidBodyInertia());
+            JointType type = JointType::Revolute;
+            double lower = -kInf, upper = kInf, velocity = kInf, effort = kInf;
+            if (joint->type == urdf::Joint::CONTINUOUS) {
+                type = JointType::Continuous;
+            } else if (joint->type == urdf::Joint::PRISMATIC) {
+                type = JointType::Prismatic;
+            }
+            if (joint->limits) {
+                if (type != JointType::Continuous) {
+                    lower = joint->limits->lower;
+                    upper = joint->limits->upper;
+                }
+                // URDF writes 0 for "not given" in several generators; keep 0 as given.
+                velocity = joint->limits->velocity;
+                effort = joint->limits->effort;
+            }
+            types_.push_back(type);
+            lower_.push_back(lower);
+            upper_.push_back(upper);
+            velocity_.push_back(velocity);
+            effort_.push_back(effort);
+            damping_.push_back(joint->dynamics ? joint->dynamics->damping : 0.0);
+            friction_.push_back(joint->dynamics ? joint->dynamics->friction : 0.0);
+            add_link(urdf, *child, index, Transform());
+        }
+    }
+
+    static VecX to_vec(const std::vector<double>& v) {
+        return Eigen::Map<const VecX>(v.data(), static_cast<Eigen::Index>(v.size()));
+    }
+
+    void finish() {
+        model_.nv_ = static_cast<int>(joint_names_.size());
+        model_.joint_names_ = joint_names_;
+        model_.body_names_ = body_names_;
+        model_.parents_ = parents_;
+        model_.joint_placements_ = placements_;
+        model_.joint_axes_ = axes_;
+        model_.joint_types_ = types_;
+        model_.inertias_ = inertias_;
+        model_.position_lower_ = to_vec(lower_);
+        model_.position_upper_ = to_vec(upper_);
+        model_.velocity_limits_ = to_vec(velocity_);
+        model_.effort_limits_ = to_vec(effort_);
+        model_.damping_ = to_vec(damping_);
+        model_.friction_ = to_vec(friction_);
+        model_.armature_ = VecX::Zero(model_.nv_);
+    }
+
+    std::string path_;
+    Model model_;
+    std::vector<std::string> joint_names_, body_names_;
+    std::vector<int> parents_;
+    std::vector<Transform> placements_;
+    std::vector<Eigen::Vector3d> axes_;
+    std::vector<JointType> types_;
+    std::vector<RigidBodyInertia> inertias_;
+    std::vector<double> lower_, upper_, velocity_, effort_, damping_, friction_;
+};
+
+Model Model::from_urdf(const std::string& path) {
+    return ModelBuilder(path).build();
+}
+
+int Model::frame_id(const std::string& frame_name) const {
+    for (size_t i = 0; i < frames_.size(); i++) {
+        if (frames_[i].name == frame_name) {
+            return static_cast<int>(i);
+        }
+    }
+    throw RaptorError("Model '" + name_ + "' (" + source_ + "): unknown frame '" + frame_name +
+                      "'");
+}
+
+int Model::joint_id(const std::string& joint_name) const {
+    for (int i = 0; i < nv_; i++) {
+        if (joint_names_[i] == joint_name) {
+            return i;
+        }
+    }
+    throw RaptorError("Model '" + name_ + "' (" + source_ + "): unknown joint '" + joint_name +
+                      "'");
+}
+
+double Model::total_mass() const {
+    double mass = base_inertia_.mass;
+    for (const auto& inertia : inertias_) {
+        mass += inertia.mass;
+    }
+    return mass;
+}
+
+Model Model::with_armature(const VecX& armature) const {
+    check_size("Model::with_armature", "armature", armature.size(), nv_);
+    check_finite("Model::with_armature", "armature", armature);
+    if (armature.size() > 0 && armature.minCoeff() < 0.0) {
+        throw RaptorError("Model::with_armature: armature must be >= 0");
+    }
+    Model copy = *this;
+    copy.armature_ = armature;
+    return copy;
+}
+
+Model Model::with_gravity(const Eigen::Vector3d& gravity) const {
+    check_finite("Model::with_gravity", "gravity", gravity);
+    Model copy = *this;
+    copy.gravity_ = gravity;
+    return copy;
+}
+
+std::string Model::summary() const {
+    std::ostringstream out;
+    out << "Model '" << name_ << "' from " << source_ << "\n";
+    out << "  nq = " << nq() << ", nv = " << nv() << ", total mass = " << total_mass()
+        << " kg, gravity = (" << gravity_.transpose() << ")\n";
+    out << "  " << std::left << std::setw(4) << "#" << std::setw(14) << "joint" << std::setw(11)
+        << "type" << std::setw(8) << "parent" << std::setw(10) << "lower" << std::setw(10)
+        << "upper" << std::setw(10) << "velocity" << std::setw(9) << "effort" << std::setw(9)
+        << "mass"
+        << "body\n";
+    out << std::fixed << std::setprecision(4);
+    for (int i = 0; i < nv_; i++) {
+        out << "  " << std::setw(4) << i << std::setw(14) << joint_names_[i] << std::setw(11)
+            << RAPTOR::to_string(joint_types_[i]) << std::setw(8) << parents_[i] << std::setw(10)
+            << position_lower_(i) << std::setw(10) << position_upper_(i) << std::setw(10)
+            << velocity_limits_(i) << std::setw(9) << effort_limits_(i) << std::setw(9)
+            << inertias_[i].mass << body_names_[i] << "\n";
+    }
+    out << "  frames:";
+    for (const auto& frame : frames_) {
+        out << " " << frame.name << "(" << frame.joint << ")";
+    }
+    out << "\n";
+    return out.str();
+}
+
+}  // namespace RAPTOR

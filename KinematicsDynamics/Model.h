@@ -1,0 +1,128 @@
+#ifndef RAPTOR_MODEL_H
+#define RAPTOR_MODEL_H
+
+#include <Eigen/Dense>
+#include <string>
+#include <vector>
+
+#include "Spatial.h"
+#include "Utils.h"
+
+namespace RAPTOR {
+
+/// The joint types that carry a degree of freedom. Fixed joints are merged away at load time;
+/// floating and planar joints are rejected.
+enum class JointType { Revolute, Continuous, Prismatic };
+
+const char* to_string(JointType type);
+
+/// A named frame rigidly attached to a body: every URDF link becomes one, including the links
+/// that fixed joints merged into their parent (end effector, camera frames).
+struct Frame {
+    std::string name;
+    /// Index of the joint whose body carries the frame; -1 for the fixed base.
+    int joint = -1;
+    /// Pose of the frame in that joint's frame (or in the base frame when joint == -1).
+    Transform placement;
+};
+
+/// An immutable kinematic-tree description of a robot arm, read from a URDF.
+///
+/// Joint i (0 <= i < nv) is the i-th movable joint in depth-first tree order (siblings in
+/// name order), so parents()[i] < i. Body i is the rigid body that joint i moves (its child
+/// link plus every link welded to it by fixed joints). The frame of joint i is its child link's
+/// frame; at q = 0 it sits at joint_placements()[i] in the frame of joint parents()[i]
+/// (or of the base when the parent is -1), and the joint moves it by a rotation about, or a
+/// translation along, joint_axes()[i] (a unit vector in joint i's frame).
+///
+/// Every joint has one degree of freedom, so nq == nv.
+class Model {
+  public:
+    /// Reads a URDF. Throws RaptorError naming the file and the reason when the file is
+    /// missing, is not valid URDF, is not a single tree, has an unsupported joint type or
+    /// holds physically impossible values (negative mass, inertia that is not positive
+    /// semi-definite or breaks the triangle inequality, lower limit above upper, NaN).
+    static Model from_urdf(const std::string& path);
+
+    int nq() const { return nv_; }
+    int nv() const { return nv_; }
+    const std::string& name() const { return name_; }
+    /// The file the model was read from.
+    const std::string& source() const { return source_; }
+
+    /// dim nv: joint names in tree order.
+    const std::vector<std::string>& joint_names() const { return joint_names_; }
+    /// dim nv: the URDF child link of each joint (the body it moves).
+    const std::vector<std::string>& body_names() const { return body_names_; }
+    /// dim nv: parent joint index, -1 for joints attached to the base.
+    const std::vector<int>& parents() const { return parents_; }
+    /// dim nv: pose of joint i's frame (at q_i = 0) in its parent joint's frame.
+    const std::vector<Transform>& joint_placements() const { return joint_placements_; }
+    /// dim nv: unit joint axis in the joint's own frame.
+    const std::vector<Eigen::Vector3d>& joint_axes() const { return joint_axes_; }
+    const std::vector<JointType>& joint_types() const { return joint_types_; }
+    /// dim nv: inertia of body i expressed in joint i's frame (fixed children lumped in).
+    const std::vector<RigidBodyInertia>& inertias() const { return inertias_; }
+    /// Inertia of the fixed base (root link and links welded to it); it does not move.
+    const RigidBodyInertia& base_inertia() const { return base_inertia_; }
+
+    /// dim nv: position limits (rad or m); -inf / +inf for continuous joints.
+    const VecX& position_lower() const { return position_lower_; }
+    const VecX& position_upper() const { return position_upper_; }
+    /// dim nv: URDF <limit velocity> and <limit effort>; +inf where the URDF gives none.
+    const VecX& velocity_limits() const { return velocity_limits_; }
+    const VecX& effort_limits() const { return effort_limits_; }
+    /// dim nv: viscous damping d (tau += d * v) and Coulomb friction f (tau += f * sign(v)).
+    const VecX& damping() const { return damping_; }
+    const VecX& friction() const { return friction_; }
+    /// dim nv: rotor inertia added to the diagonal of M (tau += Ia * a); zero from a URDF.
+    const VecX& armature() const { return armature_; }
+    /// Gravity acceleration in the base frame, (0, 0, -9.81) by default.
+    const Eigen::Vector3d& gravity() const { return gravity_; }
+
+    /// Every link of the URDF as a frame, in tree order.
+    const std::vector<Frame>& frames() const { return frames_; }
+    /// Index into frames(); throws RaptorError naming the frame and the model when unknown.
+    int frame_id(const std::string& frame_name) const;
+    const Frame& frame(const std::string& frame_name) const {
+        return frames_[frame_id(frame_name)];
+    }
+    /// Index of a movable joint by name; throws RaptorError when unknown.
+    int joint_id(const std::string& joint_name) const;
+
+    /// Total mass of all bodies, the base included.
+    double total_mass() const;
+
+    /// A copy with the given armature (dim nv, each >= 0).
+    Model with_armature(const VecX& armature) const;
+    /// A copy with another gravity vector.
+    Model with_gravity(const Eigen::Vector3d& gravity) const;
+
+    /// A human-readable table of joints, limits, masses and frames.
+    std::string summary() const;
+
+  private:
+    Model() = default;
+
+    std::string name_;
+    std::string source_;
+    int nv_ = 0;
+    std::vector<std::string> joint_names_;
+    std::vector<std::string> body_names_;
+    std::vector<int> parents_;
+    std::vector<Transform> joint_placements_;
+    std::vector<Eigen::Vector3d> joint_axes_;
+    std::vector<JointType> joint_types_;
+    std::vector<RigidBodyInertia> inertias_;
+    RigidBodyInertia base_inertia_;
+    VecX position_lower_, position_upper_, velocity_limits_, effort_limits_;
+    VecX damping_, friction_, armature_;
+    Eigen::Vector3d gravity_ = Eigen::Vector3d(0.0, 0.0, -9.81);
+    std::vector<Frame> frames_;
+
+    friend class ModelBuilder;
+};
+
+}  // namespace RAPTOR
+
+#endif

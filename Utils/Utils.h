@@ -1,0 +1,31 @@
+#ifndef RAPTOR_UTILS_H
+#define RAPTOR_UTILS_H
+
+#include <Eigen/Dense>
+#include <string>
+
+#include "RaptorError.h"
+
+namespace RAPTOR {
+
+using VecX = Eigen::VectorXd;
+using MatX = Eigen::MatrixXd;
+
+/// Sign with sign(0) = 0, as used for Coulomb friction.
+inline double sign(double x) {
+    return (x > 0.0) - (x < 0.0);
+}
+
+/// Throws RaptorError "<where>: <what> has size <actual>, expected <expected>" unless equal.
+void check_size(const std::string& where, const std::string& what, Eigen::Index actual,
+                Eigen::Index expected);
+
+/// Throws RaptorError naming the first non-finite entry of v.
+void check_finite(const std::string& where, const std::string& what, const Eigen::VectorXd& v);
+
+/// Formats a number compactly for messages ("1.5", "-inf", "nan").
+std::string to_string(double value);
+
+}  // namespace RAPTOR
+
+#endif

@@ -1,0 +1,31 @@
+find_package(Boost 1.74 REQUIRED COMPONENTS unit_test_framework)
+
+set(RAPTOR_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
+
+# One test executable per source file, named after it (tests/Model.cpp -> test_Model).
+function(raptor_add_test name)
+  add_executable(test_${name} ${name}.cpp ${ARGN})
+  target_link_libraries(test_${name} PRIVATE RAPTOR::raptor Boost::unit_test_framework)
+  target_compile_options(test_${name} PRIVATE -Wall -Wextra)
+  target_compile_definitions(test_${name} PRIVATE BOOST_TEST_DYN_LINK
+    RAPTOR_ROBOTS_DIR="${RAPTOR_ROBOTS_DIR}" RAPTOR_TEST_DATA_DIR="${RAPTOR_TEST_DATA_DIR}")
+  target_include_directories(test_${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+    ${PROJECT_SOURCE_DIR}/Examples/Kinova)
+  add_test(NAME ${name} COMMAND test_${name})
+endfunction()
+
+raptor_add_test(Model)
+raptor_add_test(Spatial)
+
+# The example must keep running: it is the README's first command until the optimizer lands.
+add_test(NAME example_kinova_model_summary COMMAND kinova_model_summary)
+set_tests_properties(example_kinova_model_summary PROPERTIES
+  PASS_REGULAR_EXPRESSION "nq = 7, nv = 7")
+
+# Install into a scratch prefix, then build and run a consumer project against it.
+add_test(NAME packaging
+  COMMAND ${CMAKE_COMMAND} -DRAPTOR_BINARY_DIR=${PROJECT_BINARY_DIR}
+          -DCONSUMER_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/packaging
+          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/packaging
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/packaging/run_packaging_test.cmake)
+set_tests_properties(packaging PROPERTIES PASS_REGULAR_EXPRESSION "consumer: kinova_gen3 has 7 joints")

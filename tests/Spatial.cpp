@@ -1,0 +1,53 @@
+#define BOOST_TEST_MODULE Spatial
+#include "Spatial.h"
+
+#include <boost/test/unit_test.hpp>
+#include <random>
+
+using namespace RAPTOR;
+
+BOOST_AUTO_TEST_CASE(rpy_round_trip_and_axis_order) {
+    // Fixed-axis roll-pitch-yaw: roll about x first, then pitch about y, then yaw about z.
+    const Eigen::Matrix3d Rx = rpy_to_rotation(0.7, 0, 0);
+    BOOST_TEST(
+        (Rx * Eigen::Vector3d::UnitY() - Eigen::Vector3d(0, std::cos(0.7), std::sin(0.7))).norm() <
+        1e-15);
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> u(-1.5, 1.5);
+    for (int trial = 0; trial < 100; trial++) {
+        const Eigen::Vector3d rpy(2 * u(rng), u(rng), 2 * u(rng));
+        const Eigen::Matrix3d R = rpy_to_rotation(rpy(0), rpy(1), rpy(2));
+        BOOST_TEST((R.transpose() * R - Eigen::Matrix3d::Identity()).norm() < 1e-14);
+        BOOST_TEST((rotation_to_rpy(R) - rpy).norm() < 1e-12);
+    }
+}
+
+BOOST_AUTO_TEST_CASE(transform_composition_and_inverse) {
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> u(-1, 1);
+    const Transform A(rpy_to_rotation(u(rng), u(rng), u(rng)),
+                      Eigen::Vector3d(u(rng), u(rng), u(rng)));
+    const Transform B(rpy_to_rotation(u(rng), u(rng), u(rng)),
+                      Eigen::Vector3d(u(rng), u(rng), u(rng)));
+    const Eigen::Vector3d x(u(rng), u(rng), u(rng));
+    BOOST_TEST(((A * B).act(x) - A.act(B.act(x))).norm() < 1e-15);
+    BOOST_TEST(((A * A.inverse()).p).norm() < 1e-15);
+    BOOST_TEST(((A.inverse() * A).R - Eigen::Matrix3d::Identity()).norm() < 1e-15);
+}
+
+BOOST_AUTO_TEST_CASE(inertia_of_two_point_masses) {
+    // Two 1 kg point masses at +-1 on x: com at 0, I = diag(0, 2, 2).
+    RigidBodyInertia a, b;
+    a.mass = b.mass = 1.0;
+    a.com = Eigen::Vector3d(1, 0, 0);
+    b.com = Eigen::Vector3d(-1, 0, 0);
+    const RigidBodyInertia sum = a + b;
+    BOOST_TEST(sum.mass == 2.0);
+    BOOST_TEST(sum.com.norm() == 0.0);
+    BOOST_TEST((sum.inertia_com - Eigen::Vector3d(0, 2, 2).asDiagonal().toDenseMatrix()).norm() <
+               1e-15);
+    // Adding a massless body changes nothing.
+    const RigidBodyInertia same = sum + RigidBodyInertia();
+    BOOST_TEST((same.inertia_com - sum.inertia_com).norm() == 0.0);
+    BOOST_TEST((sum.inertia_origin() - sum.inertia_com).norm() == 0.0);
+}

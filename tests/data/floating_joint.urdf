@@ -1,0 +1,7 @@
+<?xml version="1.0"?>
+<!-- a floating joint -->
+<robot name="bad">
+<link name="base"/>
+<link name="arm"><inertial><mass value="1"/><inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial></link>
+<joint name="j1" type="floating"><parent link="base"/><child link="arm"/></joint>
+</robot>

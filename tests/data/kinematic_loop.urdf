@@ -1,0 +1,10 @@
+<?xml version="1.0"?>
+<!-- link arm is the child of two joints -->
+<robot name="bad">
+<link name="base"/>
+<link name="arm"><inertial><mass value="1"/><inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial></link>
+<link name="c"/>
+<joint name="j1" type="revolute"><parent link="base"/><child link="arm"/><axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="10" velocity="1"/></joint>
+<joint name="j2" type="fixed"><parent link="arm"/><child link="c"/></joint>
+<joint name="j3" type="fixed"><parent link="c"/><child link="arm"/></joint>
+</robot>
