@@ -9,4 +9,12 @@
 #include "Model.h"
 #include "Spatial.h"
 
+#include "ArmourBezierCurves.h"
+#include "BezierCurves.h"
+#include "FourierCurves.h"
+#include "Plain.h"
+#include "Polynomial.h"
+#include "Trajectories.h"
+#include "TrajectoryGroup.h"
+
 #endif

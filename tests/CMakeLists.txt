@@ -29,3 +29,8 @@ add_test(NAME packaging
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/packaging
           -P ${CMAKE_CURRENT_SOURCE_DIR}/packaging/run_packaging_test.cmake)
 set_tests_properties(packaging PROPERTIES PASS_REGULAR_EXPRESSION "consumer: kinova_gen3 has 7 joints")
+
+foreach(trajectory_test Trajectories Polynomial BezierCurves ArmourBezierCurves FourierCurves Plain
+        TrajectoryGroup)
+  raptor_add_test(${trajectory_test})
+endforeach()

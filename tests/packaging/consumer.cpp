@@ -5,6 +5,9 @@
 int main() {
     const RAPTOR::Model model =
         RAPTOR::Model::from_urdf(std::string(RAPTOR_ROBOTS_DIR) + "/kinova-gen3/gen3.urdf");
-    std::cout << "consumer: " << model.name() << " has " << model.nv() << " joints\n";
+    RAPTOR::Polynomial traj(1.0, 10, model.nv(), RAPTOR::Chebyshev, 3);
+    traj.compute(Eigen::VectorXd::Ones(traj.varLength));
+    std::cout << "consumer: " << model.name() << " has " << model.nv()
+              << " joints, q(T) = " << traj.q(traj.N - 1).transpose() << "\n";
     return model.nv() == 7 ? 0 : 1;
 }

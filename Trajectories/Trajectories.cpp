@@ -1,0 +1,160 @@
+#include "Trajectories.h"
+
+#include <cmath>
+
+namespace RAPTOR {
+
+void check_degree(const std::string& who, int degree) {
+    if (degree < 0 || degree >= kMaxBasisSize) {
+        throw RaptorError(who + ": degree = " + std::to_string(degree) +
+                          ", expected 0 <= degree <= " + std::to_string(kMaxBasisSize - 1));
+    }
+}
+
+Eigen::VectorXd make_time_grid(double T, int N, TimeDiscretization discretization) {
+    if (!(T > 0.0) || !std::isfinite(T)) {
+        throw RaptorError("time grid: T = " + to_string(T) + ", expected a finite T > 0");
+    }
+    if (N < 1) {
+        throw RaptorError("time grid: N = " + std::to_string(N) + ", expected N >= 1");
+    }
+    Eigen::VectorXd tspan(N);
+    if (discretization == Uniform) {
+        for (int i = 0; i < N; i++) {
+            tspan(i) = N == 1 ? 0.0 : T * i / (N - 1);
+        }
+        return tspan;
+    }
+    if (discretization != Chebyshev) {
+        throw RaptorError("time grid: unknown discretization " + std::to_string(discretization));
+    }
+    if (N < 2) {
+        throw RaptorError("time grid: Chebyshev needs N >= 2, got N = " + std::to_string(N));
+    }
+    tspan(0) = 0.0;
+    tspan(N - 1) = T;
+    for (int i = 1; i < N - 1; i++) {
+        tspan(i) = T / 2.0 * (1.0 + std::cos(M_PI * (2.0 * (N - i) - 3.0) / (2.0 * (N - 2))));
+    }
+    return tspan;
+}
+
+Trajectories::Trajectories(int varLength_in, const VecX& tspan_in, int Nact_in)
+    : Trajectories(varLength_in, tspan_in, Nact_in, false) {}
+
+Trajectories::Trajectories(int varLength_in, const VecX& tspan_in, int Nact_in,
+                           bool allow_repeated_times) {
+    if (tspan_in.size() < 1) {
+        throw RaptorError("Trajectories: tspan is empty, expected at least one time");
+    }
+    check_finite("Trajectories", "tspan", tspan_in);
+    for (Eigen::Index i = 1; i < tspan_in.size(); i++) {
+        const bool ordered =
+            allow_repeated_times ? tspan_in(i) >= tspan_in(i - 1) : tspan_in(i) > tspan_in(i - 1);
+        if (!ordered) {
+            throw RaptorError("Trajectories: tspan is not increasing: tspan(" +
+                              std::to_string(i - 1) + ") = " + to_string(tspan_in(i - 1)) +
+                              ", tspan(" + std::to_string(i) + ") = " + to_string(tspan_in(i)));
+        }
+    }
+    tspan = tspan_in;
+    N = static_cast<int>(tspan.size());
+    T = tspan(N - 1);
+    allocate(varLength_in, Nact_in);
+}
+
+Trajectories::Trajectories(int varLength_in, double T_in, int N_in, int Nact_in,
+                           TimeDiscretization discretization) {
+    tspan = make_time_grid(T_in, N_in, discretization);
+    T = T_in;
+    N = N_in;
+    allocate(varLength_in, Nact_in);
+}
+
+void Trajectories::allocate(int varLength_in, int Nact_in) {
+    if (Nact_in < 1) {
+        throw RaptorError("Trajectories: Nact = " + std::to_string(Nact_in) +
+                          ", expected at least one joint");
+    }
+    if (varLength_in < 1) {
+        throw RaptorError("Trajectories: varLength = " + std::to_string(varLength_in) +
+                          ", expected at least one decision variable");
+    }
+    varLength = varLength_in;
+    Nact = Nact_in;
+    q.resize(N);
+    q_d.resize(N);
+    q_dd.resize(N);
+    pq_pz.resize(N);
+    pq_d_pz.resize(N);
+    pq_dd_pz.resize(N);
+    for (int i = 0; i < N; i++) {
+        q(i) = VecX::Zero(Nact);
+        q_d(i) = VecX::Zero(Nact);
+        q_dd(i) = VecX::Zero(Nact);
+        pq_pz(i) = MatX::Zero(Nact, varLength);
+        pq_d_pz(i) = MatX::Zero(Nact, varLength);
+        pq_dd_pz(i) = MatX::Zero(Nact, varLength);
+    }
+}
+
+void Trajectories::allocate_hessians() {
+    pq_pz_pz.resize(Nact, N);
+    pq_d_pz_pz.resize(Nact, N);
+    pq_dd_pz_pz.resize(Nact, N);
+    for (int i = 0; i < N; i++) {
+        for (int j = 0; j < Nact; j++) {
+            pq_pz_pz(j, i) = MatX::Zero(varLength, varLength);
+            pq_d_pz_pz(j, i) = MatX::Zero(varLength, varLength);
+            pq_dd_pz_pz(j, i) = MatX::Zero(varLength, varLength);
+        }
+    }
+    hessians_allocated_ = true;
+}
+
+void Trajectories::check_decision_vector(const VecX& z, const char* caller) const {
+    const std::string where = name() + "::" + caller;
+    check_size(where, "z", z.size(), varLength);
+    check_finite(where, "z", z);
+}
+
+void Trajectories::compute(const VecX& z, bool compute_derivatives, bool compute_hessian) {
+    check_decision_vector(z, "compute");
+    compute_derivatives = compute_derivatives || compute_hessian;
+    const int level = compute_hessian ? 3 : (compute_derivatives ? 2 : 1);
+    if (cached_level_ >= level && z == cached_z_) {
+        return;
+    }
+    if (compute_hessian && !hessians_allocated_) {
+        allocate_hessians();
+    }
+    cached_level_ = 0;  // stays invalid if compute_grid throws
+    compute_grid(z, compute_derivatives, compute_hessian);
+    cached_z_ = z;
+    cached_level_ = level;
+}
+
+void Trajectories::compute_grid(const VecX& z, bool compute_derivatives, bool compute_hessian) {
+    // Linear classes leave their zero Hessians untouched.
+    const bool hessian = compute_hessian && !hessian_is_zero();
+    for (int i = 0; i < N; i++) {
+        evaluate(z, tspan(i), q(i), q_d(i), q_dd(i), compute_derivatives ? &pq_pz(i) : nullptr,
+                 compute_derivatives ? &pq_d_pz(i) : nullptr,
+                 compute_derivatives ? &pq_dd_pz(i) : nullptr, hessian ? &pq_pz_pz(0, i) : nullptr,
+                 hessian ? &pq_d_pz_pz(0, i) : nullptr, hessian ? &pq_dd_pz_pz(0, i) : nullptr);
+    }
+}
+
+void Trajectories::compute(const VecX& z, double t, VecX& q_out, VecX& q_d_out,
+                           VecX& q_dd_out) const {
+    check_decision_vector(z, "compute");
+    if (!std::isfinite(t)) {
+        throw RaptorError(name() + "::compute: t = " + to_string(t) + ", expected a finite time");
+    }
+    q_out.resize(Nact);
+    q_d_out.resize(Nact);
+    q_dd_out.resize(Nact);
+    evaluate(z, t, q_out, q_d_out, q_dd_out, nullptr, nullptr, nullptr, nullptr, nullptr, nullptr);
+}
+
+}  // namespace RAPTOR

@@ -1,0 +1,104 @@
+#ifndef RAPTOR_TRAJECTORIES_H
+#define RAPTOR_TRAJECTORIES_H
+
+#include <Eigen/Dense>
+#include <string>
+
+#include "Utils.h"
+
+namespace RAPTOR {
+
+/// How the N time instances are spread over [0, T].
+/// Uniform:   t_i = i T / (N - 1)  (N = 1 gives t_0 = 0).
+/// Chebyshev: t_0 = 0, t_{N-1} = T, interior t_i = T/2 (1 + cos(pi (2(N-i)-3) / (2(N-2)))),
+///            the N-2 Chebyshev nodes of [0, T] in increasing order (needs N >= 2).
+enum TimeDiscretization { Uniform, Chebyshev };
+
+/// Largest number of basis functions per joint (polynomial or Bezier degree + 1): basis values
+/// live on the stack, so evaluation never allocates.
+constexpr int kMaxBasisSize = 32;
+using BasisVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxBasisSize, 1>;
+
+/// Throws unless 0 <= degree < kMaxBasisSize; `who` names the class in the message.
+void check_degree(const std::string& who, int degree);
+
+/// The time grid of a discretization; throws RaptorError for T <= 0 or a bad N.
+Eigen::VectorXd make_time_grid(double T, int N, TimeDiscretization discretization);
+
+/// Base class of every trajectory: maps the decision vector z (varLength values) to joint
+/// positions, velocities and accelerations of Nact joints at the N instances tspan(0..N-1).
+///
+/// Results, filled by compute() and read directly (KISS, as the coding manual asks):
+///   q(i), q_d(i), q_dd(i)             VecX, dim Nact: joint values at time tspan(i)
+///   pq_pz(i), pq_d_pz(i), pq_dd_pz(i) MatX, Nact x varLength: their Jacobians w.r.t. z
+///   pq_pz_pz(j, i), ...               MatX, varLength x varLength: Hessian of joint j at
+///                                     instance i (arrays of Nact x N; allocated on the first
+///                                     call that asks for Hessians, zero for classes whose
+///                                     hessian_is_zero())
+class Trajectories {
+  public:
+    using VecX = Eigen::VectorXd;
+    using MatX = Eigen::MatrixXd;
+
+    /// Any increasing time grid; T is its last time.
+    Trajectories(int varLength, const VecX& tspan, int Nact);
+    /// A grid of N instances over [0, T].
+    Trajectories(int varLength, double T, int N, int Nact, TimeDiscretization discretization);
+    virtual ~Trajectories() = default;
+
+    /// Fills the results at every instance of tspan. A second call with the same z does no
+    /// work unless it asks for more (derivatives, then Hessians) than the last one computed.
+    /// compute_hessian implies compute_derivatives. Throws RaptorError when z has the wrong
+    /// size or holds NaN or infinity.
+    void compute(const VecX& z, bool compute_derivatives = true, bool compute_hessian = false);
+
+    /// Evaluates at one time t (for a tracking controller), without touching the results above.
+    /// Agrees with compute() at the grid times. q, q_d, q_dd are resized to Nact.
+    void compute(const VecX& z, double t, VecX& q, VecX& q_d, VecX& q_dd) const;
+
+    /// The class name, used in error messages.
+    virtual std::string name() const = 0;
+    /// True when q, q_d, q_dd are affine in z: every Hessian is identically zero.
+    virtual bool hessian_is_zero() const = 0;
+
+    double T = 0;
+    int N = 0;
+    int Nact = 0;
+    VecX tspan;
+    int varLength = 0;
+
+    Eigen::Array<VecX, 1, Eigen::Dynamic> q, q_d, q_dd;
+    Eigen::Array<MatX, 1, Eigen::Dynamic> pq_pz, pq_d_pz, pq_dd_pz;
+    Eigen::Array<MatX, Eigen::Dynamic, Eigen::Dynamic> pq_pz_pz, pq_d_pz_pz, pq_dd_pz_pz;
+
+  protected:
+    /// For TrajectoryGroup: allow_repeated_times lets tspan repeat a time where two members
+    /// meet (non-decreasing instead of increasing).
+    Trajectories(int varLength, const VecX& tspan, int Nact, bool allow_repeated_times);
+
+    /// Per-instant hook: q, q_d, q_dd (dim Nact) at time t; when the pointers are non-null,
+    /// also the Jacobian rows (Nact x varLength; entries outside the class's structure are
+    /// zero on entry and must stay so) and, when hq is non-null, the Nact Hessians of q, q_d
+    /// and q_dd (hq[j], hq_d[j], hq_dd[j], varLength x varLength each).
+    virtual void evaluate(const VecX& z, double t, VecX& q, VecX& q_d, VecX& q_dd, MatX* pq,
+                          MatX* pq_d, MatX* pq_dd, MatX* hq, MatX* hq_d, MatX* hq_dd) const = 0;
+
+    /// Fills every instance; the default calls evaluate() at each tspan(i).
+    virtual void compute_grid(const VecX& z, bool compute_derivatives, bool compute_hessian);
+
+    /// Throws unless z has size varLength and finite entries.
+    void check_decision_vector(const VecX& z, const char* caller) const;
+
+  private:
+    void allocate(int varLength, int Nact);
+    void allocate_hessians();
+
+    VecX cached_z_;
+    /// 0: nothing valid, 1: values, 2: values and Jacobians, 3: also Hessians.
+    int cached_level_ = 0;
+    bool hessians_allocated_ = false;
+};
+
+}  // namespace RAPTOR
+
+#endif

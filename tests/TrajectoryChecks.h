@@ -1,0 +1,131 @@
+// One derivative test for every trajectory class (crocoddyl's numdiff pattern): the same checks
+// run on whatever Trajectories object a test builds.
+#ifndef RAPTOR_TESTS_TRAJECTORY_CHECKS_H
+#define RAPTOR_TESTS_TRAJECTORY_CHECKS_H
+
+#include <boost/test/unit_test.hpp>
+#include <random>
+
+#include "FiniteDifference.h"
+#include "Trajectories.h"
+
+namespace RAPTOR {
+namespace test {
+
+inline Eigen::VectorXd random_vector(int n, unsigned seed, double lo = -1.0, double hi = 1.0) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> u(lo, hi);
+    Eigen::VectorXd v(n);
+    for (int i = 0; i < n; i++) {
+        v(i) = u(rng);
+    }
+    return v;
+}
+
+/// q, q_d, q_dd at every instance, stacked: [q(0); ...; q(N-1); q_d(0); ...; q_dd(N-1)].
+inline Eigen::VectorXd stacked_values(Trajectories& traj, const Eigen::VectorXd& z) {
+    traj.compute(z, false, false);
+    Eigen::VectorXd out(3 * traj.N * traj.Nact);
+    for (int i = 0; i < traj.N; i++) {
+        out.segment(i * traj.Nact, traj.Nact) = traj.q(i);
+        out.segment((traj.N + i) * traj.Nact, traj.Nact) = traj.q_d(i);
+        out.segment((2 * traj.N + i) * traj.Nact, traj.Nact) = traj.q_dd(i);
+    }
+    return out;
+}
+
+/// Every Jacobian row, stacked: row j of pq_pz(i), then of pq_d_pz(i), then of pq_dd_pz(i).
+inline Eigen::VectorXd stacked_jacobian_rows(Trajectories& traj, const Eigen::VectorXd& z) {
+    traj.compute(z, true, false);
+    const int n = traj.varLength;
+    Eigen::VectorXd out(3 * traj.N * traj.Nact * n);
+    int k = 0;
+    for (const auto* J : {&traj.pq_pz, &traj.pq_d_pz, &traj.pq_dd_pz}) {
+        for (int i = 0; i < traj.N; i++) {
+            for (int j = 0; j < traj.Nact; j++) {
+                out.segment(k, n) = (*J)(i).row(j).transpose();
+                k += n;
+            }
+        }
+    }
+    return out;
+}
+
+/// Checks, at z:
+///  - the Jacobians against central differences of q, q_d, q_dd (relative error <= tol);
+///  - each Hessian against central differences of the analytic Jacobian rows;
+///  - Hessians symmetric, and zero when the class says hessian_is_zero();
+///  - q_d against the time derivative of q and q_dd against that of q_d (single-time
+///    evaluation, central differences in t);
+///  - single-time evaluation against the grid to 1e-12 (times where group members meet skipped).
+inline void check_trajectory(Trajectories& traj, const Eigen::VectorXd& z, double tol = 1e-6) {
+    const int n = traj.varLength, N = traj.N, Nact = traj.Nact;
+    traj.compute(z, true, true);
+    // Copies: the finite differences below recompute the trajectory.
+    const auto q = traj.q, q_d = traj.q_d, q_dd = traj.q_dd;
+    Eigen::MatrixXd J(3 * N * Nact, n);
+    for (int i = 0; i < N; i++) {
+        J.middleRows(i * Nact, Nact) = traj.pq_pz(i);
+        J.middleRows((N + i) * Nact, Nact) = traj.pq_d_pz(i);
+        J.middleRows((2 * N + i) * Nact, Nact) = traj.pq_dd_pz(i);
+    }
+    Eigen::MatrixXd H(3 * N * Nact * n, n);
+    {
+        int k = 0;
+        for (const auto* Hs : {&traj.pq_pz_pz, &traj.pq_d_pz_pz, &traj.pq_dd_pz_pz}) {
+            for (int i = 0; i < N; i++) {
+                for (int j = 0; j < Nact; j++) {
+                    const Eigen::MatrixXd& Hji = (*Hs)(j, i);
+                    BOOST_REQUIRE(Hji.rows() == n && Hji.cols() == n);
+                    BOOST_CHECK_SMALL((Hji - Hji.transpose()).cwiseAbs().maxCoeff(), 1e-12);
+                    H.middleRows(k, n) = Hji;
+                    k += n;
+                }
+            }
+        }
+    }
+
+    const Eigen::MatrixXd J_fd = central_difference_jacobian(
+        [&](const Eigen::VectorXd& x) { return stacked_values(traj, x); }, z);
+    const double jacobian_error = relative_max_error(J, J_fd);
+    BOOST_TEST_MESSAGE(traj.name() << ": Jacobian relative error " << jacobian_error);
+    BOOST_CHECK_LE(jacobian_error, tol);
+
+    const Eigen::MatrixXd H_fd = central_difference_jacobian(
+        [&](const Eigen::VectorXd& x) { return stacked_jacobian_rows(traj, x); }, z);
+    const double hessian_error = relative_max_error(H, H_fd);
+    BOOST_TEST_MESSAGE(traj.name() << ": Hessian relative error " << hessian_error);
+    BOOST_CHECK_LE(hessian_error, tol);
+    if (traj.hessian_is_zero()) {
+        BOOST_CHECK_EQUAL(H.cwiseAbs().maxCoeff(), 0.0);
+        BOOST_CHECK_SMALL(H_fd.cwiseAbs().maxCoeff(), 1e-6);
+    }
+
+    // Consistency in time, and single-time evaluation against the grid.
+    Eigen::VectorXd qt, q_dt, q_ddt, qp, q_dp, q_ddp, qm, q_dm, q_ddm;
+    const double h = 1e-5;
+    for (int i = 0; i < N; i++) {
+        const double t = traj.tspan(i);
+        // A time repeated where two TrajectoryGroup members meet belongs to both: skip it.
+        if ((i > 0 && traj.tspan(i - 1) == t) || (i + 1 < N && traj.tspan(i + 1) == t)) {
+            continue;
+        }
+        traj.compute(z, t, qt, q_dt, q_ddt);
+        const double scale = 1.0 + q(i).cwiseAbs().maxCoeff() + q_d(i).cwiseAbs().maxCoeff() +
+                             q_dd(i).cwiseAbs().maxCoeff();
+        BOOST_CHECK_SMALL((qt - q(i)).cwiseAbs().maxCoeff() / scale, 1e-12);
+        BOOST_CHECK_SMALL((q_dt - q_d(i)).cwiseAbs().maxCoeff() / scale, 1e-12);
+        BOOST_CHECK_SMALL((q_ddt - q_dd(i)).cwiseAbs().maxCoeff() / scale, 1e-12);
+        traj.compute(z, t + h, qp, q_dp, q_ddp);
+        traj.compute(z, t - h, qm, q_dm, q_ddm);
+        const Eigen::VectorXd q_d_fd = (qp - qm) / (2 * h);
+        const Eigen::VectorXd q_dd_fd = (q_dp - q_dm) / (2 * h);
+        BOOST_CHECK_SMALL(relative_max_error(q_d_fd, q_d(i)), 1e-6);
+        BOOST_CHECK_SMALL(relative_max_error(q_dd_fd, q_dd(i)), 1e-6);
+    }
+}
+
+}  // namespace test
+}  // namespace RAPTOR
+
+#endif
