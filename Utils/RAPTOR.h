@@ -6,7 +6,11 @@
 #include "RaptorError.h"
 #include "Utils.h"
 
+#include "JointTransforms.h"
 #include "Model.h"
+#include "Rnea.h"
+#include "RneaDerivatives.h"
+#include "RneaSecondDerivatives.h"
 #include "Spatial.h"
 
 #include "ArmourBezierCurves.h"

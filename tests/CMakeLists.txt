@@ -34,3 +34,5 @@ foreach(trajectory_test Trajectories Polynomial BezierCurves ArmourBezierCurves 
         TrajectoryGroup)
   raptor_add_test(${trajectory_test})
 endforeach()
+raptor_add_test(RneaDerivatives)
+raptor_add_test(RneaSecondDerivatives)

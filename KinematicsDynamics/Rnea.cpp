@@ -1,0 +1,79 @@
+#include "Rnea.h"
+
+#include "JointTransforms.h"
+
+namespace RAPTOR {
+
+Rnea::Rnea(std::shared_ptr<const Model> model_in) : model(std::move(model_in)) {
+    if (!model) {
+        throw RaptorError("Rnea: model is null");
+    }
+    n_ = model->nv();
+    tau = VecX::Zero(n_);
+    S_.resize(n_);
+    inertia_.resize(n_);
+    for (int i = 0; i < n_; i++) {
+        S_[i] = motion_subspace(*model, i);
+        inertia_[i] = SpatialInertia(model->inertias()[i]);
+    }
+    a_base_.head<3>().setZero();
+    a_base_.tail<3>() = -model->gravity();
+    X_.resize(n_);
+    v_.resize(n_);
+    a_.resize(n_);
+    Uv_.resize(n_);
+    Ua_.resize(n_);
+    F_.resize(n_);
+}
+
+void Rnea::check_inputs(const char* who, const VecX& q, const VecX& v, const VecX& a) const {
+    check_size(who, "q", q.size(), n_);
+    check_size(who, "v", v.size(), n_);
+    check_size(who, "a", a.size(), n_);
+}
+
+void Rnea::rigid_body_pass(const VecX& q, const VecX& v, const VecX& a) {
+    const std::vector<int>& parents = model->parents();
+    for (int i = 0; i < n_; i++) {
+        X_[i] = joint_transform(*model, i, q(i));
+        const int p = parents[i];
+        if (p < 0) {
+            Uv_[i].setZero();
+            Ua_[i] = X_[i].inverse_act_motion(a_base_);
+        } else {
+            Uv_[i] = X_[i].inverse_act_motion(v_[p]);
+            Ua_[i] = X_[i].inverse_act_motion(a_[p]);
+        }
+        v_[i] = Uv_[i] + S_[i] * v(i);
+        a_[i] = Ua_[i] + S_[i] * a(i) + cross_motion(v_[i], S_[i] * v(i));
+        F_[i] = inertia_[i] * a_[i] + cross_force(v_[i], inertia_[i] * v_[i]);
+    }
+    for (int i = n_ - 1; i >= 0; i--) {
+        tau(i) = S_[i].dot(F_[i]);
+        const int p = parents[i];
+        if (p >= 0) {
+            F_[p] += X_[i].act_force(F_[i]);
+        }
+    }
+}
+
+void Rnea::add_joint_terms(const VecX& v, const VecX& a) {
+    for (int i = 0; i < n_; i++) {
+        tau(i) += model->damping()(i) * v(i) + model->armature()(i) * a(i) +
+                  model->friction()(i) * sign(v(i));
+    }
+}
+
+void Rnea::compute(const VecX& q, const VecX& v, const VecX& a) {
+    check_inputs("Rnea::compute", q, v, a);
+    rigid_body_pass(q, v, a);
+    add_joint_terms(v, a);
+}
+
+VecX rnea(std::shared_ptr<const Model> model, const VecX& q, const VecX& v, const VecX& a) {
+    Rnea solver(std::move(model));
+    solver.compute(q, v, a);
+    return solver.tau;
+}
+
+}  // namespace RAPTOR

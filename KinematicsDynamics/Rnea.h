@@ -1,0 +1,51 @@
+#ifndef RAPTOR_RNEA_H
+#define RAPTOR_RNEA_H
+
+#include <memory>
+#include <vector>
+
+#include "Model.h"
+
+namespace RAPTOR {
+
+/// Recursive Newton-Euler inverse dynamics (Featherstone, Rigid Body Dynamics Algorithms,
+/// 2008, table 5.1), in body coordinates:
+///   tau = M(q) a + C(q, v) v + g(q) + d .* v + Ia .* a + f .* sign(v)
+/// with the model's gravity, viscous damping d, armature Ia and Coulomb friction f
+/// (sign(0) = 0). Works on any tree of revolute, continuous and prismatic joints.
+/// Allocates in its constructor only.
+class Rnea {
+  public:
+    explicit Rnea(std::shared_ptr<const Model> model);
+    virtual ~Rnea() = default;
+
+    /// Fills tau; q, v, a have dim nv (RaptorError otherwise).
+    void compute(const VecX& q, const VecX& v, const VecX& a);
+
+    std::shared_ptr<const Model> model;
+    /// Joint torques (forces for prismatic joints), dim nv.
+    VecX tau;
+
+  protected:
+    void check_inputs(const char* who, const VecX& q, const VecX& v, const VecX& a) const;
+    /// The recursion itself, without the joint-space terms (damping, armature, friction).
+    void rigid_body_pass(const VecX& q, const VecX& v, const VecX& a);
+    void add_joint_terms(const VecX& v, const VecX& a);
+
+    int n_ = 0;
+    std::vector<Vec6> S_;                  // motion subspaces, body frames
+    std::vector<SpatialInertia> inertia_;  // body inertias, body frames
+    Vec6 a_base_;                          // -gravity, the base's fictitious acceleration
+    // Results of the last pass, per body (body frames):
+    std::vector<Transform> X_;   // body i in its parent
+    std::vector<Vec6> v_, a_;    // velocity and acceleration
+    std::vector<Vec6> Uv_, Ua_;  // the parent's velocity and acceleration seen in body i
+    std::vector<Vec6> F_;        // force transmitted by joint i (body i and its subtree)
+};
+
+/// tau = RNEA(q, v, a) in one call (allocates; use Rnea in loops).
+VecX rnea(std::shared_ptr<const Model> model, const VecX& q, const VecX& v, const VecX& a);
+
+}  // namespace RAPTOR
+
+#endif

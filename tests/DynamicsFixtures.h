@@ -1,0 +1,97 @@
+// Robots and random states shared by the kinematics and dynamics tests.
+#ifndef RAPTOR_TESTS_DYNAMICS_FIXTURES_H
+#define RAPTOR_TESTS_DYNAMICS_FIXTURES_H
+
+#include <fstream>
+#include <memory>
+#include <random>
+#include <sstream>
+
+#include "Model.h"
+
+namespace RAPTOR {
+namespace test {
+
+inline std::shared_ptr<const Model> load(const std::string& path) {
+    return std::make_shared<const Model>(Model::from_urdf(path));
+}
+inline std::shared_ptr<const Model> kinova() {
+    return load(std::string(RAPTOR_ROBOTS_DIR) + "/kinova-gen3/gen3.urdf");
+}
+inline std::shared_ptr<const Model> tree_robot() {
+    return load(std::string(RAPTOR_TEST_DATA_DIR) + "/tree_robot.urdf");
+}
+
+/// Writes a URDF to a file under the build's temporary folder and returns its path.
+inline std::string write_urdf(const std::string& name, const std::string& xml) {
+    const std::string path = std::string("/tmp/raptor_test_") + name + ".urdf";
+    std::ofstream(path) << xml;
+    return path;
+}
+
+/// A random serial chain: random origins (xyz, rpy), unit axes in any direction, revolute,
+/// continuous and prismatic joints, fixed joints in the middle (with massive links, so that
+/// lumping is exercised), physically valid random inertias with rotated principal axes.
+inline std::string random_chain_urdf(unsigned seed, int n_moving, bool with_dynamics = false) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> u(-1.0, 1.0), pos(0.05, 1.0);
+    std::ostringstream x;
+    x.precision(17);
+    const auto link = [&](const std::string& name) {
+        // Principal moments (b+c, a+c, a+b) satisfy the triangle inequality for a, b, c > 0.
+        const double a = pos(rng) * 0.05, b = pos(rng) * 0.05, c = pos(rng) * 0.05;
+        x << "<link name=\"" << name << "\"><inertial><origin xyz=\"" << 0.2 * u(rng) << " "
+          << 0.2 * u(rng) << " " << 0.2 * u(rng) << "\" rpy=\"" << 3 * u(rng) << " " << 1.5 * u(rng)
+          << " " << 3 * u(rng) << "\"/><mass value=\"" << 0.5 + 2 * pos(rng)
+          << "\"/><inertia ixx=\"" << b + c << "\" ixy=\"0\" ixz=\"0\" iyy=\"" << a + c
+          << "\" iyz=\"0\" izz=\"" << a + b << "\"/></inertial></link>\n";
+    };
+    x << "<?xml version=\"1.0\"?>\n<robot name=\"random_chain_" << seed << "\">\n";
+    link("link_0");
+    int links = 1, moving = 0;
+    while (moving < n_moving) {
+        const double r = 0.5 * (u(rng) + 1.0);
+        const bool fixed = r < 0.15 && moving > 0;
+        const std::string type = fixed      ? "fixed"
+                                 : r < 0.45 ? "revolute"
+                                 : r < 0.7  ? "continuous"
+                                            : "prismatic";
+        const std::string child = "link_" + std::to_string(links);
+        x << "<joint name=\"joint_" << links << "\" type=\"" << type << "\"><origin xyz=\""
+          << 0.3 * u(rng) << " " << 0.3 * u(rng) << " " << 0.3 * u(rng) << "\" rpy=\"" << 3 * u(rng)
+          << " " << 1.5 * u(rng) << " " << 3 * u(rng) << "\"/><parent link=\"link_" << links - 1
+          << "\"/><child link=\"" << child << "\"/>";
+        if (!fixed) {
+            x << "<axis xyz=\"" << u(rng) << " " << u(rng) << " " << u(rng) << "\"/>"
+              << "<limit lower=\"-3\" upper=\"3\" effort=\"100\" velocity=\"10\"/>";
+            if (with_dynamics) {
+                x << "<dynamics damping=\"" << pos(rng) << "\" friction=\"" << pos(rng) << "\"/>";
+            }
+            moving++;
+        }
+        x << "</joint>\n";
+        link(child);
+        links++;
+    }
+    // A fixed tool frame at the end.
+    x << "<joint name=\"tool_joint\" type=\"fixed\"><origin xyz=\"0.1 0.02 0.05\" rpy=\"0.3 0.2 "
+         "0.1\"/>"
+      << "<parent link=\"link_" << links - 1
+      << "\"/><child link=\"tool\"/></joint><link name=\"tool\"/>\n";
+    x << "</robot>\n";
+    return x.str();
+}
+
+inline Eigen::VectorXd random_state(int n, std::mt19937& rng, double scale = 1.0) {
+    std::uniform_real_distribution<double> u(-scale, scale);
+    Eigen::VectorXd v(n);
+    for (int i = 0; i < n; i++) {
+        v(i) = u(rng);
+    }
+    return v;
+}
+
+}  // namespace test
+}  // namespace RAPTOR
+
+#endif
