@@ -6,6 +6,9 @@
 #include "RaptorError.h"
 #include "Utils.h"
 
+#include "ForwardKinematics.h"
+#include "FrameKinematics.h"
+#include "InverseDynamics.h"
 #include "JointTransforms.h"
 #include "Model.h"
 #include "Rnea.h"

@@ -36,3 +36,21 @@ foreach(trajectory_test Trajectories Polynomial BezierCurves ArmourBezierCurves 
 endforeach()
 raptor_add_test(RneaDerivatives)
 raptor_add_test(RneaSecondDerivatives)
+
+# An independent implementation to compare with, for tests only (never linked by the library).
+option(RAPTOR_TEST_WITH_KDL "Cross-check dynamics against KDL (liborocos-kdl-dev, libkdl-parser-dev)" ON)
+if(RAPTOR_TEST_WITH_KDL)
+  # kdl_parser's pkg-config file requires ROS packages that Debian does not ship as .pc files:
+  # find its library directly.
+  pkg_check_modules(OROCOS_KDL REQUIRED IMPORTED_TARGET orocos-kdl)
+  find_library(KDL_PARSER_LIBRARY kdl_parser REQUIRED)
+  find_library(TINYXML_LIBRARY tinyxml REQUIRED)
+  find_library(TINYXML2_LIBRARY tinyxml2 REQUIRED)
+  raptor_add_test(KdlComparison)
+  target_link_libraries(test_KdlComparison PRIVATE ${KDL_PARSER_LIBRARY} PkgConfig::OROCOS_KDL
+    ${TINYXML_LIBRARY} ${TINYXML2_LIBRARY} urdfdom::urdfdom_model)
+endif()
+
+foreach(dynamics_test Rnea FrameKinematics)
+  raptor_add_test(${dynamics_test})
+endforeach()

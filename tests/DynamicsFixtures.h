@@ -62,7 +62,8 @@ inline std::string random_chain_urdf(unsigned seed, int n_moving, bool with_dyna
           << " " << 1.5 * u(rng) << " " << 3 * u(rng) << "\"/><parent link=\"link_" << links - 1
           << "\"/><child link=\"" << child << "\"/>";
         if (!fixed) {
-            x << "<axis xyz=\"" << u(rng) << " " << u(rng) << " " << u(rng) << "\"/>"
+            const Eigen::Vector3d axis = Eigen::Vector3d(u(rng), u(rng), u(rng)).normalized();
+            x << "<axis xyz=\"" << axis.x() << " " << axis.y() << " " << axis.z() << "\"/>"
               << "<limit lower=\"-3\" upper=\"3\" effort=\"100\" velocity=\"10\"/>";
             if (with_dynamics) {
                 x << "<dynamics damping=\"" << pos(rng) << "\" friction=\"" << pos(rng) << "\"/>";

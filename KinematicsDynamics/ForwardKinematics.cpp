@@ -1,0 +1,92 @@
+#include "ForwardKinematics.h"
+
+namespace RAPTOR {
+
+ForwardKinematics::ForwardKinematics(std::shared_ptr<const Model> model_in,
+                                     std::shared_ptr<Trajectories> traj_in,
+                                     const std::string& frame_name, const Transform& offset)
+    : model(std::move(model_in)), traj(std::move(traj_in)), frame(model, frame_name, offset) {
+    if (!traj) {
+        throw RaptorError("ForwardKinematics: trajectory is null");
+    }
+    if (traj->Nact != model->nv()) {
+        throw RaptorError(
+            "ForwardKinematics: the trajectory has Nact = " + std::to_string(traj->Nact) +
+            " joints, model '" + model->name() + "' has nv = " + std::to_string(model->nv()));
+    }
+    const int N = traj->N, L = traj->varLength, n = model->nv();
+    position.resize(N);
+    rotation.resize(N);
+    pp_pz.resize(N);
+    pw_pz.resize(N);
+    pR_pz.resize(N);
+    for (int i = 0; i < N; i++) {
+        pp_pz(i) = MatX::Zero(3, L);
+        pw_pz(i) = MatX::Zero(3, L);
+        pR_pz(i) = MatX::Zero(9, L);
+    }
+    jacobian_entries_ = MatX::Zero(9, n);
+    scratch_ = MatX::Zero(n, L);
+}
+
+void ForwardKinematics::compute(const VecX& z, bool compute_derivatives, bool compute_hessian) {
+    compute_derivatives = compute_derivatives || compute_hessian;
+    const int level = compute_hessian ? 3 : (compute_derivatives ? 2 : 1);
+    traj->compute(z, compute_derivatives, compute_hessian);
+    if (cached_level_ >= level && z == cached_z_) {
+        return;
+    }
+    cached_level_ = 0;
+    const int N = traj->N, L = traj->varLength, n = model->nv();
+    if (compute_hessian && pp_pz_pz.size() == 0) {
+        pp_pz_pz.resize(3, N);
+        pR_pz_pz.resize(9, N);
+        for (int i = 0; i < N; i++) {
+            for (int r = 0; r < 3; r++) {
+                pp_pz_pz(r, i) = MatX::Zero(L, L);
+            }
+            for (int e = 0; e < 9; e++) {
+                pR_pz_pz(e, i) = MatX::Zero(L, L);
+            }
+        }
+    }
+    for (int i = 0; i < N; i++) {
+        frame.compute(traj->q(i), compute_derivatives, compute_hessian);
+        position(i) = frame.position;
+        rotation(i) = frame.rotation;
+        if (!compute_derivatives) {
+            continue;
+        }
+        const MatX& pq = traj->pq_pz(i);
+        pp_pz(i).noalias() = frame.jacobian_position * pq;
+        pw_pz(i).noalias() = frame.jacobian_rotation * pq;
+        // dR/dq_k = skew(w_k) R, column by column of R.
+        for (int k = 0; k < n; k++) {
+            const Eigen::Matrix3d dR =
+                skew(Eigen::Vector3d(frame.jacobian_rotation.col(k))) * frame.rotation;
+            jacobian_entries_.col(k) = Eigen::Map<const Eigen::Matrix<double, 9, 1>>(dR.data());
+        }
+        pR_pz(i).noalias() = jacobian_entries_ * pq;
+        if (!compute_hessian) {
+            continue;
+        }
+        const bool traj_linear = traj->hessian_is_zero();
+        for (int r = 0; r < 12; r++) {
+            const MatX& H = r < 3 ? frame.hessian_position[r] : frame.hessian_rotation[r - 3];
+            MatX& out = r < 3 ? pp_pz_pz(r, i) : pR_pz_pz(r - 3, i);
+            scratch_.noalias() = H * pq;
+            out.noalias() = pq.transpose() * scratch_;
+            if (!traj_linear) {
+                for (int j = 0; j < n; j++) {
+                    const double g =
+                        r < 3 ? frame.jacobian_position(r, j) : jacobian_entries_(r - 3, j);
+                    out += g * traj->pq_pz_pz(j, i);
+                }
+            }
+        }
+    }
+    cached_z_ = z;
+    cached_level_ = level;
+}
+
+}  // namespace RAPTOR

@@ -1,0 +1,52 @@
+#ifndef RAPTOR_FORWARD_KINEMATICS_H
+#define RAPTOR_FORWARD_KINEMATICS_H
+
+#include <memory>
+
+#include "FrameKinematics.h"
+#include "Trajectories.h"
+
+namespace RAPTOR {
+
+/// Forward kinematics of one frame along a trajectory: at each of the trajectory's N instances,
+/// the frame's pose and its derivatives with respect to the decision vector z, by the chain
+/// rule through the trajectory's pq_pz and pq_pz_pz.
+///
+/// Results (filled by compute; L = traj->varLength):
+///   position(i)          Vector3d, in the base frame
+///   rotation(i)          Matrix3d, frame axes in the base frame
+///   pp_pz(i)             3 x L: Jacobian of the position
+///   pw_pz(i)             3 x L: Jacobian of the rotation in angular-velocity form
+///                        (dR = skew(pw_pz(i) dz) R)
+///   pR_pz(i)             9 x L: Jacobian of the entries of R, index r + 3 c
+///   pp_pz_pz(r, i)       L x L: Hessian of position coordinate r (3 x N array)
+///   pR_pz_pz(e, i)       L x L: Hessian of rotation entry e = r + 3 c (9 x N array)
+/// Hessian arrays are allocated on the first call that asks for them.
+class ForwardKinematics {
+  public:
+    ForwardKinematics(std::shared_ptr<const Model> model, std::shared_ptr<Trajectories> traj,
+                      const std::string& frame_name, const Transform& offset = Transform());
+    virtual ~ForwardKinematics() = default;
+
+    /// Computes the trajectory, then the kinematics; same caching rules as Trajectories.
+    void compute(const VecX& z, bool compute_derivatives = true, bool compute_hessian = false);
+
+    std::shared_ptr<const Model> model;
+    std::shared_ptr<Trajectories> traj;
+    FrameKinematics frame;
+
+    Eigen::Array<Eigen::Vector3d, 1, Eigen::Dynamic> position;
+    Eigen::Array<Eigen::Matrix3d, 1, Eigen::Dynamic> rotation;
+    Eigen::Array<MatX, 1, Eigen::Dynamic> pp_pz, pw_pz, pR_pz;
+    Eigen::Array<MatX, Eigen::Dynamic, Eigen::Dynamic> pp_pz_pz, pR_pz_pz;
+
+  private:
+    VecX cached_z_;
+    int cached_level_ = 0;
+    MatX jacobian_entries_;  // 9 x nv
+    MatX scratch_;           // nv x L
+};
+
+}  // namespace RAPTOR
+
+#endif

@@ -1,0 +1,102 @@
+#include "FrameKinematics.h"
+
+#include <cmath>
+
+#include "JointTransforms.h"
+
+namespace RAPTOR {
+
+FrameKinematics::FrameKinematics(std::shared_ptr<const Model> model_in,
+                                 const std::string& frame_name, const Transform& offset_in)
+    : model(std::move(model_in)), offset(offset_in) {
+    if (!model) {
+        throw RaptorError("FrameKinematics: model is null");
+    }
+    frame_id = model->frame_id(frame_name);
+    for (int k = model->frames()[frame_id].joint; k >= 0; k = model->parents()[k]) {
+        chain.insert(chain.begin(), k);
+    }
+    const int n = model->nv();
+    jacobian_position = MatX::Zero(3, n);
+    jacobian_rotation = MatX::Zero(3, n);
+    jacobian_rpy = MatX::Zero(3, n);
+    for (auto& H : hessian_position) {
+        H = MatX::Zero(n, n);
+    }
+    for (auto& H : hessian_rotation) {
+        H = MatX::Zero(n, n);
+    }
+    X_world_.resize(n);
+    axis_world_.assign(n, Eigen::Vector3d::Zero());
+}
+
+void FrameKinematics::compute(const VecX& q, bool compute_derivatives, bool compute_hessian) {
+    check_size("FrameKinematics::compute", "q", q.size(), model->nq());
+    compute_derivatives = compute_derivatives || compute_hessian;
+    // Only the chain matters: walk it from the base.
+    int parent = -1;
+    for (int k : chain) {
+        const Transform X = joint_transform(*model, k, q(k));
+        X_world_[k] = parent < 0 ? X : X_world_[parent] * X;
+        axis_world_[k] = X_world_[k].R * model->joint_axes()[k];
+        parent = k;
+    }
+    const Frame& frame = model->frames()[frame_id];
+    const Transform pose =
+        (frame.joint < 0 ? frame.placement : X_world_[frame.joint] * frame.placement) * offset;
+    position = pose.p;
+    rotation = pose.R;
+    if (!compute_derivatives) {
+        return;
+    }
+    for (int k : chain) {
+        const Eigen::Vector3d& w = axis_world_[k];
+        if (model->joint_types()[k] == JointType::Prismatic) {
+            jacobian_position.col(k) = w;
+            jacobian_rotation.col(k).setZero();
+        } else {
+            jacobian_position.col(k) = w.cross(position - X_world_[k].p);
+            jacobian_rotation.col(k) = w;
+        }
+    }
+    if (!compute_hessian) {
+        return;
+    }
+    for (size_t a = 0; a < chain.size(); a++) {
+        const int k = chain[a];
+        const bool revolute = model->joint_types()[k] != JointType::Prismatic;
+        for (size_t b = a; b < chain.size(); b++) {
+            const int m = chain[b];
+            Eigen::Vector3d d2p = Eigen::Vector3d::Zero();
+            Eigen::Matrix3d d2R = Eigen::Matrix3d::Zero();
+            if (revolute) {
+                d2p = axis_world_[k].cross(Eigen::Vector3d(jacobian_position.col(m)));
+                if (model->joint_types()[m] != JointType::Prismatic) {
+                    d2R = skew(axis_world_[k]) * skew(axis_world_[m]) * rotation;
+                }
+            }
+            for (int r = 0; r < 3; r++) {
+                hessian_position[r](k, m) = hessian_position[r](m, k) = d2p(r);
+            }
+            for (int e = 0; e < 9; e++) {
+                hessian_rotation[e](k, m) = hessian_rotation[e](m, k) = d2R(e % 3, e / 3);
+            }
+        }
+    }
+}
+
+void FrameKinematics::compute_rpy() {
+    rpy = rotation_to_rpy(rotation);
+    const double pitch = rpy(1), yaw = rpy(2);
+    if (std::abs(std::cos(pitch)) < 1e-9) {
+        throw RaptorError("FrameKinematics::compute_rpy: frame '" + model->frames()[frame_id].name +
+                          "' is at pitch = +-pi/2, where roll-pitch-yaw rates are not defined");
+    }
+    // omega = E rpy_dot with E = [Rz(yaw) Ry(pitch) e_x, Rz(yaw) e_y, e_z].
+    const double cy = std::cos(yaw), sy = std::sin(yaw), cp = std::cos(pitch), sp = std::sin(pitch);
+    Eigen::Matrix3d E;
+    E << cy * cp, -sy, 0.0, sy * cp, cy, 0.0, -sp, 0.0, 1.0;
+    jacobian_rpy = E.inverse() * jacobian_rotation;
+}
+
+}  // namespace RAPTOR

@@ -1,0 +1,60 @@
+#ifndef RAPTOR_FRAME_KINEMATICS_H
+#define RAPTOR_FRAME_KINEMATICS_H
+
+#include <array>
+#include <memory>
+#include <vector>
+
+#include "Model.h"
+
+namespace RAPTOR {
+
+/// Forward kinematics of one frame at one configuration q, with exact first and second
+/// derivatives. The frame is a model frame (any URDF link, merged ones included) followed by
+/// an optional extra offset: pose = pose(frame) * offset.
+///
+/// With o_k the origin and w_k the world axis of joint k, and p the frame position:
+///   revolute k:  dp/dq_k = w_k x (p - o_k),  dR/dq_k = skew(w_k) R,  angular Jacobian w_k;
+///   prismatic k: dp/dq_k = w_k,              dR/dq_k = 0.
+/// For joints k before m on the frame's chain (k = m included), everything past k turns with
+/// it: d2p/dq_k dq_m = w_k x dp/dq_m and d2R/dq_k dq_m = skew(w_k) skew(w_m) R when k is
+/// revolute, 0 when prismatic. Joints off the chain give zero columns.
+class FrameKinematics {
+  public:
+    FrameKinematics(std::shared_ptr<const Model> model, const std::string& frame_name,
+                    const Transform& offset = Transform());
+
+    /// Fills position and rotation; with compute_derivatives the Jacobians; with compute_hessian
+    /// (implies derivatives) the Hessians. q has dim nv.
+    void compute(const VecX& q, bool compute_derivatives = true, bool compute_hessian = false);
+
+    /// Roll-pitch-yaw of the rotation (URDF convention) and its Jacobian
+    /// d(rpy)/dq = E(rpy)^-1 * jacobian_rotation (3 x nv), from the last compute() with
+    /// derivatives. Throws RaptorError at |pitch| = pi/2, where roll and yaw are not defined.
+    void compute_rpy();
+
+    std::shared_ptr<const Model> model;
+    int frame_id = -1;
+    Transform offset;
+    /// Joints on the path from the base to the frame's body, in tree order.
+    std::vector<int> chain;
+
+    Eigen::Vector3d position = Eigen::Vector3d::Zero();      // in the base frame
+    Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();  // frame axes in the base frame
+    MatX jacobian_position;                                  // 3 x nv
+    MatX jacobian_rotation;  // 3 x nv, angular velocity (base frame)
+    /// d2 p_r / dq dq for r = x, y, z: nv x nv each.
+    std::array<MatX, 3> hessian_position;
+    /// d2 R(r, c) / dq dq, index r + 3 c (column-major entries of R): nv x nv each.
+    std::array<MatX, 9> hessian_rotation;
+    Eigen::Vector3d rpy = Eigen::Vector3d::Zero();
+    MatX jacobian_rpy;  // 3 x nv
+
+  private:
+    std::vector<Transform> X_world_;
+    std::vector<Eigen::Vector3d> axis_world_;
+};
+
+}  // namespace RAPTOR
+
+#endif

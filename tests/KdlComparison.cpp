@@ -1,0 +1,145 @@
+// Cross-check against an independent implementation, KDL (Debian's liborocos-kdl and
+// kdl_parser), used only here: torques to 1e-9 relative, frame poses to 1e-12.
+#define BOOST_TEST_MODULE KdlComparison
+#include <boost/test/unit_test.hpp>
+#include <kdl/chainfksolverpos_recursive.hpp>
+#include <kdl/chainidsolver_recursive_newton_euler.hpp>
+#include <kdl/treefksolverpos_recursive.hpp>
+#include <kdl/treeidsolver_recursive_newton_euler.hpp>
+#include <kdl_parser/kdl_parser.hpp>
+
+#include "DynamicsFixtures.h"
+#include "FrameKinematics.h"
+#include "Rnea.h"
+
+using namespace RAPTOR;
+
+namespace {
+
+KDL::Tree kdl_tree(const std::string& path) {
+    KDL::Tree tree;
+    BOOST_REQUIRE(kdl_parser::treeFromFile(path, tree));
+    return tree;
+}
+
+KDL::JntArray to_kdl(const VecX& x) {
+    KDL::JntArray out(static_cast<unsigned>(x.size()));
+    out.data = x;
+    return out;
+}
+
+double pose_error(const KDL::Frame& kdl, const FrameKinematics& fk) {
+    double err = 0.0;
+    for (int r = 0; r < 3; r++) {
+        err = std::max(err, std::abs(kdl.p(r) - fk.position(r)));
+        for (int c = 0; c < 3; c++) {
+            err = std::max(err, std::abs(kdl.M(r, c) - fk.rotation(r, c)));
+        }
+    }
+    return err;
+}
+
+/// A serial chain from root_link to tip_link: KDL's chain joints are RAPTOR's joints in order.
+void compare_chain(const std::string& path, const std::string& root_link,
+                   const std::string& tip_link, unsigned seed) {
+    const auto model = test::load(path);
+    const KDL::Tree tree = kdl_tree(path);
+    KDL::Chain chain;
+    BOOST_REQUIRE(tree.getChain(root_link, tip_link, chain));
+    BOOST_REQUIRE_EQUAL(static_cast<int>(chain.getNrOfJoints()), model->nv());
+    const Eigen::Vector3d g = model->gravity();
+    KDL::ChainIdSolver_RNE id(chain, KDL::Vector(g.x(), g.y(), g.z()));
+    KDL::ChainFkSolverPos_recursive fk_kdl(chain);
+    Rnea rnea(model);
+    FrameKinematics fk(model, tip_link);
+    std::mt19937 rng(seed);
+    double worst_tau = 0.0, worst_pose = 0.0;
+    for (int trial = 0; trial < 20; trial++) {
+        const VecX q = test::random_state(model->nv(), rng, 3.0);
+        const VecX v = test::random_state(model->nv(), rng, 2.0);
+        const VecX a = test::random_state(model->nv(), rng, 4.0);
+        KDL::JntArray torques(chain.getNrOfJoints());
+        KDL::Wrenches f_ext(chain.getNrOfSegments(), KDL::Wrench::Zero());
+        BOOST_REQUIRE(id.CartToJnt(to_kdl(q), to_kdl(v), to_kdl(a), f_ext, torques) >= 0);
+        rnea.compute(q, v, a);
+        worst_tau = std::max(worst_tau, (rnea.tau - torques.data).cwiseAbs().maxCoeff() /
+                                            std::max(1.0, torques.data.cwiseAbs().maxCoeff()));
+        KDL::Frame pose;
+        BOOST_REQUIRE(fk_kdl.JntToCart(to_kdl(q), pose) >= 0);
+        fk.compute(q, false);
+        worst_pose = std::max(worst_pose, pose_error(pose, fk));
+    }
+    BOOST_TEST_MESSAGE(model->name()
+                       << ": torque relative error " << worst_tau << ", pose error " << worst_pose);
+    BOOST_TEST(worst_tau < 1e-9);
+    BOOST_TEST(worst_pose < 1e-12);
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(kinova_gen3_matches_kdl) {
+    compare_chain(std::string(RAPTOR_ROBOTS_DIR) + "/kinova-gen3/gen3.urdf", "base_link",
+                  "end_effector_link", 1);
+    compare_chain(std::string(RAPTOR_ROBOTS_DIR) + "/kinova-gen3/gen3.urdf", "base_link",
+                  "camera_depth_frame", 2);
+}
+
+BOOST_AUTO_TEST_CASE(random_chains_match_kdl) {
+    for (unsigned seed = 1; seed <= 10; seed++) {
+        const std::string path = test::write_urdf("kdl_chain_" + std::to_string(seed),
+                                                  test::random_chain_urdf(seed, 3 + seed % 6));
+        compare_chain(path, "link_0", "tool", seed);
+    }
+}
+
+BOOST_AUTO_TEST_CASE(tree_robot_matches_kdl_tree_solver) {
+    const std::string path = std::string(RAPTOR_TEST_DATA_DIR) + "/tree_robot.urdf";
+    const auto model = test::load(path);
+    const KDL::Tree tree = kdl_tree(path);
+    BOOST_REQUIRE_EQUAL(static_cast<int>(tree.getNrOfJoints()), model->nv());
+    // KDL numbers tree joints its own way: map by the moved link's name.
+    std::vector<int> kdl_index(model->nv());
+    for (int i = 0; i < model->nv(); i++) {
+        const auto element = tree.getSegment(model->body_names()[i]);
+        BOOST_REQUIRE(element != tree.getSegments().end());
+        kdl_index[i] = static_cast<int>(GetTreeElementQNr(element->second));
+    }
+    const auto permute = [&](const VecX& x) {
+        KDL::JntArray out(model->nv());
+        for (int i = 0; i < model->nv(); i++) {
+            out(kdl_index[i]) = x(i);
+        }
+        return out;
+    };
+    const Eigen::Vector3d g = model->gravity();
+    KDL::TreeIdSolver_RNE id(tree, KDL::Vector(g.x(), g.y(), g.z()));
+    KDL::TreeFkSolverPos_recursive fk_kdl(tree);
+    Rnea rnea(model);
+    std::mt19937 rng(4);
+    for (int trial = 0; trial < 20; trial++) {
+        const VecX q = test::random_state(model->nv(), rng, 1.0);
+        const VecX v = test::random_state(model->nv(), rng, 2.0);
+        const VecX a = test::random_state(model->nv(), rng, 4.0);
+        KDL::JntArray torques(model->nv());
+        BOOST_REQUIRE(id.CartToJnt(permute(q), permute(v), permute(a), KDL::WrenchMap(), torques) >=
+                      0);
+        // KDL knows no joint damping or friction: compare the rigid-body part.
+        rnea.compute(q, v, a);
+        VecX tau = rnea.tau;
+        for (int i = 0; i < model->nv(); i++) {
+            tau(i) -= model->damping()(i) * v(i) + model->friction()(i) * sign(v(i));
+        }
+        double err = 0.0;
+        for (int i = 0; i < model->nv(); i++) {
+            err = std::max(err, std::abs(tau(i) - torques(kdl_index[i])));
+        }
+        BOOST_TEST(err / std::max(1.0, tau.cwiseAbs().maxCoeff()) < 1e-9);
+        for (const char* frame : {"tip", "side", "welded"}) {
+            KDL::Frame pose;
+            BOOST_REQUIRE(fk_kdl.JntToCart(permute(q), pose, frame) >= 0);
+            FrameKinematics fk(model, frame);
+            fk.compute(q, false);
+            BOOST_TEST(pose_error(pose, fk) < 1e-12);
+        }
+    }
+}
