@@ -1,0 +1,75 @@
+#define BOOST_TEST_MODULE InverseDynamics
+#include "InverseDynamics.h"
+
+#include "DynamicsFixtures.h"
+#include "FourierCurves.h"
+#include "Polynomial.h"
+#include "TrajectoryLevelChecks.h"
+
+using namespace RAPTOR;
+
+namespace {
+
+void check_inverse_dynamics(std::shared_ptr<const Model> model, std::shared_ptr<Trajectories> traj,
+                            const VecX& z) {
+    InverseDynamics id(model, traj);
+    const int N = traj->N, n = model->nv();
+    const auto value = [&](const VecX& x) {
+        id.compute(x, false, false);
+        VecX out(N * n);
+        for (int i = 0; i < N; i++) {
+            out.segment(i * n, n) = id.tau(i);
+        }
+        return out;
+    };
+    const auto jacobian = [&](const VecX& x) {
+        id.compute(x, true, false);
+        MatX out(N * n, traj->varLength);
+        for (int i = 0; i < N; i++) {
+            out.middleRows(i * n, n) = id.ptau_pz(i);
+        }
+        return out;
+    };
+    const auto hessian = [&](const VecX& x, int r) {
+        id.compute(x, true, true);
+        return MatX(id.ptau_pz_pz(r % n, r / n));
+    };
+    test::check_stacked_derivatives(model->name() + " / " + traj->name(), z, value, jacobian,
+                                    hessian);
+    // The torques are those of RNEA at the trajectory's samples.
+    id.compute(z, false, false);
+    Rnea rnea(model);
+    rnea.compute(traj->q(N - 1), traj->q_d(N - 1), traj->q_dd(N - 1));
+    BOOST_TEST((rnea.tau - id.tau(N - 1)).cwiseAbs().maxCoeff() == 0.0);
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(polynomial_trajectory) {
+    for (unsigned seed : {1u, 2u}) {
+        const auto model = test::kinova();
+        auto traj = std::make_shared<Polynomial>(1.0, 4, 7, Chebyshev, 3);
+        std::mt19937 rng(seed);
+        check_inverse_dynamics(model, traj, test::random_state(traj->varLength, rng, 1.0));
+    }
+    const auto tree = test::tree_robot();
+    auto traj = std::make_shared<Polynomial>(1.0, 3, 3, Uniform, 4);
+    std::mt19937 rng(3);
+    check_inverse_dynamics(tree, traj, test::random_state(traj->varLength, rng, 0.5));
+}
+
+BOOST_AUTO_TEST_CASE(fourier_trajectory_uses_its_own_hessians) {
+    for (unsigned seed : {1u, 2u}) {
+        const auto model = test::kinova();
+        auto traj = std::make_shared<FourierCurves>(1.0, 3, 7, Uniform, 2);
+        std::mt19937 rng(seed);
+        VecX z = test::random_state(traj->varLength, rng, 0.5);
+        z(traj->varLength - 1) = 2.0;
+        check_inverse_dynamics(model, traj, z);
+    }
+}
+
+BOOST_AUTO_TEST_CASE(joint_counts_must_agree) {
+    auto traj = std::make_shared<Polynomial>(1.0, 4, 6, Chebyshev, 3);
+    BOOST_CHECK_THROW(InverseDynamics(test::kinova(), traj), RaptorError);
+}
