@@ -23,6 +23,48 @@ InverseDynamics::InverseDynamics(std::shared_ptr<const Model> model_in,
     P_ = MatX::Zero(3 * n, L);
     T_ = MatX::Zero(3 * n, 3 * n);
     TP_ = MatX::Zero(3 * n, L);
+    Hx_ = MatX::Zero(3 * n, 3 * n);
+}
+
+void InverseDynamics::weighted_hessian(const VecX& z,
+                                       const Eigen::Array<VecX, 1, Eigen::Dynamic>& lambda,
+                                       MatX& H) {
+    const int N = traj->N, L = traj->varLength, n = model->nv();
+    check_size("InverseDynamics::weighted_hessian", "lambda", lambda.size(), N);
+    check_size("InverseDynamics::weighted_hessian", "H rows", H.rows(), L);
+    check_size("InverseDynamics::weighted_hessian", "H cols", H.cols(), L);
+    const bool traj_linear = traj->hessian_is_zero();
+    traj->compute(z, true, !traj_linear);
+    for (int i = 0; i < N; i++) {
+        check_size("InverseDynamics::weighted_hessian", "lambda(" + std::to_string(i) + ")",
+                   lambda(i).size(), n);
+        if (lambda(i).cwiseAbs().maxCoeff() == 0.0) {
+            continue;
+        }
+        rnea.compute_weighted(traj->q(i), traj->q_d(i), traj->q_dd(i), lambda(i));
+        Hx_.setZero();
+        Hx_.block(0, 0, n, n) = rnea.H_qq;
+        Hx_.block(0, n, n, n) = rnea.H_qv;
+        Hx_.block(n, 0, n, n) = rnea.H_qv.transpose();
+        Hx_.block(n, n, n, n) = rnea.H_vv;
+        Hx_.block(0, 2 * n, n, n) = rnea.H_qa;
+        Hx_.block(2 * n, 0, n, n) = rnea.H_qa.transpose();
+        P_.topRows(n) = traj->pq_pz(i);
+        P_.middleRows(n, n) = traj->pq_d_pz(i);
+        P_.bottomRows(n) = traj->pq_dd_pz(i);
+        TP_.noalias() = Hx_ * P_;
+        H.noalias() += P_.transpose() * TP_;
+        if (!traj_linear) {
+            // The trajectory's own curvature, weighted by the gradient of lambda^T tau.
+            const VecX gq = rnea.dtau_dq.transpose() * lambda(i);
+            const VecX gv = rnea.dtau_dv.transpose() * lambda(i);
+            const VecX ga = rnea.dtau_da.transpose() * lambda(i);
+            for (int m = 0; m < n; m++) {
+                H += gq(m) * traj->pq_pz_pz(m, i) + gv(m) * traj->pq_d_pz_pz(m, i) +
+                     ga(m) * traj->pq_dd_pz_pz(m, i);
+            }
+        }
+    }
 }
 
 void InverseDynamics::compute(const VecX& z, bool compute_derivatives, bool compute_hessian) {

@@ -24,6 +24,12 @@ class InverseDynamics {
 
     void compute(const VecX& z, bool compute_derivatives = true, bool compute_hessian = false);
 
+    /// H += sum_i lambda(i)^T d2 tau(t_i) / dz2, the Hessian of sum_i lambda(i)^T tau(i)
+    /// (lambda: N vectors of dim nv; H: L x L, both triangles). Uses the weighted RNEA Hessian
+    /// at each instance instead of per-joint tensors: what an optimizer's eval_h needs.
+    void weighted_hessian(const VecX& z, const Eigen::Array<VecX, 1, Eigen::Dynamic>& lambda,
+                          MatX& H);
+
     std::shared_ptr<const Model> model;
     std::shared_ptr<Trajectories> traj;
     RneaSecondDerivatives rnea;
@@ -38,6 +44,7 @@ class InverseDynamics {
     MatX P_;   // 3 nv x L: stacked trajectory Jacobians at one instance
     MatX T_;   // 3 nv x 3 nv: tensor slice of one joint
     MatX TP_;  // 3 nv x L
+    MatX Hx_;  // 3 nv x 3 nv: weighted Hessian in (q, v, a) at one instance
 };
 
 }  // namespace RAPTOR

@@ -21,6 +21,7 @@ class ArmourBezierCurves : public Trajectories {
 
     std::string name() const override { return "ArmourBezierCurves"; }
     bool hessian_is_zero() const override { return true; }
+    std::vector<int> joint_dependencies(int j) const override { return {j}; }
 
     /// The fixed initial state, dim Nact each.
     VecX q0, q_d0, q_dd0;

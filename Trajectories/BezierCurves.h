@@ -21,6 +21,9 @@ class BezierCurves : public Trajectories {
 
     std::string name() const override { return "BezierCurves"; }
     bool hessian_is_zero() const override { return true; }
+    std::vector<int> joint_dependencies(int j) const override {
+        return z_range(j * (degree + 1), degree + 1);
+    }
 
     int degree = 0;
 

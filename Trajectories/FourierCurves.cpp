@@ -131,6 +131,14 @@ void FourierCurves::evaluate(const VecX& z, double t, VecX& q_out, VecX& q_d_out
     }
 }
 
+std::vector<int> FourierCurves::joint_dependencies(int j) const {
+    std::vector<int> out = z_range(j * (2 * degree + 1), 2 * degree + 1);
+    if (frequency_in_z_) {
+        out.push_back(varLength - 1);
+    }
+    return out;
+}
+
 FixedFrequencyFourierCurves::FixedFrequencyFourierCurves(double T, int N, int Nact,
                                                          TimeDiscretization discretization,
                                                          int degree, double w)

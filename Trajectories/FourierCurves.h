@@ -22,6 +22,8 @@ class FourierCurves : public Trajectories {
 
     std::string name() const override { return "FourierCurves"; }
     bool hessian_is_zero() const override { return false; }
+    /// Joint j's block, and w when it is part of z.
+    std::vector<int> joint_dependencies(int j) const override;
 
     /// Number of harmonics n >= 1.
     int degree = 0;

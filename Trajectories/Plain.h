@@ -13,6 +13,7 @@ class Plain : public Trajectories {
 
     std::string name() const override { return "Plain"; }
     bool hessian_is_zero() const override { return true; }
+    std::vector<int> joint_dependencies(int j) const override { return {j}; }
 
   protected:
     void evaluate(const VecX& z, double t, VecX& q, VecX& q_d, VecX& q_dd, MatX* pq, MatX* pq_d,

@@ -15,6 +15,9 @@ class Polynomial : public Trajectories {
 
     std::string name() const override { return "Polynomial"; }
     bool hessian_is_zero() const override { return true; }
+    std::vector<int> joint_dependencies(int j) const override {
+        return z_range(j * (degree + 1), degree + 1);
+    }
 
     int degree = 0;
 

@@ -112,6 +112,23 @@ void Trajectories::allocate_hessians() {
     hessians_allocated_ = true;
 }
 
+std::vector<int> Trajectories::joint_dependencies(int) const {
+    std::vector<int> all(varLength);
+    for (int k = 0; k < varLength; k++) {
+        all[k] = k;
+    }
+    return all;
+}
+
+/// The contiguous range [first, first + count) of z.
+std::vector<int> z_range(int first, int count) {
+    std::vector<int> out(count);
+    for (int k = 0; k < count; k++) {
+        out[k] = first + k;
+    }
+    return out;
+}
+
 void Trajectories::check_decision_vector(const VecX& z, const char* caller) const {
     const std::string where = name() + "::" + caller;
     check_size(where, "z", z.size(), varLength);

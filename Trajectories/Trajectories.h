@@ -3,6 +3,7 @@
 
 #include <Eigen/Dense>
 #include <string>
+#include <vector>
 
 #include "Utils.h"
 
@@ -21,6 +22,9 @@ using BasisVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxBasisSize, 1
 
 /// Throws unless 0 <= degree < kMaxBasisSize; `who` names the class in the message.
 void check_degree(const std::string& who, int degree);
+
+/// The indices first, first + 1, ..., first + count - 1.
+std::vector<int> z_range(int first, int count);
 
 /// The time grid of a discretization; throws RaptorError for T <= 0 or a bad N.
 Eigen::VectorXd make_time_grid(double T, int N, TimeDiscretization discretization);
@@ -60,6 +64,10 @@ class Trajectories {
     virtual std::string name() const = 0;
     /// True when q, q_d, q_dd are affine in z: every Hessian is identically zero.
     virtual bool hessian_is_zero() const = 0;
+    /// The entries of z that joint j's q, q_d, q_dd can depend on, at any time, in increasing
+    /// order: the structural nonzeros of row j of every Jacobian. Derived from the class's
+    /// layout, never from values; constraints build their sparsity patterns from it.
+    virtual std::vector<int> joint_dependencies(int j) const;
 
     double T = 0;
     int N = 0;

@@ -76,6 +76,16 @@ bool TrajectoryGroup::hessian_is_zero() const {
     return true;
 }
 
+std::vector<int> TrajectoryGroup::joint_dependencies(int j) const {
+    std::vector<int> out;
+    for (size_t m = 0; m < members.size(); m++) {
+        for (int k : members[m]->joint_dependencies(j)) {
+            out.push_back(z_offsets[m] + k);
+        }
+    }
+    return out;
+}
+
 void TrajectoryGroup::compute_grid(const VecX& z, bool compute_derivatives, bool compute_hessian) {
     for (size_t m = 0; m < members.size(); m++) {
         Trajectories& member = *members[m];

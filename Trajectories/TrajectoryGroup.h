@@ -22,6 +22,7 @@ class TrajectoryGroup : public Trajectories {
 
     std::string name() const override { return "TrajectoryGroup"; }
     bool hessian_is_zero() const override;
+    std::vector<int> joint_dependencies(int j) const override;
 
     std::vector<std::shared_ptr<Trajectories>> members;
     /// dim members.size(): start time t_m, first z index o_m and first grid index of each.

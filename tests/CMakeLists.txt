@@ -56,3 +56,7 @@ foreach(dynamics_test Rnea FrameKinematics)
 endforeach()
 raptor_add_test(ForwardKinematics)
 raptor_add_test(InverseDynamics)
+
+foreach(constraint_test TrajectoryLimits TorqueLimits)
+  raptor_add_test(${constraint_test})
+endforeach()

@@ -101,6 +101,26 @@ inline void check_trajectory(Trajectories& traj, const Eigen::VectorXd& z, doubl
         BOOST_CHECK_SMALL(H_fd.cwiseAbs().maxCoeff(), 1e-6);
     }
 
+    // Every nonzero of the Jacobians (analytic and finite-difference) and of the Hessians lies
+    // in the declared joint dependencies.
+    for (int j = 0; j < Nact; j++) {
+        std::vector<bool> declared(n, false);
+        for (int k : traj.joint_dependencies(j)) {
+            BOOST_REQUIRE(k >= 0 && k < n);
+            declared[k] = true;
+        }
+        for (int r = 0; r < 3 * N; r++) {
+            for (int k = 0; k < n; k++) {
+                if (!declared[k]) {
+                    BOOST_CHECK_EQUAL(J(r * Nact + j, k), 0.0);
+                    BOOST_CHECK_SMALL(J_fd(r * Nact + j, k), 1e-9);
+                    BOOST_CHECK_EQUAL(
+                        H.middleRows((r * Nact + j) * n, n).col(k).cwiseAbs().maxCoeff(), 0.0);
+                }
+            }
+        }
+    }
+
     // Consistency in time, and single-time evaluation against the grid.
     Eigen::VectorXd qt, q_dt, q_ddt, qp, q_dp, q_ddp, qm, q_dm, q_ddm;
     const double h = 1e-5;

@@ -1,0 +1,249 @@
+#include "CollisionAvoidance.h"
+
+#include <set>
+
+namespace RAPTOR {
+
+namespace {
+
+int body_of(const Model& model, const CollisionSphere& sphere) {
+    return model.frames()[model.frame_id(sphere.frame)].joint;
+}
+
+bool adjacent(const Model& model, int a, int b) {
+    return a == b || (a >= 0 && model.parents()[a] == b) || (b >= 0 && model.parents()[b] == a);
+}
+
+std::vector<std::pair<int, int>> self_pairs(const Model& model,
+                                            const std::vector<CollisionSphere>& spheres) {
+    std::vector<std::pair<int, int>> pairs;
+    for (size_t a = 0; a < spheres.size(); a++) {
+        for (size_t b = a + 1; b < spheres.size(); b++) {
+            if (!adjacent(model, body_of(model, spheres[a]), body_of(model, spheres[b]))) {
+                pairs.emplace_back(static_cast<int>(a), static_cast<int>(b));
+            }
+        }
+    }
+    return pairs;
+}
+
+int collision_rows(const std::shared_ptr<const Model>& model,
+                   const std::shared_ptr<Trajectories>& traj,
+                   const std::vector<CollisionSphere>& spheres,
+                   const std::vector<BoxObstacle>& boxes,
+                   const std::vector<SphereObstacle>& obstacles, double margin,
+                   bool self_collision) {
+    const std::string who = "CollisionAvoidance";
+    if (!model || !traj) {
+        throw RaptorError(who + ": model or trajectory is null");
+    }
+    if (spheres.empty()) {
+        throw RaptorError(who + ": no robot spheres");
+    }
+    if (!std::isfinite(margin)) {
+        throw RaptorError(who + ": safety margin is " + to_string(margin));
+    }
+    for (size_t s = 0; s < spheres.size(); s++) {
+        model->frame_id(spheres[s].frame);  // throws for an unknown frame
+        if (!(spheres[s].radius >= 0.0) || !spheres[s].center.allFinite()) {
+            throw RaptorError(who + ": sphere " + std::to_string(s) + " (" + spheres[s].name +
+                              ") needs a finite centre and a radius >= 0");
+        }
+    }
+    for (size_t o = 0; o < boxes.size(); o++) {
+        const BoxObstacle& box = boxes[o];
+        if (!box.center.allFinite() || !(box.half_sizes.minCoeff() > 0.0) ||
+            !box.half_sizes.allFinite() ||
+            (box.rotation.transpose() * box.rotation - Eigen::Matrix3d::Identity()).norm() > 1e-9) {
+            throw RaptorError(who + ": box " + std::to_string(o) + " (" + box.name +
+                              ") needs a finite centre, half-sizes > 0 and a rotation matrix");
+        }
+    }
+    for (size_t o = 0; o < obstacles.size(); o++) {
+        if (!obstacles[o].center.allFinite() || !(obstacles[o].radius >= 0.0)) {
+            throw RaptorError(who + ": sphere obstacle " + std::to_string(o) + " (" +
+                              obstacles[o].name + ") needs a finite centre and a radius >= 0");
+        }
+    }
+    const size_t per_instance = spheres.size() * (boxes.size() + obstacles.size()) +
+                                (self_collision ? self_pairs(*model, spheres).size() : 0);
+    return static_cast<int>(per_instance) * traj->N;
+}
+
+}  // namespace
+
+CollisionAvoidance::CollisionAvoidance(std::shared_ptr<const Model> model_in,
+                                       std::shared_ptr<Trajectories> traj_in,
+                                       std::vector<CollisionSphere> spheres_in,
+                                       std::vector<BoxObstacle> boxes_in,
+                                       std::vector<SphereObstacle> sphere_obstacles_in,
+                                       double safety_margin_in, bool self_collision)
+    : Constraints("CollisionAvoidance",
+                  collision_rows(model_in, traj_in, spheres_in, boxes_in, sphere_obstacles_in,
+                                 safety_margin_in, self_collision),
+                  traj_in->varLength),
+      model(std::move(model_in)),
+      traj(std::move(traj_in)),
+      spheres(std::move(spheres_in)),
+      boxes(std::move(boxes_in)),
+      sphere_obstacles(std::move(sphere_obstacles_in)),
+      safety_margin(safety_margin_in) {
+    std::vector<std::vector<int>> columns(spheres.size());
+    for (size_t s = 0; s < spheres.size(); s++) {
+        if (spheres[s].name.empty()) {
+            spheres[s].name = spheres[s].frame + "#" + std::to_string(s);
+        }
+        centers.push_back(std::make_shared<ForwardKinematics>(
+            model, traj, spheres[s].frame,
+            Transform(Eigen::Matrix3d::Identity(), spheres[s].center)));
+        for (int joint : centers.back()->frame.chain) {
+            const std::vector<int> deps = traj->joint_dependencies(joint);
+            columns[s].insert(columns[s].end(), deps.begin(), deps.end());
+        }
+    }
+    const int obstacles = static_cast<int>(boxes.size() + sphere_obstacles.size());
+    const auto pairs =
+        self_collision ? self_pairs(*model, spheres) : std::vector<std::pair<int, int>>();
+    for (int i = 0; i < traj->N; i++) {
+        for (int s = 0; s < static_cast<int>(spheres.size()); s++) {
+            for (int o = 0; o < obstacles; o++) {
+                declare_row(static_cast<int>(rows.size()), columns[s]);
+                rows.push_back(Row{i, s, o, -1});
+            }
+        }
+        for (const auto& [a, b] : pairs) {
+            declare_row(static_cast<int>(rows.size()), columns[a]);
+            declare_row(static_cast<int>(rows.size()), columns[b]);
+            rows.push_back(Row{i, a, -1, b});
+        }
+    }
+    finish_pattern();
+    D_ = MatX::Zero(3, varLength);
+    WD_ = MatX::Zero(3, varLength);
+}
+
+double CollisionAvoidance::row_distance(const Row& row, Eigen::Vector3d& gradient,
+                                        Eigen::Matrix3d& hessian) const {
+    const Eigen::Vector3d& c = centers[row.a]->position(row.instance);
+    const double r = spheres[row.a].radius;
+    if (row.obstacle < 0) {
+        const SphereObstacle other{centers[row.b]->position(row.instance), spheres[row.b].radius,
+                                   ""};
+        return signed_distance(c, other, &gradient, &hessian) - r;
+    }
+    const int nb = static_cast<int>(boxes.size());
+    return (row.obstacle < nb
+                ? signed_distance(c, boxes[row.obstacle], &gradient, &hessian)
+                : signed_distance(c, sphere_obstacles[row.obstacle - nb], &gradient, &hessian)) -
+           r;
+}
+
+void CollisionAvoidance::evaluate(const VecX& z, bool compute_derivatives, bool compute_hessian) {
+    for (auto& center : centers) {
+        center->compute(z, compute_derivatives, compute_hessian);
+    }
+    Eigen::Vector3d n;
+    Eigen::Matrix3d Hd;
+    for (int k = 0; k < m; k++) {
+        const Row& row = rows[k];
+        const int i = row.instance;
+        g(k) = row_distance(row, n, Hd);
+        if (!compute_derivatives) {
+            continue;
+        }
+        const ForwardKinematics& A = *centers[row.a];
+        if (row.obstacle < 0) {
+            D_ = A.pp_pz(i) - centers[row.b]->pp_pz(i);
+        } else {
+            D_ = A.pp_pz(i);
+        }
+        pg_pz.row(k).noalias() = n.transpose() * D_;
+        if (!compute_hessian) {
+            continue;
+        }
+        WD_.noalias() = Hd * D_;
+        pg_pz_pz(k).noalias() = D_.transpose() * WD_;
+        for (int r = 0; r < 3; r++) {
+            pg_pz_pz(k) += n(r) * A.pp_pz_pz(r, i);
+            if (row.obstacle < 0) {
+                pg_pz_pz(k) -= n(r) * centers[row.b]->pp_pz_pz(r, i);
+            }
+        }
+    }
+}
+
+void CollisionAvoidance::weighted_hessian(const VecX& z, const VecX& lambda, MatX& H) {
+    check_size(name + "::weighted_hessian", "lambda", lambda.size(), m);
+    for (auto& center : centers) {
+        center->compute(z, true, true);
+    }
+    Eigen::Vector3d n;
+    Eigen::Matrix3d Hd;
+    // Rows of one (instance, sphere) against obstacles share the centre: sum their weights first.
+    int k = 0;
+    while (k < m) {
+        const Row& first = rows[k];
+        if (first.obstacle < 0) {
+            const double w = lambda(k);
+            if (w != 0.0) {
+                row_distance(first, n, Hd);
+                const int i = first.instance;
+                D_ = centers[first.a]->pp_pz(i) - centers[first.b]->pp_pz(i);
+                WD_.noalias() = (w * Hd) * D_;
+                H.noalias() += D_.transpose() * WD_;
+                for (int r = 0; r < 3; r++) {
+                    H += (w * n(r)) *
+                         (centers[first.a]->pp_pz_pz(r, i) - centers[first.b]->pp_pz_pz(r, i));
+                }
+            }
+            k++;
+            continue;
+        }
+        Eigen::Matrix3d W = Eigen::Matrix3d::Zero();
+        Eigen::Vector3d gamma = Eigen::Vector3d::Zero();
+        int end = k;
+        while (end < m && rows[end].obstacle >= 0 && rows[end].a == first.a &&
+               rows[end].instance == first.instance) {
+            if (lambda(end) != 0.0) {
+                row_distance(rows[end], n, Hd);
+                W += lambda(end) * Hd;
+                gamma += lambda(end) * n;
+            }
+            end++;
+        }
+        if (gamma.squaredNorm() > 0.0 || W.squaredNorm() > 0.0) {
+            const ForwardKinematics& A = *centers[first.a];
+            const int i = first.instance;
+            WD_.noalias() = W * A.pp_pz(i);
+            H.noalias() += A.pp_pz(i).transpose() * WD_;
+            for (int r = 0; r < 3; r++) {
+                if (gamma(r) != 0.0) {
+                    H += gamma(r) * A.pp_pz_pz(r, i);
+                }
+            }
+        }
+        k = end;
+    }
+}
+
+void CollisionAvoidance::fill_bounds() {
+    g_lb.setConstant(safety_margin);
+    g_ub.setConstant(std::numeric_limits<double>::infinity());
+}
+
+std::string CollisionAvoidance::row_description(int k) const {
+    const Row& row = rows[k];
+    std::string what = "sphere " + spheres[row.a].name + " vs ";
+    const int nb = static_cast<int>(boxes.size());
+    if (row.obstacle < 0) {
+        what += "sphere " + spheres[row.b].name + " (self collision)";
+    } else if (row.obstacle < nb) {
+        what += "box " + boxes[row.obstacle].name;
+    } else {
+        what += "sphere obstacle " + sphere_obstacles[row.obstacle - nb].name;
+    }
+    return what + " at time instance " + std::to_string(row.instance) +
+           " (t = " + to_string(traj->tspan(row.instance)) + ")";
+}
+
+}  // namespace RAPTOR

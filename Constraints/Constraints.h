@@ -1,0 +1,79 @@
+#ifndef RAPTOR_CONSTRAINTS_H
+#define RAPTOR_CONSTRAINTS_H
+
+#include <Eigen/Dense>
+#include <string>
+#include <vector>
+
+#include "Utils.h"
+
+namespace RAPTOR {
+
+/// A named block of m constraints g_lb <= g(z) <= g_ub on a decision vector of varLength.
+///
+/// Results (filled by compute(z, compute_derivatives, compute_hessian)):
+///   g         dim m
+///   pg_pz     m x varLength, Jacobian; entries outside jacobian_pattern are always zero
+///   pg_pz_pz  m matrices varLength x varLength, the Hessian of each row (allocated on the
+///             first call that asks for Hessians)
+/// Bounds (filled by compute_bounds()): g_lb, g_ub, dim m; -inf / +inf for one-sided rows.
+///
+/// The optimizer uses weighted_hessian(), which adds sum_k lambda_k d2g_k/dz2 without forming
+/// the per-row Hessians; classes override it when that is cheaper (torque, collision).
+class Constraints {
+  public:
+    Constraints(std::string name, int m, int varLength);
+    virtual ~Constraints() = default;
+
+    /// Evaluates at z. A second call at the same z that asks for no more does no work; asking
+    /// for Hessians after a call that did not compute them computes them.
+    void compute(const VecX& z, bool compute_derivatives = true, bool compute_hessian = false);
+
+    /// Fills g_lb and g_ub, then checks them (sizes, NaN, lower > upper): RaptorError naming
+    /// the block and the row.
+    void compute_bounds();
+
+    /// H += sum_k lambda_k d2 g_k / dz2 (H is varLength x varLength, both triangles filled).
+    virtual void weighted_hessian(const VecX& z, const VecX& lambda, MatX& H);
+
+    /// Prints each row outside its bounds by more than tol: which block, what the row is (time
+    /// instance, joint, sphere, obstacle), value, bound and by how much. Returns the count.
+    int print_violation_information(double tol = 1e-6) const;
+
+    /// How far row k lies outside [g_lb(k), g_ub(k)] (0 inside), from the last compute().
+    double violation(int k) const;
+    /// The largest violation and its row (-1 when m == 0).
+    double max_violation(int* row = nullptr) const;
+
+    /// What row k is, in words ("time instance 3, joint_2").
+    virtual std::string row_description(int k) const;
+
+    std::string name;
+    int m = 0;
+    int varLength = 0;
+    VecX g, g_lb, g_ub;
+    MatX pg_pz;
+    Eigen::Array<MatX, 1, Eigen::Dynamic> pg_pz_pz;
+    /// Structural nonzeros of pg_pz as (row, column), declared by the class from structure
+    /// (trajectory dependencies, kinematic chains) at construction; sorted, without repeats.
+    std::vector<std::pair<int, int>> jacobian_pattern;
+
+  protected:
+    /// Fill g (and pg_pz, and pg_pz_pz when asked; it is allocated and zeroed beforehand).
+    virtual void evaluate(const VecX& z, bool compute_derivatives, bool compute_hessian) = 0;
+    /// Fill g_lb and g_ub.
+    virtual void fill_bounds() = 0;
+
+    /// Declares row `row` to depend on the given columns.
+    void declare_row(int row, const std::vector<int>& columns);
+    /// Sorts the pattern and removes repeats: call at the end of the constructor.
+    void finish_pattern();
+
+  private:
+    VecX cached_z_;
+    int cached_level_ = 0;
+};
+
+}  // namespace RAPTOR
+
+#endif

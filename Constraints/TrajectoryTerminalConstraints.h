@@ -1,0 +1,31 @@
+#ifndef RAPTOR_TRAJECTORY_TERMINAL_CONSTRAINTS_H
+#define RAPTOR_TRAJECTORY_TERMINAL_CONSTRAINTS_H
+
+#include <memory>
+
+#include "Constraints.h"
+#include "Trajectories.h"
+
+namespace RAPTOR {
+
+/// The trajectory's state at its last instance t_{N-1} equals given values:
+///   q(T) = q_final, and, when given (non-empty), q_d(T) = q_d_final, q_dd(T) = q_dd_final.
+/// Rows: Nact for q, then Nact for q_d and for q_dd when given. Equality rows (g_lb = g_ub).
+class TrajectoryTerminalConstraints : public Constraints {
+  public:
+    TrajectoryTerminalConstraints(std::shared_ptr<Trajectories> traj, const VecX& q_final,
+                                  const VecX& q_d_final = VecX(), const VecX& q_dd_final = VecX());
+
+    std::string row_description(int k) const override;
+
+    std::shared_ptr<Trajectories> traj;
+    VecX q_final, q_d_final, q_dd_final;
+
+  protected:
+    void evaluate(const VecX& z, bool compute_derivatives, bool compute_hessian) override;
+    void fill_bounds() override;
+};
+
+}  // namespace RAPTOR
+
+#endif
