@@ -1,0 +1,125 @@
+#define BOOST_TEST_MODULE CollisionAvoidance
+#include "CollisionAvoidance.h"
+
+#include "ConstraintChecks.h"
+#include "DynamicsFixtures.h"
+#include "FourierCurves.h"
+#include "Polynomial.h"
+
+using namespace RAPTOR;
+
+namespace {
+
+/// Reference distance from sampling the box surface finely: +min distance outside,
+/// -min distance inside. Accurate to about the sampling step.
+double brute_force_distance(const Eigen::Vector3d& point, const BoxObstacle& box,
+                            int samples = 120) {
+    const Eigen::Vector3d x = box.rotation.transpose() * (point - box.center);
+    const Eigen::Vector3d& h = box.half_sizes;
+    double best = std::numeric_limits<double>::infinity();
+    for (int axis = 0; axis < 3; axis++) {
+        for (double side : {-1.0, 1.0}) {
+            for (int a = 0; a <= samples; a++) {
+                for (int b = 0; b <= samples; b++) {
+                    Eigen::Vector3d p;
+                    p(axis) = side * h(axis);
+                    p((axis + 1) % 3) = h((axis + 1) % 3) * (2.0 * a / samples - 1.0);
+                    p((axis + 2) % 3) = h((axis + 2) % 3) * (2.0 * b / samples - 1.0);
+                    best = std::min(best, (p - x).norm());
+                }
+            }
+        }
+    }
+    const bool inside = (x.cwiseAbs() - h).maxCoeff() < 0.0;
+    return inside ? -best : best;
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(box_distance_by_hand) {
+    BoxObstacle box;
+    box.center = Eigen::Vector3d(1, 2, 3);
+    box.rotation = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    box.half_sizes = Eigen::Vector3d(0.1, 0.2, 0.3);  // world: 0.2 along x, 0.1 along y
+    Eigen::Vector3d n;
+    Eigen::Matrix3d H;
+    // Face-on, along world +x (the box's +y face): 0.5 - 0.2.
+    BOOST_TEST(std::abs(signed_distance(Eigen::Vector3d(1.5, 2, 3), box, &n, &H) - 0.3) < 1e-15);
+    BOOST_TEST((n - Eigen::Vector3d(1, 0, 0)).norm() < 1e-15);
+    BOOST_TEST(H.norm() < 1e-15);
+    // At an edge: 0.3 past the +x face and 0.4 past the +z face: sqrt(0.09 + 0.16) = 0.5.
+    BOOST_TEST(std::abs(signed_distance(Eigen::Vector3d(1.5, 2, 3.7), box, &n, &H) - 0.5) < 1e-15);
+    BOOST_TEST((n - Eigen::Vector3d(0.6, 0, 0.8)).norm() < 1e-15);
+    BOOST_TEST(std::abs(H(1, 1)) < 1e-15);  // no curvature along the edge
+    BOOST_TEST(std::abs(H(0, 0) - 0.64 / 0.5) < 1e-14);
+    // At a corner: (0.2, 0.2, 0.1) past the three faces: distance 0.3.
+    BOOST_TEST(std::abs(signed_distance(Eigen::Vector3d(1.4, 2.3, 3.4), box) - 0.3) < 1e-15);
+    // Inside: nearest face is the world -y face (0.1 - 0.05 = 0.05 away).
+    BOOST_TEST(std::abs(signed_distance(Eigen::Vector3d(1.05, 1.95, 3.1), box, &n, &H) + 0.05) <
+               1e-15);
+    BOOST_TEST((n - Eigen::Vector3d(0, -1, 0)).norm() < 1e-15);
+    // Sphere obstacle.
+    SphereObstacle ball{Eigen::Vector3d(0, 0, 1), 0.25, "ball"};
+    BOOST_TEST(std::abs(signed_distance(Eigen::Vector3d(0.3, 0.4, 1), ball) - 0.25) < 1e-15);
+}
+
+BOOST_AUTO_TEST_CASE(box_distance_against_brute_force) {
+    std::mt19937 rng(11);
+    for (int trial = 0; trial < 40; trial++) {
+        BoxObstacle box;
+        box.center = test::random_state(3, rng, 1.0);
+        const VecX rpy = test::random_state(3, rng, 3.0);
+        box.rotation = rpy_to_rotation(rpy(0), rpy(1), rpy(2));
+        box.half_sizes = (test::random_state(3, rng, 1.0).array().abs() * 0.4 + 0.05).matrix();
+        const Eigen::Vector3d point = box.center + test::random_state(3, rng, 0.8);
+        const double d = signed_distance(point, box);
+        const double reference = brute_force_distance(point, box);
+        BOOST_TEST(std::abs(d - reference) < 0.01,
+                   "trial " << trial << ": " << d << " vs " << reference);
+    }
+}
+
+BOOST_AUTO_TEST_CASE(derivatives_for_polynomial_and_fourier) {
+    const auto model = test::kinova();
+    const std::vector<CollisionSphere> spheres = {
+        {"forearm_link", Eigen::Vector3d(0, -0.1, 0), 0.06, "forearm"},
+        {"bracelet_link", Eigen::Vector3d(0, 0, -0.05), 0.05, "wrist"},
+        {"shoulder_link", Eigen::Vector3d(0, 0, -0.06), 0.07, "shoulder"}};
+    BoxObstacle box;
+    box.center = Eigen::Vector3d(0.4, 0.1, 0.5);
+    box.rotation = rpy_to_rotation(0.2, 0.4, -0.3);
+    box.half_sizes = Eigen::Vector3d(0.05, 0.1, 0.2);
+    const std::vector<SphereObstacle> balls = {{Eigen::Vector3d(-0.3, 0.2, 0.8), 0.1, "ball"}};
+    for (unsigned seed : {1u, 2u}) {
+        std::mt19937 rng(seed);
+        auto poly = std::make_shared<Polynomial>(1.0, 3, 7, Chebyshev, 3);
+        CollisionAvoidance on_poly(model, poly, spheres, {box}, balls, 0.01, true);
+        test::check_constraint(on_poly, test::random_state(poly->varLength, rng, 1.0), 1e-6, seed);
+        auto fourier = std::make_shared<FourierCurves>(1.0, 2, 7, Uniform, 1);
+        VecX z = test::random_state(fourier->varLength, rng, 0.5);
+        z(fourier->varLength - 1) = 2.0;
+        CollisionAvoidance on_fourier(model, fourier, spheres, {box}, balls, 0.0, true);
+        test::check_constraint(on_fourier, z, 1e-6, seed);
+    }
+}
+
+BOOST_AUTO_TEST_CASE(rows_self_pairs_and_messages) {
+    const auto model = test::kinova();
+    auto traj = std::make_shared<Polynomial>(1.0, 2, 7, Chebyshev, 3);
+    const std::vector<CollisionSphere> spheres = {
+        {"shoulder_link", Eigen::Vector3d::Zero(), 0.05, "s0"},
+        {"half_arm_1_link", Eigen::Vector3d::Zero(), 0.05, "s1"},
+        {"forearm_link", Eigen::Vector3d::Zero(), 0.05, "s3"}};
+    CollisionAvoidance c(model, traj, spheres, {BoxObstacle()}, {}, 0.0, true);
+    // Per instance: 3 sphere-box rows and two self pairs (shoulder-forearm, half_arm_1-forearm;
+    // shoulder and half_arm_1 are parent and child).
+    BOOST_TEST(c.m == 2 * 5);
+    BOOST_TEST(c.row_description(3) ==
+               "sphere s0 vs sphere s3 (self collision) at time instance 0 (t = 0)");
+    BOOST_CHECK_THROW(
+        CollisionAvoidance(model, traj, {{"no_link", Eigen::Vector3d::Zero(), 0.05, ""}}, {}),
+        RaptorError);
+    BoxObstacle flat;
+    flat.half_sizes = Eigen::Vector3d(0.1, 0.0, 0.1);
+    BOOST_CHECK_THROW(CollisionAvoidance(model, traj, spheres, {flat}), RaptorError);
+}
