@@ -29,6 +29,17 @@
 #include "TrajectoryTerminalConstraints.h"
 #include "VelocityLimits.h"
 
+#include "Costs.h"
+#include "MinimizeInitialAcceleration.h"
+#include "MinimizeInitialVelocity.h"
+#include "MinimizeJerk.h"
+#include "MinimizePathLength.h"
+#include "MinimizePower.h"
+#include "MinimizeTorque.h"
+#include "TargetConfiguration.h"
+#include "TargetPose.h"
+#include "TrajectorySquares.h"
+
 #include "ArmourBezierCurves.h"
 #include "BezierCurves.h"
 #include "FourierCurves.h"

@@ -64,3 +64,4 @@ foreach(constraint_test KinematicsConstraints CollisionAvoidance TrajectoryTermi
   raptor_add_test(${constraint_test})
 endforeach()
 raptor_add_test(KinovaCollisionSpheres)
+raptor_add_test(Costs)

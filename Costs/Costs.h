@@ -1,0 +1,40 @@
+#ifndef RAPTOR_COSTS_H
+#define RAPTOR_COSTS_H
+
+#include <Eigen/Dense>
+#include <string>
+
+#include "Utils.h"
+
+namespace RAPTOR {
+
+/// A cost term f(z). Results (filled by compute(z, compute_derivatives, compute_hessian)):
+///   f       scalar
+///   grad_f  dim varLength
+///   hess_f  varLength x varLength (both triangles)
+/// Same caching rule as the other computing classes.
+class Costs {
+  public:
+    Costs(std::string name, int varLength);
+    virtual ~Costs() = default;
+
+    void compute(const VecX& z, bool compute_derivatives = true, bool compute_hessian = false);
+
+    std::string name;
+    int varLength = 0;
+    double f = 0.0;
+    VecX grad_f;
+    MatX hess_f;
+
+  protected:
+    /// Fill f, grad_f when asked, hess_f when asked (it is zeroed beforehand).
+    virtual void evaluate(const VecX& z, bool compute_derivatives, bool compute_hessian) = 0;
+
+  private:
+    VecX cached_z_;
+    int cached_level_ = 0;
+};
+
+}  // namespace RAPTOR
+
+#endif

@@ -1,0 +1,28 @@
+#ifndef RAPTOR_MINIMIZE_TORQUE_H
+#define RAPTOR_MINIMIZE_TORQUE_H
+
+#include <memory>
+
+#include "Costs.h"
+#include "InverseDynamics.h"
+
+namespace RAPTOR {
+
+/// f = sum_i |tau(t_i)|^2 over the grid. Gradient 2 sum ptau_pz^T tau; Hessian
+/// 2 sum (ptau_pz^T ptau_pz) + the weighted inverse-dynamics Hessian with weights 2 tau(t_i).
+class MinimizeTorque : public Costs {
+  public:
+    explicit MinimizeTorque(std::shared_ptr<InverseDynamics> dynamics);
+
+    std::shared_ptr<InverseDynamics> dynamics;
+
+  protected:
+    void evaluate(const VecX& z, bool compute_derivatives, bool compute_hessian) override;
+
+  private:
+    Eigen::Array<VecX, 1, Eigen::Dynamic> weights_;
+};
+
+}  // namespace RAPTOR
+
+#endif

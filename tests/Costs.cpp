@@ -1,0 +1,93 @@
+#define BOOST_TEST_MODULE Costs
+#include "CostChecks.h"
+#include "DynamicsFixtures.h"
+#include "FourierCurves.h"
+#include "MinimizeInitialAcceleration.h"
+#include "MinimizeInitialVelocity.h"
+#include "MinimizeJerk.h"
+#include "MinimizePathLength.h"
+#include "MinimizePower.h"
+#include "MinimizeTorque.h"
+#include "Polynomial.h"
+#include "TargetConfiguration.h"
+#include "TargetPose.h"
+
+using namespace RAPTOR;
+
+namespace {
+
+/// A Polynomial and a FourierCurves trajectory on the Gen3 with random decision vectors.
+std::vector<std::pair<std::shared_ptr<Trajectories>, VecX>> trajectories(unsigned seed) {
+    std::mt19937 rng(seed);
+    auto poly = std::make_shared<Polynomial>(1.0, 4, 7, Chebyshev, 3);
+    auto fourier = std::make_shared<FourierCurves>(1.0, 3, 7, Uniform, 1);
+    VecX zf = test::random_state(fourier->varLength, rng, 0.5);
+    zf(fourier->varLength - 1) = 2.0;
+    return {{poly, test::random_state(poly->varLength, rng, 0.8)}, {fourier, zf}};
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(dynamics_costs) {
+    const auto model = test::kinova();
+    for (unsigned seed : {1u, 2u}) {
+        for (auto& [traj, z] : trajectories(seed)) {
+            auto dynamics = std::make_shared<InverseDynamics>(model, traj);
+            MinimizeTorque torque(dynamics);
+            test::check_cost(torque, z);
+            MinimizePower power(dynamics);
+            test::check_cost(power, z);
+        }
+    }
+}
+
+BOOST_AUTO_TEST_CASE(trajectory_costs) {
+    for (unsigned seed : {1u, 2u}) {
+        for (auto& [traj, z] : trajectories(seed)) {
+            MinimizeJerk jerk(traj);
+            test::check_cost(jerk, z);
+            MinimizePathLength path(traj);
+            test::check_cost(path, z);
+            MinimizeInitialVelocity velocity(traj);
+            test::check_cost(velocity, z);
+            MinimizeInitialAcceleration acceleration(traj);
+            test::check_cost(acceleration, z);
+            TargetConfiguration target(traj, VecX::Constant(7, 1.0), {1, traj->N - 1},
+                                       VecX::LinSpaced(7, 0.5, 2.0));
+            test::check_cost(target, z);
+        }
+    }
+}
+
+BOOST_AUTO_TEST_CASE(pose_cost) {
+    const auto model = test::kinova();
+    for (unsigned seed : {1u, 2u}) {
+        for (auto& [traj, z] : trajectories(seed)) {
+            TargetPose pose(model, traj, "end_effector_link", {traj->N - 1},
+                            Eigen::Vector3d(0.4, 0.1, 0.3), rpy_to_rotation(0.1, 0.2, 0.3), 2.0,
+                            0.5);
+            test::check_cost(pose, z);
+        }
+    }
+}
+
+BOOST_AUTO_TEST_CASE(values_by_hand) {
+    // q_j(t) = z_j0 + z_j1 t on [0, 2]: q_d = z_j1 everywhere.
+    auto traj = std::make_shared<Polynomial>(2.0, 3, 2, Uniform, 1);
+    VecX z(4);
+    z << 1.0, 0.5, -1.0, 2.0;
+    MinimizeInitialVelocity velocity(traj);
+    velocity.compute(z);
+    BOOST_TEST(std::abs(velocity.f - (0.25 + 4.0)) < 1e-14);
+    MinimizePathLength path(traj);
+    path.compute(z);  // two steps of dt = 1: |(0.5, 2)|^2 each
+    BOOST_TEST(std::abs(path.f - 2 * 4.25) < 1e-14);
+    TargetConfiguration target(traj, Eigen::Vector2d(2.0, 3.0), {2}, Eigen::Vector2d(1.0, 10.0));
+    target.compute(z);  // q(2) = (2, 3): exactly on target
+    BOOST_TEST(std::abs(target.f) < 1e-14);
+    MinimizeJerk jerk(traj);
+    jerk.compute(z);
+    BOOST_TEST(jerk.f == 0.0);
+    BOOST_CHECK_THROW(TargetConfiguration(traj, Eigen::Vector3d(1, 2, 3), {2}), RaptorError);
+    BOOST_CHECK_THROW(TargetConfiguration(traj, Eigen::Vector2d(1, 2), {3}), RaptorError);
+}
