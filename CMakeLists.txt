@@ -24,7 +24,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 
 # One folder per component; headers are installed flat into include/RAPTOR/.
-set(RAPTOR_COMPONENTS Utils Trajectories KinematicsDynamics Constraints Costs)
+set(RAPTOR_COMPONENTS Utils Trajectories KinematicsDynamics Constraints Costs Optimizer)
 
 set(RAPTOR_SOURCES)
 set(RAPTOR_HEADERS)

@@ -27,13 +27,21 @@ TrajectoryTerminalConstraints::TrajectoryTerminalConstraints(std::shared_ptr<Tra
                                                              const VecX& q_final_in,
                                                              const VecX& q_d_final_in,
                                                              const VecX& q_dd_final_in)
-    : Constraints("TrajectoryTerminalConstraints",
-                  terminal_rows(traj_in, q_final_in, q_d_final_in, q_dd_final_in),
+    : TrajectoryTerminalConstraints("TrajectoryTerminalConstraints", -1, std::move(traj_in),
+                                    q_final_in, q_d_final_in, q_dd_final_in) {}
+
+TrajectoryTerminalConstraints::TrajectoryTerminalConstraints(std::string name_in, int instance_in,
+                                                             std::shared_ptr<Trajectories> traj_in,
+                                                             const VecX& q_final_in,
+                                                             const VecX& q_d_final_in,
+                                                             const VecX& q_dd_final_in)
+    : Constraints(name_in, terminal_rows(traj_in, q_final_in, q_d_final_in, q_dd_final_in),
                   traj_in->varLength),
       traj(std::move(traj_in)),
       q_final(q_final_in),
       q_d_final(q_d_final_in),
-      q_dd_final(q_dd_final_in) {
+      q_dd_final(q_dd_final_in),
+      instance(instance_in < 0 ? traj->N - 1 : instance_in) {
     for (int k = 0; k < m; k++) {
         declare_row(k, traj->joint_dependencies(k % traj->Nact));
     }
@@ -44,7 +52,7 @@ void TrajectoryTerminalConstraints::evaluate(const VecX& z, bool compute_derivat
                                              bool compute_hessian) {
     const bool hessian = compute_hessian && !traj->hessian_is_zero();
     traj->compute(z, compute_derivatives, hessian);
-    const int last = traj->N - 1, n = traj->Nact;
+    const int last = instance, n = traj->Nact;
     for (int k = 0; k < m; k++) {
         const int block = k / n, j = k % n;  // 0: q, 1: q_d (or q_dd when no q_d), 2: q_dd
         const int kind = (block == 1 && q_d_final.size() == 0) ? 2 : block;
@@ -75,10 +83,9 @@ void TrajectoryTerminalConstraints::fill_bounds() {
 std::string TrajectoryTerminalConstraints::row_description(int k) const {
     const int n = traj->Nact, block = k / n;
     const int kind = (block == 1 && q_d_final.size() == 0) ? 2 : block;
-    const char* what = kind == 0   ? "final position"
-                       : kind == 1 ? "final velocity"
-                                   : "final acceleration";
-    return std::string(what) + " of joint " + std::to_string(k % n);
+    const char* what = kind == 0 ? "position" : kind == 1 ? "velocity" : "acceleration";
+    return std::string(instance == 0 ? "initial " : "final ") + what + " of joint " +
+           std::to_string(k % n);
 }
 
 }  // namespace RAPTOR

@@ -20,10 +20,27 @@ class TrajectoryTerminalConstraints : public Constraints {
 
     std::shared_ptr<Trajectories> traj;
     VecX q_final, q_d_final, q_dd_final;
+    /// The constrained instance: N - 1 here, 0 for TrajectoryInitialConstraints.
+    int instance = 0;
 
   protected:
+    TrajectoryTerminalConstraints(std::string name, int instance,
+                                  std::shared_ptr<Trajectories> traj, const VecX& q,
+                                  const VecX& q_d, const VecX& q_dd);
+
     void evaluate(const VecX& z, bool compute_derivatives, bool compute_hessian) override;
     void fill_bounds() override;
+};
+
+/// The trajectory's state at its first instance t_0 equals given values (same layout as
+/// TrajectoryTerminalConstraints): for trajectories whose start is free (Polynomial, Bezier,
+/// Fourier) and must begin at the robot's current state.
+class TrajectoryInitialConstraints : public TrajectoryTerminalConstraints {
+  public:
+    TrajectoryInitialConstraints(std::shared_ptr<Trajectories> traj, const VecX& q0,
+                                 const VecX& q_d0 = VecX(), const VecX& q_dd0 = VecX())
+        : TrajectoryTerminalConstraints("TrajectoryInitialConstraints", 0, std::move(traj), q0,
+                                        q_d0, q_dd0) {}
 };
 
 }  // namespace RAPTOR

@@ -40,6 +40,8 @@
 #include "TargetPose.h"
 #include "TrajectorySquares.h"
 
+#include "Optimizer.h"
+
 #include "ArmourBezierCurves.h"
 #include "BezierCurves.h"
 #include "FourierCurves.h"

@@ -30,6 +30,17 @@ BOOST_AUTO_TEST_CASE(terminal_state_rows) {
     BOOST_CHECK_THROW(TrajectoryTerminalConstraints(traj, Eigen::Vector3d(1, 2, 3)), RaptorError);
 }
 
+BOOST_AUTO_TEST_CASE(initial_state_rows) {
+    auto traj = std::make_shared<Polynomial>(2.0, 5, 2, Uniform, 5);
+    TrajectoryInitialConstraints c(traj, Eigen::Vector2d(1, 2), Eigen::Vector2d(0.5, 0));
+    const Eigen::VectorXd z = test::random_vector(traj->varLength, 4);
+    c.compute(z);
+    BOOST_TEST(c.g(0) == z(0));  // q_0(0) is the constant coefficient
+    BOOST_TEST(c.g(2) == z(1));  // q_d_0(0) is the linear one
+    BOOST_TEST(c.row_description(3) == "initial velocity of joint 1");
+    test::check_constraint(c, z);
+}
+
 BOOST_AUTO_TEST_CASE(terminal_on_fourier) {
     auto traj = std::make_shared<FourierCurves>(1.0, 4, 2, Uniform, 2);
     Eigen::VectorXd z = test::random_vector(traj->varLength, 2);

@@ -1,6 +1,22 @@
-add_executable(kinova_model_summary ModelSummary/main.cpp)
-target_link_libraries(kinova_model_summary PRIVATE RAPTOR::raptor)
-target_include_directories(kinova_model_summary PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_options(kinova_model_summary PRIVATE -Wall -Wextra)
-target_compile_definitions(kinova_model_summary PRIVATE
-  RAPTOR_ROBOTS_DIR="${RAPTOR_ROBOTS_DIR}")
+# Examples run from any directory: robot descriptions are found through RAPTOR_ROBOTS_DIR, and
+# each takes --urdf PATH to use another file.
+add_library(raptor_examples_common STATIC ${PROJECT_SOURCE_DIR}/Examples/common/TrajectoryReport.cpp)
+target_link_libraries(raptor_examples_common PUBLIC RAPTOR::raptor)
+target_include_directories(raptor_examples_common PUBLIC ${PROJECT_SOURCE_DIR}/Examples/common
+  ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(raptor_examples_common PRIVATE -Wall -Wextra)
+
+function(raptor_add_example target)
+  add_executable(${target} ${ARGN})
+  target_link_libraries(${target} PRIVATE raptor_examples_common)
+  target_compile_options(${target} PRIVATE -Wall -Wextra)
+  target_compile_definitions(${target} PRIVATE RAPTOR_ROBOTS_DIR="${RAPTOR_ROBOTS_DIR}")
+endfunction()
+
+raptor_add_example(kinova_model_summary ModelSummary/main.cpp)
+
+add_library(kinova_trajectory_problem STATIC CollisionAvoidanceTrajectory/KinovaTrajectoryOptimizer.cpp)
+target_link_libraries(kinova_trajectory_problem PUBLIC raptor_examples_common)
+target_include_directories(kinova_trajectory_problem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/CollisionAvoidanceTrajectory)
+raptor_add_example(kinova_collision_avoidance_trajectory CollisionAvoidanceTrajectory/main.cpp)
+target_link_libraries(kinova_collision_avoidance_trajectory PRIVATE kinova_trajectory_problem)

@@ -1,0 +1,379 @@
+#include "Optimizer.h"
+
+#include <IpIpoptData.hpp>
+#include <cmath>
+#include <iomanip>
+#include <iostream>
+#include <limits>
+
+namespace RAPTOR {
+
+namespace {
+
+/// Ipopt's default nlp_lower_bound_inf / nlp_upper_bound_inf.
+double to_ipopt_bound(double b) {
+    if (b == std::numeric_limits<double>::infinity()) {
+        return 1e19;
+    }
+    if (b == -std::numeric_limits<double>::infinity()) {
+        return -1e19;
+    }
+    return b;
+}
+
+/// Adds the time since `start` to a callback's entry when it goes out of scope.
+class ScopedTimer {
+  public:
+    explicit ScopedTimer(Optimizer::CallbackTiming& entry)
+        : entry_(entry), start_(std::chrono::steady_clock::now()) {}
+    ~ScopedTimer() {
+        entry_.calls++;
+        entry_.seconds +=
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    }
+
+  private:
+    Optimizer::CallbackTiming& entry_;
+    std::chrono::steady_clock::time_point start_;
+};
+
+}  // namespace
+
+void Optimizer::add_constraint(std::shared_ptr<Constraints> block) {
+    if (!block) {
+        throw RaptorError("Optimizer::add_constraint: block is null");
+    }
+    constraints.push_back(std::move(block));
+    prepared_ = false;
+}
+
+void Optimizer::add_cost(std::shared_ptr<Costs> cost, double weight) {
+    if (!cost) {
+        throw RaptorError("Optimizer::add_cost: cost is null");
+    }
+    if (!std::isfinite(weight)) {
+        throw RaptorError("Optimizer::add_cost: weight of " + cost->name + " is " +
+                          to_string(weight));
+    }
+    costs.push_back({std::move(cost), weight});
+    prepared_ = false;
+}
+
+int Optimizer::num_constraints() const {
+    int m = 0;
+    for (const auto& block : constraints) {
+        m += block->m;
+    }
+    return m;
+}
+
+void Optimizer::prepare() {
+    if (!traj) {
+        throw RaptorError("Optimizer: no trajectory (set traj in set_parameters)");
+    }
+    n_ = traj->varLength;
+    for (const auto& block : constraints) {
+        if (block->varLength != n_) {
+            throw RaptorError("Optimizer: block " + block->name + " has varLength " +
+                              std::to_string(block->varLength) + ", the trajectory has " +
+                              std::to_string(n_));
+        }
+    }
+    for (const auto& term : costs) {
+        if (term.cost->varLength != n_) {
+            throw RaptorError("Optimizer: cost " + term.cost->name + " has varLength " +
+                              std::to_string(term.cost->varLength) + ", the trajectory has " +
+                              std::to_string(n_));
+        }
+    }
+    row_offsets_.clear();
+    jacobian_entries_.clear();
+    m_ = 0;
+    for (const auto& block : constraints) {
+        row_offsets_.push_back(m_);
+        for (const auto& [row, col] : block->jacobian_pattern) {
+            jacobian_entries_.emplace_back(m_ + row, col);
+        }
+        m_ += block->m;
+    }
+    // The Lagrangian Hessian of an arm problem is dense in the variables that move the arm (the
+    // torque of a serial chain couples every joint), so its structure is the full lower triangle.
+    hessian_entries_.clear();
+    for (int r = 0; r < n_; r++) {
+        for (int c = 0; c <= r; c++) {
+            hessian_entries_.emplace_back(r, c);
+        }
+    }
+    H_ = MatX::Zero(n_, n_);
+    z_ = VecX::Zero(n_);
+    evaluated_ = false;
+    prepared_ = true;
+}
+
+bool Optimizer::get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag,
+                             IndexStyleEnum& index_style) {
+    prepare();
+    n = n_;
+    m = m_;
+    nnz_jac_g = static_cast<Index>(jacobian_entries_.size());
+    nnz_h_lag = static_cast<Index>(hessian_entries_.size());
+    index_style = C_STYLE;
+    return true;
+}
+
+bool Optimizer::get_bounds_info(Index n, Number* x_l, Number* x_u, Index m, Number* g_l,
+                                Number* g_u) {
+    if (n != n_ || m != m_) {
+        return false;
+    }
+    for (int k = 0; k < n; k++) {
+        x_l[k] = z_lower.size() == n ? to_ipopt_bound(z_lower(k)) : -1e19;
+        x_u[k] = z_upper.size() == n ? to_ipopt_bound(z_upper(k)) : 1e19;
+    }
+    for (size_t b = 0; b < constraints.size(); b++) {
+        Constraints& block = *constraints[b];
+        block.compute_bounds();
+        for (int k = 0; k < block.m; k++) {
+            g_l[row_offsets_[b] + k] = to_ipopt_bound(block.g_lb(k));
+            g_u[row_offsets_[b] + k] = to_ipopt_bound(block.g_ub(k));
+        }
+    }
+    return true;
+}
+
+bool Optimizer::get_starting_point(Index n, bool init_x, Number* x, bool init_z, Number*, Number*,
+                                   Index, bool init_lambda, Number*) {
+    start_ = std::chrono::steady_clock::now();
+    if (!init_x || init_z || init_lambda) {
+        return false;
+    }
+    if (initial_guess.size() == 0) {
+        initial_guess = VecX::Zero(n);
+    }
+    if (initial_guess.size() != n) {
+        std::cerr << "Optimizer: initial_guess has size " << initial_guess.size() << ", expected "
+                  << n << "\n";
+        return false;
+    }
+    Eigen::Map<VecX>(x, n) = initial_guess;
+    return true;
+}
+
+bool Optimizer::check_finite_block(const Constraints& block, bool derivatives) const {
+    for (int k = 0; k < block.m; k++) {
+        if (!std::isfinite(block.g(k)) || (derivatives && !block.pg_pz.row(k).allFinite())) {
+            std::cerr << "Optimizer: block " << block.name << " row " << k << " ("
+                      << block.row_description(k) << ") is not finite"
+                      << (std::isfinite(block.g(k)) ? " in its Jacobian" : "") << "\n";
+            return false;
+        }
+    }
+    return true;
+}
+
+bool Optimizer::evaluate_all(const VecX& z, bool compute_derivatives) {
+    try {
+        for (const auto& block : constraints) {
+            block->compute(z, compute_derivatives, false);
+            if (!check_finite_block(*block, compute_derivatives)) {
+                return false;
+            }
+        }
+        for (const auto& term : costs) {
+            term.cost->compute(z, compute_derivatives, false);
+            if (!std::isfinite(term.cost->f) ||
+                (compute_derivatives && !term.cost->grad_f.allFinite())) {
+                std::cerr << "Optimizer: cost " << term.cost->name << " is not finite\n";
+                return false;
+            }
+        }
+    } catch (const std::exception& e) {
+        std::cerr << "Optimizer: " << e.what() << "\n";
+        return false;
+    }
+    return true;
+}
+
+bool Optimizer::ensure_evaluated(Index n, const Number* x, bool new_x) {
+    const Eigen::Map<const VecX> z(x, n);
+    if (new_x || !evaluated_ || z != z_) {
+        z_ = z;
+        evaluated_ = false;
+        if (!evaluate_all(z_, true)) {
+            return false;
+        }
+        evaluated_ = true;
+    }
+    return true;
+}
+
+bool Optimizer::eval_f(Index n, const Number* x, bool new_x, Number& obj) {
+    ScopedTimer timer(timing[0]);
+    if (!ensure_evaluated(n, x, new_x)) {
+        return false;
+    }
+    obj = 0.0;
+    for (const auto& term : costs) {
+        obj += term.weight * term.cost->f;
+    }
+    return true;
+}
+
+bool Optimizer::eval_grad_f(Index n, const Number* x, bool new_x, Number* grad_f) {
+    ScopedTimer timer(timing[1]);
+    if (!ensure_evaluated(n, x, new_x)) {
+        return false;
+    }
+    Eigen::Map<VecX> grad(grad_f, n);
+    grad.setZero();
+    for (const auto& term : costs) {
+        grad += term.weight * term.cost->grad_f;
+    }
+    return true;
+}
+
+bool Optimizer::eval_g(Index n, const Number* x, bool new_x, Index m, Number* g) {
+    ScopedTimer timer(timing[2]);
+    if (m != m_ || !ensure_evaluated(n, x, new_x)) {
+        return false;
+    }
+    for (size_t b = 0; b < constraints.size(); b++) {
+        Eigen::Map<VecX>(g + row_offsets_[b], constraints[b]->m) = constraints[b]->g;
+    }
+    return true;
+}
+
+bool Optimizer::eval_jac_g(Index n, const Number* x, bool new_x, Index, Index nele_jac, Index* iRow,
+                           Index* jCol, Number* values) {
+    ScopedTimer timer(timing[3]);
+    if (nele_jac != static_cast<Index>(jacobian_entries_.size())) {
+        return false;
+    }
+    if (values == nullptr) {
+        for (size_t e = 0; e < jacobian_entries_.size(); e++) {
+            iRow[e] = jacobian_entries_[e].first;
+            jCol[e] = jacobian_entries_[e].second;
+        }
+        return true;
+    }
+    if (!ensure_evaluated(n, x, new_x)) {
+        return false;
+    }
+    size_t e = 0;
+    for (const auto& block : constraints) {
+        for (const auto& [row, col] : block->jacobian_pattern) {
+            values[e++] = block->pg_pz(row, col);
+        }
+    }
+    return true;
+}
+
+bool Optimizer::eval_h(Index n, const Number* x, bool new_x, Number obj_factor, Index,
+                       const Number* lambda, bool, Index nele_hess, Index* iRow, Index* jCol,
+                       Number* values) {
+    ScopedTimer timer(timing[4]);
+    if (nele_hess != static_cast<Index>(hessian_entries_.size())) {
+        return false;
+    }
+    if (values == nullptr) {
+        for (size_t e = 0; e < hessian_entries_.size(); e++) {
+            iRow[e] = hessian_entries_[e].first;
+            jCol[e] = hessian_entries_[e].second;
+        }
+        return true;
+    }
+    if (!ensure_evaluated(n, x, new_x)) {
+        return false;
+    }
+    try {
+        H_.setZero();
+        for (const auto& term : costs) {
+            term.cost->compute(z_, true, true);
+            H_ += (obj_factor * term.weight) * term.cost->hess_f;
+        }
+        for (size_t b = 0; b < constraints.size(); b++) {
+            Constraints& block = *constraints[b];
+            lambda_block_ = Eigen::Map<const VecX>(lambda + row_offsets_[b], block.m);
+            block.weighted_hessian(z_, lambda_block_, H_);
+        }
+    } catch (const std::exception& e) {
+        std::cerr << "Optimizer::eval_h: " << e.what() << "\n";
+        return false;
+    }
+    if (!H_.allFinite()) {
+        std::cerr << "Optimizer::eval_h: the Lagrangian Hessian is not finite\n";
+        return false;
+    }
+    for (size_t e = 0; e < hessian_entries_.size(); e++) {
+        values[e] = H_(hessian_entries_[e].first, hessian_entries_[e].second);
+    }
+    return true;
+}
+
+void Optimizer::finalize_solution(Ipopt::SolverReturn status_in, Index n, const Number* x,
+                                  const Number*, const Number*, Index, const Number*, const Number*,
+                                  Number obj, const Ipopt::IpoptData* ip_data,
+                                  Ipopt::IpoptCalculatedQuantities*) {
+    solve_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    status = status_in;
+    solution = Eigen::Map<const VecX>(x, n);
+    obj_value = obj;
+    iterations = ip_data != nullptr ? static_cast<int>(ip_data->iter_count()) : 0;
+    max_violation = 0.0;
+    max_violation_block.clear();
+    max_violation_where.clear();
+    if (!evaluate_all(solution, false)) {
+        ifFeasible = false;
+        max_violation = std::numeric_limits<double>::infinity();
+        return;
+    }
+    for (const auto& block : constraints) {
+        int row = -1;
+        const double v = block->max_violation(&row);
+        if (v > max_violation) {
+            max_violation = v;
+            max_violation_block = block->name;
+            max_violation_where = block->row_description(row);
+        }
+    }
+    ifFeasible = max_violation <= feasibility_tolerance;
+}
+
+void Optimizer::summarize_constraints() const {
+    std::cout << std::left << std::setw(40) << "constraint block" << std::setw(8) << "rows"
+              << std::setw(14) << "worst viol."
+              << "where\n";
+    for (const auto& block : constraints) {
+        int row = -1;
+        const double v = block->max_violation(&row);
+        std::cout << std::left << std::setw(40) << block->name << std::setw(8) << block->m
+                  << std::setw(14) << std::setprecision(3) << std::scientific << v
+                  << std::defaultfloat << (v > 0.0 && row >= 0 ? block->row_description(row) : "-")
+                  << "\n";
+    }
+    int violated = 0;
+    for (const auto& block : constraints) {
+        violated += block->print_violation_information(feasibility_tolerance);
+    }
+    std::cout << (violated == 0 ? "no constraint violated by more than "
+                                : "constraint rows violated by more than ")
+              << feasibility_tolerance << (violated == 0 ? "" : ": " + std::to_string(violated))
+              << "\n";
+}
+
+void Optimizer::print_timing_table() const {
+    std::cout << std::left << std::setw(14) << "callback" << std::setw(10) << "calls"
+              << std::setw(12) << "total (s)"
+              << "per call (ms)\n";
+    double total = 0.0;
+    for (const auto& entry : timing) {
+        std::cout << std::left << std::setw(14) << entry.name << std::setw(10) << entry.calls
+                  << std::setw(12) << std::setprecision(4) << entry.seconds
+                  << (entry.calls > 0 ? 1e3 * entry.seconds / entry.calls : 0.0) << "\n";
+        total += entry.seconds;
+    }
+    std::cout << std::left << std::setw(24) << "all callbacks" << std::setprecision(4) << total
+              << " s\n";
+}
+
+}  // namespace RAPTOR
