@@ -95,7 +95,7 @@ CollisionAvoidance::CollisionAvoidance(std::shared_ptr<const Model> model_in,
         }
         centers.push_back(std::make_shared<ForwardKinematics>(
             model, traj, spheres[s].frame,
-            Transform(Eigen::Matrix3d::Identity(), spheres[s].center)));
+            Transform(Eigen::Matrix3d::Identity(), spheres[s].center), true));
         for (int joint : centers.back()->frame.chain) {
             const std::vector<int> deps = traj->joint_dependencies(joint);
             columns[s].insert(columns[s].end(), deps.begin(), deps.end());

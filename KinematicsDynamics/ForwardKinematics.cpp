@@ -4,8 +4,12 @@ namespace RAPTOR {
 
 ForwardKinematics::ForwardKinematics(std::shared_ptr<const Model> model_in,
                                      std::shared_ptr<Trajectories> traj_in,
-                                     const std::string& frame_name, const Transform& offset)
-    : model(std::move(model_in)), traj(std::move(traj_in)), frame(model, frame_name, offset) {
+                                     const std::string& frame_name, const Transform& offset,
+                                     bool position_only_in)
+    : model(std::move(model_in)),
+      traj(std::move(traj_in)),
+      frame(model, frame_name, offset),
+      position_only(position_only_in) {
     if (!traj) {
         throw RaptorError("ForwardKinematics: trajectory is null");
     }
@@ -59,6 +63,12 @@ void ForwardKinematics::compute(const VecX& z, bool compute_derivatives, bool co
         }
         const MatX& pq = traj->pq_pz(i);
         pp_pz(i).noalias() = frame.jacobian_position * pq;
+        if (position_only) {
+            if (compute_hessian) {
+                chain_hessians(i, 3);
+            }
+            continue;
+        }
         pw_pz(i).noalias() = frame.jacobian_rotation * pq;
         // dR/dq_k = skew(w_k) R, column by column of R.
         for (int k = 0; k < n; k++) {
@@ -70,23 +80,29 @@ void ForwardKinematics::compute(const VecX& z, bool compute_derivatives, bool co
         if (!compute_hessian) {
             continue;
         }
-        const bool traj_linear = traj->hessian_is_zero();
-        for (int r = 0; r < 12; r++) {
-            const MatX& H = r < 3 ? frame.hessian_position[r] : frame.hessian_rotation[r - 3];
-            MatX& out = r < 3 ? pp_pz_pz(r, i) : pR_pz_pz(r - 3, i);
-            scratch_.noalias() = H * pq;
-            out.noalias() = pq.transpose() * scratch_;
-            if (!traj_linear) {
-                for (int j = 0; j < n; j++) {
-                    const double g =
-                        r < 3 ? frame.jacobian_position(r, j) : jacobian_entries_(r - 3, j);
-                    out += g * traj->pq_pz_pz(j, i);
-                }
-            }
-        }
+        chain_hessians(i, 12);
     }
     cached_z_ = z;
     cached_level_ = level;
+}
+
+void ForwardKinematics::chain_hessians(int i, int count) {
+    // d2x/dz2 = pq^T (d2x/dq2) pq + sum_j dx/dq_j d2q_j/dz2, for x = p_r (r < 3), then R entries.
+    const MatX& pq = traj->pq_pz(i);
+    const bool traj_linear = traj->hessian_is_zero();
+    for (int r = 0; r < count; r++) {
+        const MatX& H = r < 3 ? frame.hessian_position[r] : frame.hessian_rotation[r - 3];
+        MatX& out = r < 3 ? pp_pz_pz(r, i) : pR_pz_pz(r - 3, i);
+        scratch_.noalias() = H * pq;
+        out.noalias() = pq.transpose() * scratch_;
+        if (!traj_linear) {
+            for (int j = 0; j < model->nv(); j++) {
+                const double g =
+                    r < 3 ? frame.jacobian_position(r, j) : jacobian_entries_(r - 3, j);
+                out += g * traj->pq_pz_pz(j, i);
+            }
+        }
+    }
 }
 
 }  // namespace RAPTOR

@@ -21,11 +21,13 @@ namespace RAPTOR {
 ///   pR_pz(i)             9 x L: Jacobian of the entries of R, index r + 3 c
 ///   pp_pz_pz(r, i)       L x L: Hessian of position coordinate r (3 x N array)
 ///   pR_pz_pz(e, i)       L x L: Hessian of rotation entry e = r + 3 c (9 x N array)
-/// Hessian arrays are allocated on the first call that asks for them.
+/// Hessian arrays are allocated on the first call that asks for them. With position_only, the
+/// rotation's derivatives are not computed.
 class ForwardKinematics {
   public:
     ForwardKinematics(std::shared_ptr<const Model> model, std::shared_ptr<Trajectories> traj,
-                      const std::string& frame_name, const Transform& offset = Transform());
+                      const std::string& frame_name, const Transform& offset = Transform(),
+                      bool position_only = false);
     virtual ~ForwardKinematics() = default;
 
     /// Computes the trajectory, then the kinematics; same caching rules as Trajectories.
@@ -34,6 +36,9 @@ class ForwardKinematics {
     std::shared_ptr<const Model> model;
     std::shared_ptr<Trajectories> traj;
     FrameKinematics frame;
+    /// Only the position and its derivatives (pw_pz, pR_pz, pR_pz_pz stay zero): for points
+    /// such as collision-sphere centres, a quarter of the Hessian work.
+    bool position_only = false;
 
     Eigen::Array<Eigen::Vector3d, 1, Eigen::Dynamic> position;
     Eigen::Array<Eigen::Matrix3d, 1, Eigen::Dynamic> rotation;
@@ -41,6 +46,9 @@ class ForwardKinematics {
     Eigen::Array<MatX, Eigen::Dynamic, Eigen::Dynamic> pp_pz_pz, pR_pz_pz;
 
   private:
+    /// The Hessians of the first `count` of (p_x, p_y, p_z, R entries) at instance i.
+    void chain_hessians(int i, int count);
+
     VecX cached_z_;
     int cached_level_ = 0;
     MatX jacobian_entries_;  // 9 x nv

@@ -65,3 +65,22 @@ foreach(constraint_test KinematicsConstraints CollisionAvoidance TrajectoryTermi
 endforeach()
 raptor_add_test(KinovaCollisionSpheres)
 raptor_add_test(Costs)
+
+raptor_add_test(Optimizer)
+target_link_libraries(test_Optimizer PRIVATE kinova_trajectory_problem)
+
+# The examples, as tests: Ipopt's derivative checker on each problem, then each solve (the
+# executables exit non-zero unless Ipopt succeeds, the violation is <= 1e-6 and the 1000-sample
+# check passes).
+foreach(variant armour polynomial)
+  set(flag "")
+  if(variant STREQUAL "polynomial")
+    set(flag "--polynomial")
+  endif()
+  add_test(NAME example_collision_avoidance_trajectory_${variant}_derivatives
+    COMMAND kinova_collision_avoidance_trajectory ${flag} --derivative-test --N 8 --output ${CMAKE_CURRENT_BINARY_DIR}/out_${variant})
+  set_tests_properties(example_collision_avoidance_trajectory_${variant}_derivatives PROPERTIES
+    PASS_REGULAR_EXPRESSION "No errors detected by derivative checker")
+  add_test(NAME example_collision_avoidance_trajectory_${variant}
+    COMMAND kinova_collision_avoidance_trajectory ${flag} --quiet --output ${CMAKE_CURRENT_BINARY_DIR}/out_${variant})
+endforeach()

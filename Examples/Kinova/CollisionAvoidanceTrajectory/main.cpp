@@ -1,6 +1,7 @@
 // Kinova Gen3: a collision-free 1 s trajectory around box obstacles.
 //
-//   kinova_collision_avoidance_trajectory [--polynomial] [--urdf PATH] [--output DIR]
+//   kinova_collision_avoidance_trajectory [--polynomial] [--urdf PATH] [--output DIR] [--N
+//   instances]
 //                                         [--derivative-test] [--timing] [--quiet]
 //
 // Prints the scene, shows that the straight joint-space motion collides, solves with Ipopt
@@ -22,6 +23,7 @@ int main(int argc, char** argv) {
     std::string urdf = std::string(RAPTOR_ROBOTS_DIR) + "/kinova-gen3/gen3.urdf";
     std::string output = ".";
     bool polynomial = false, derivative_test = false, timing = false, quiet = false;
+    int N = 16;
     for (int k = 1; k < argc; k++) {
         const std::string arg = argv[k];
         if (arg == "--polynomial") {
@@ -34,6 +36,8 @@ int main(int argc, char** argv) {
             quiet = true;
         } else if ((arg == "--urdf" || arg == "--output") && k + 1 < argc) {
             (arg == "--urdf" ? urdf : output) = argv[++k];
+        } else if (arg == "--N" && k + 1 < argc) {
+            N = std::atoi(argv[++k]);
         } else {
             std::cerr << "unknown argument '" << arg << "'\n"
                       << "usage: " << argv[0]
@@ -46,6 +50,7 @@ int main(int argc, char** argv) {
         const auto model = std::make_shared<const Model>(Model::from_urdf(urdf));
         Kinova::TrajectoryTask task = Kinova::TrajectoryTask::default_scene();
         task.polynomial = polynomial;
+        task.N = N;
         Ipopt::SmartPtr<Kinova::TrajectoryOptimizer> problem = new Kinova::TrajectoryOptimizer();
         problem->set_parameters(model, task);
         std::cout << "Kinova Gen3, "
@@ -121,15 +126,24 @@ int main(int argc, char** argv) {
         limits.boxes = task.boxes;
         const auto fine = Kinova::make_trajectory(task, 1000, Uniform);
         std::cout << "\n";
-        examples::print_report(
-            examples::evaluate_on_fine_grid(model, fine, problem->solution, limits, csv));
+        const examples::FineGridReport report =
+            examples::evaluate_on_fine_grid(model, fine, problem->solution, limits, csv);
+        examples::print_report(report);
+        // Between the optimization's instances the spheres may come closer than the safety
+        // margin, but must not touch an obstacle; limits must hold to the solver's tolerance.
+        const bool fine_grid_ok = report.position_margin >= -1e-6 &&
+                                  report.velocity_margin >= -1e-6 &&
+                                  report.torque_margin >= -1e-6 && report.min_clearance >= 0.0;
+        std::cout << "fine grid: "
+                  << (fine_grid_ok ? "inside all limits and clear of every obstacle" : "VIOLATED")
+                  << "\n";
         std::cout << "wrote " << csv << "\n";
         const std::string png =
             examples::plot_with_gnuplot(csv, output + "/trajectory.png", 7, limits);
         if (!png.empty()) {
             std::cout << "wrote " << png << "\n";
         }
-        return status == Ipopt::Solve_Succeeded && problem->ifFeasible ? 0 : 1;
+        return status == Ipopt::Solve_Succeeded && problem->ifFeasible && fine_grid_ok ? 0 : 1;
     } catch (const RaptorError& e) {
         std::cerr << "error: " << e.what() << "\n";
         return 1;

@@ -1,0 +1,207 @@
+#define BOOST_TEST_MODULE Optimizer
+#include "Optimizer.h"
+
+#include <IpIpoptApplication.hpp>
+#include <boost/test/unit_test.hpp>
+#include <random>
+#include <set>
+#include <sstream>
+
+#include "DynamicsFixtures.h"
+#include "FiniteDifference.h"
+#include "JointLimits.h"
+#include "KinovaTrajectoryOptimizer.h"
+#include "Polynomial.h"
+
+using namespace RAPTOR;
+using Index = Ipopt::Index;
+
+namespace {
+
+Kinova::TrajectoryTask small_task(bool polynomial) {
+    Kinova::TrajectoryTask task = Kinova::TrajectoryTask::default_scene();
+    task.polynomial = polynomial;
+    task.N = 5;
+    return task;
+}
+
+/// Dense Jacobian and Lagrangian Hessian assembled through the TNLP interface, against central
+/// differences of eval_g and of the Lagrangian gradient, with random multipliers.
+void check_assembled_derivatives(Optimizer& nlp, const VecX& z, unsigned seed) {
+    Index n, m, nnz_jac, nnz_h;
+    Ipopt::TNLP::IndexStyleEnum style;
+    BOOST_REQUIRE(nlp.get_nlp_info(n, m, nnz_jac, nnz_h, style));
+    std::vector<double> xl(n), xu(n), gl(m), gu(m);
+    BOOST_REQUIRE(nlp.get_bounds_info(n, xl.data(), xu.data(), m, gl.data(), gu.data()));
+    std::vector<Index> jr(nnz_jac), jc(nnz_jac), hr(nnz_h), hc(nnz_h);
+    BOOST_REQUIRE(nlp.eval_jac_g(n, nullptr, false, m, nnz_jac, jr.data(), jc.data(), nullptr));
+    BOOST_REQUIRE(nlp.eval_h(n, nullptr, false, 1.0, m, nullptr, false, nnz_h, hr.data(), hc.data(),
+                             nullptr));
+    const auto g_of = [&](const VecX& x) {
+        VecX g(m);
+        BOOST_REQUIRE(nlp.eval_g(n, x.data(), true, m, g.data()));
+        return g;
+    };
+    std::vector<double> values(nnz_jac);
+    BOOST_REQUIRE(nlp.eval_jac_g(n, z.data(), true, m, nnz_jac, nullptr, nullptr, values.data()));
+    MatX J = MatX::Zero(m, n);
+    std::set<std::pair<int, int>> structure;
+    for (Index e = 0; e < nnz_jac; e++) {
+        J(jr[e], jc[e]) += values[e];
+        structure.insert({jr[e], jc[e]});
+    }
+    BOOST_TEST(structure.size() == static_cast<size_t>(nnz_jac));  // no repeated entries
+    const MatX J_fd = central_difference_jacobian(g_of, z);
+    BOOST_TEST(relative_max_error(J, J_fd) < 1e-6);
+    int outside = 0;
+    for (int r = 0; r < m; r++) {
+        for (int c = 0; c < n; c++) {
+            outside += std::abs(J_fd(r, c)) > 1e-8 && structure.count({r, c}) == 0;
+        }
+    }
+    BOOST_TEST(outside == 0);
+
+    std::mt19937 rng(seed);
+    const VecX lambda = test::random_state(m, rng, 1.0);
+    const double obj_factor = 0.7;
+    const auto lagrangian_gradient = [&](const VecX& x) {
+        VecX grad(n), jac(nnz_jac);
+        BOOST_REQUIRE(nlp.eval_grad_f(n, x.data(), true, grad.data()));
+        BOOST_REQUIRE(nlp.eval_jac_g(n, x.data(), false, m, nnz_jac, nullptr, nullptr, jac.data()));
+        VecX out = obj_factor * grad;
+        for (Index e = 0; e < nnz_jac; e++) {
+            out(jc[e]) += lambda(jr[e]) * jac(e);
+        }
+        return out;
+    };
+    std::vector<double> h(nnz_h);
+    BOOST_REQUIRE(nlp.eval_h(n, z.data(), true, obj_factor, m, lambda.data(), true, nnz_h, nullptr,
+                             nullptr, h.data()));
+    MatX H = MatX::Zero(n, n);
+    for (Index e = 0; e < nnz_h; e++) {
+        BOOST_REQUIRE(hr[e] >= hc[e]);  // lower triangle
+        H(hr[e], hc[e]) = h[e];
+        H(hc[e], hr[e]) = h[e];
+    }
+    const MatX H_fd = central_difference_jacobian(lagrangian_gradient, z);
+    const double error = relative_max_error(H, H_fd);
+    BOOST_TEST_MESSAGE("assembled Lagrangian Hessian error " << error << ", Jacobian error "
+                                                             << relative_max_error(J, J_fd));
+    BOOST_TEST(error < 1e-6);
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(kinova_problems_assemble_exact_derivatives) {
+    const auto model = test::kinova();
+    for (bool polynomial : {false, true}) {
+        Kinova::TrajectoryOptimizer nlp;
+        nlp.set_parameters(model, small_task(polynomial));
+        std::mt19937 rng(polynomial ? 2 : 1);
+        // Near the straight motion, so that spheres meet the obstacles' faces, edges and corners.
+        const VecX z = nlp.straight_motion() + test::random_state(nlp.traj->varLength, rng, 0.05);
+        check_assembled_derivatives(nlp, z, 3);
+    }
+}
+
+BOOST_AUTO_TEST_CASE(new_x_evaluates_the_chain_once) {
+    const auto model = test::kinova();
+    Kinova::TrajectoryOptimizer nlp;
+    nlp.set_parameters(model, small_task(false));
+    Index n, m, nnz_jac, nnz_h;
+    Ipopt::TNLP::IndexStyleEnum style;
+    nlp.get_nlp_info(n, m, nnz_jac, nnz_h, style);
+    VecX z = nlp.task.q0, g(m), grad(n);
+    double f;
+    nlp.eval_f(n, z.data(), true, f);
+    nlp.eval_g(n, z.data(), false, m, g.data());
+    nlp.eval_grad_f(n, z.data(), false, grad.data());
+    // Same point, new_x = false: served from the blocks, so a changed block result would show.
+    nlp.collision->g(0) += 1.0;
+    VecX g2(m);
+    nlp.eval_g(n, z.data(), false, m, g2.data());
+    BOOST_TEST(g2(m - nlp.collision->m) == g(m - nlp.collision->m) + 1.0);
+    // A new point re-evaluates every block.
+    z(0) += 1e-3;
+    nlp.eval_g(n, z.data(), true, m, g2.data());
+    BOOST_TEST(std::abs(g2(m - nlp.collision->m) - g(m - nlp.collision->m)) < 0.1);
+}
+
+namespace {
+/// A block that produces NaN at one row: the optimizer must refuse the point and say where.
+class NanBlock : public Constraints {
+  public:
+    explicit NanBlock(int varLength) : Constraints("NanBlock", 3, varLength) {
+        for (int k = 0; k < 3; k++) {
+            declare_row(k, {0});
+        }
+        finish_pattern();
+    }
+    std::string row_description(int k) const override { return "test row " + std::to_string(k); }
+
+  protected:
+    void evaluate(const VecX& z, bool, bool) override {
+        g = VecX::Constant(3, z(0));
+        g(1) = std::nan("");
+    }
+    void fill_bounds() override {
+        g_lb.setZero();
+        g_ub.setOnes();
+    }
+};
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(nan_makes_the_callback_fail_and_names_the_row) {
+    Optimizer nlp;
+    nlp.traj = std::make_shared<Polynomial>(1.0, 3, 1, Uniform, 1);
+    nlp.add_constraint(std::make_shared<NanBlock>(2));
+    Index n, m, nnz_jac, nnz_h;
+    Ipopt::TNLP::IndexStyleEnum style;
+    nlp.get_nlp_info(n, m, nnz_jac, nnz_h, style);
+    std::stringstream captured;
+    std::streambuf* old = std::cerr.rdbuf(captured.rdbuf());
+    VecX z = VecX::Zero(2), g(3);
+    const bool ok = nlp.eval_g(n, z.data(), true, m, g.data());
+    std::cerr.rdbuf(old);
+    BOOST_TEST(!ok);
+    BOOST_TEST(
+        captured.str().find("block NanBlock row 1 (test row 1) is not finite") != std::string::npos,
+        captured.str());
+}
+
+BOOST_AUTO_TEST_CASE(infeasible_task_ends_with_a_clear_status) {
+    // The goal puts the wrist inside a box: the Polynomial variant must reach the goal, so no
+    // feasible trajectory exists.
+    const auto model = test::kinova();
+    Kinova::TrajectoryTask task = small_task(true);
+    task.N = 8;
+    BoxObstacle around_goal;
+    around_goal.name = "box_around_goal";
+    FrameKinematics wrist(model, "spherical_wrist_2_link");
+    wrist.compute(task.q_goal, false);
+    around_goal.center = wrist.position;
+    around_goal.half_sizes = Eigen::Vector3d::Constant(0.1);
+    task.boxes.push_back(around_goal);
+    Ipopt::SmartPtr<Kinova::TrajectoryOptimizer> nlp = new Kinova::TrajectoryOptimizer();
+    nlp->set_parameters(model, task);
+    Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+    app->Options()->SetIntegerValue("print_level", 0);
+    app->Options()->SetIntegerValue("max_iter", 200);
+    app->Options()->SetStringValue("linear_solver", "mumps");
+    BOOST_REQUIRE(app->Initialize() == Ipopt::Solve_Succeeded);
+    const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(nlp);
+    BOOST_TEST_MESSAGE("status " << static_cast<int>(status) << ", max violation "
+                                 << nlp->max_violation << " in " << nlp->max_violation_block);
+    BOOST_TEST(status != Ipopt::Solve_Succeeded);
+    BOOST_TEST(!nlp->ifFeasible);
+    BOOST_TEST(nlp->max_violation > 1e-3);
+    BOOST_TEST((nlp->max_violation_block == "CollisionAvoidance" ||
+                nlp->max_violation_block == "TrajectoryTerminalConstraints"));
+    std::stringstream table;
+    std::streambuf* old = std::cout.rdbuf(table.rdbuf());
+    nlp->summarize_constraints();
+    std::cout.rdbuf(old);
+    BOOST_TEST(table.str().find("constraint rows violated by more than") != std::string::npos,
+               table.str());
+    BOOST_TEST(table.str().find(nlp->max_violation_where) != std::string::npos, table.str());
+}
