@@ -340,13 +340,13 @@ void Optimizer::finalize_solution(Ipopt::SolverReturn status_in, Index n, const 
 }
 
 void Optimizer::summarize_constraints() const {
-    std::cout << std::left << std::setw(40) << "constraint block" << std::setw(8) << "rows"
+    std::cout << std::left << std::setw(46) << "constraint block" << std::setw(8) << "rows"
               << std::setw(14) << "worst viol."
               << "where\n";
     for (const auto& block : constraints) {
         int row = -1;
         const double v = block->max_violation(&row);
-        std::cout << std::left << std::setw(40) << block->name << std::setw(8) << block->m
+        std::cout << std::left << std::setw(46) << block->name << std::setw(8) << block->m
                   << std::setw(14) << std::setprecision(3) << std::scientific << v
                   << std::defaultfloat << (v > 0.0 && row >= 0 ? block->row_description(row) : "-")
                   << "\n";

@@ -84,3 +84,13 @@ foreach(variant armour polynomial)
   add_test(NAME example_collision_avoidance_trajectory_${variant}
     COMMAND kinova_collision_avoidance_trajectory ${flag} --quiet --output ${CMAKE_CURRENT_BINARY_DIR}/out_${variant})
 endforeach()
+
+foreach(example kinova_collision_avoidance_inverse_kinematics kinova_minimum_torque_trajectory)
+  add_test(NAME example_${example}_derivatives COMMAND ${example} --derivative-test)
+  set_tests_properties(example_${example}_derivatives PROPERTIES
+    PASS_REGULAR_EXPRESSION "No errors detected by derivative checker")
+endforeach()
+add_test(NAME example_kinova_collision_avoidance_inverse_kinematics
+  COMMAND kinova_collision_avoidance_inverse_kinematics --quiet)
+add_test(NAME example_kinova_minimum_torque_trajectory
+  COMMAND kinova_minimum_torque_trajectory --quiet --output ${CMAKE_CURRENT_BINARY_DIR}/out_minimum_torque)

@@ -1,0 +1,110 @@
+// Kinova Gen3 inverse kinematics: a configuration whose end effector reaches a given pose
+// (position and orientation), inside the joint limits and clear of box obstacles.
+//
+//   kinova_collision_avoidance_inverse_kinematics [--urdf PATH] [--derivative-test] [--quiet]
+//
+// The decision vector is the configuration itself (Plain trajectory, one instance). Rows:
+// JointLimits (joints 2, 4, 6), CollisionAvoidance (24 spheres x 3 boxes, >= 1 cm) and
+// KinematicsConstraints on end_effector_link (3 position rows, 3 orientation rows through the
+// rotation's logarithm, all equal to zero within 1e-6). Cost: stay near the start
+// configuration, |q - q_start|^2. Prints the solve summary, the pose error and the clearance.
+#include <IpIpoptApplication.hpp>
+#include <iostream>
+
+#include "KinovaCollisionSpheres.h"
+#include "KinovaConstants.h"
+#include "KinovaTrajectoryOptimizer.h"
+
+using namespace RAPTOR;
+
+namespace {
+
+class InverseKinematicsProblem : public Optimizer {
+  public:
+    void set_parameters(std::shared_ptr<const Model> model, const VecX& q_start,
+                        const Eigen::Vector3d& p_target, const Eigen::Matrix3d& R_target,
+                        const std::vector<BoxObstacle>& boxes) {
+        traj = std::make_shared<Plain>(model->nv());
+        add_constraint(std::make_shared<JointLimits>(
+            traj, Eigen::Map<const VecX>(Kinova::JOINT_LIMITS_LOWER, 7),
+            Eigen::Map<const VecX>(Kinova::JOINT_LIMITS_UPPER, 7), model->joint_names()));
+        collision = std::make_shared<CollisionAvoidance>(
+            model, traj, Kinova::collision_spheres(), boxes, std::vector<SphereObstacle>{}, 0.01);
+        add_constraint(collision);
+        pose = std::make_shared<KinematicsConstraints>(model, traj, "end_effector_link",
+                                                       std::vector<int>{0}, p_target, R_target);
+        add_constraint(pose);
+        add_cost(std::make_shared<TargetConfiguration>(traj, q_start, std::vector<int>{0}));
+        initial_guess = q_start;
+    }
+    std::shared_ptr<CollisionAvoidance> collision;
+    std::shared_ptr<KinematicsConstraints> pose;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    std::string urdf = std::string(RAPTOR_ROBOTS_DIR) + "/kinova-gen3/gen3.urdf";
+    bool derivative_test = false, quiet = false;
+    for (int k = 1; k < argc; k++) {
+        const std::string arg = argv[k];
+        if (arg == "--derivative-test") {
+            derivative_test = true;
+        } else if (arg == "--quiet") {
+            quiet = true;
+        } else if (arg == "--urdf" && k + 1 < argc) {
+            urdf = argv[++k];
+        } else {
+            std::cerr << "usage: " << argv[0] << " [--urdf PATH] [--derivative-test] [--quiet]\n";
+            return 2;
+        }
+    }
+    try {
+        const auto model = std::make_shared<const Model>(Model::from_urdf(urdf));
+        const Kinova::TrajectoryTask scene = Kinova::TrajectoryTask::default_scene();
+        // The target: the tool flange just beyond the wall, 0.45 m out and 0.42 m up,
+        // pointing down (tool z axis along -z of the base) and turned 0.3 rad about it.
+        const Eigen::Vector3d p_target(0.35, -0.35, 0.42);
+        const Eigen::Matrix3d R_target = (Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()) *
+                                          Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()))
+                                             .toRotationMatrix();
+        Ipopt::SmartPtr<InverseKinematicsProblem> problem = new InverseKinematicsProblem();
+        problem->set_parameters(model, scene.q0, p_target, R_target, scene.boxes);
+        std::cout << "Kinova Gen3 inverse kinematics: end_effector_link to ("
+                  << p_target.transpose() << "), pointing down, around " << scene.boxes.size()
+                  << " boxes; " << problem->num_constraints() << " constraints\n";
+
+        Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+        app->Options()->SetNumericValue("tol", 1e-8);
+        app->Options()->SetNumericValue("constr_viol_tol", 1e-7);
+        app->Options()->SetStringValue("linear_solver", "mumps");
+        app->Options()->SetNumericValue("max_cpu_time", 60.0);
+        app->Options()->SetIntegerValue("print_level", quiet ? 0 : 5);
+        if (derivative_test) {
+            app->Options()->SetStringValue("derivative_test", "second-order");
+            app->Options()->SetNumericValue("point_perturbation_radius", 0.1);
+            app->Options()->SetIntegerValue("max_iter", 0);
+        }
+        if (app->Initialize() != Ipopt::Solve_Succeeded) {
+            return 1;
+        }
+        const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(problem);
+        if (derivative_test) {
+            return 0;
+        }
+        std::cout << "Ipopt status " << static_cast<int>(status) << ", " << problem->iterations
+                  << " iterations, " << problem->solve_time
+                  << " s\nq = " << problem->solution.transpose() << "\n";
+        problem->pose->compute(problem->solution, false);
+        problem->collision->compute(problem->solution, false);
+        std::cout << "position error " << problem->pose->g.head(3).norm()
+                  << " m, orientation error " << problem->pose->g.tail(3).norm()
+                  << " rad, smallest clearance " << problem->collision->g.minCoeff()
+                  << " m (safety margin 0.01 m)\n";
+        problem->summarize_constraints();
+        return status == Ipopt::Solve_Succeeded && problem->ifFeasible ? 0 : 1;
+    } catch (const RaptorError& e) {
+        std::cerr << "error: " << e.what() << "\n";
+        return 1;
+    }
+}

@@ -1,0 +1,151 @@
+// Kinova Gen3 minimum-torque rest-to-rest motion: a degree-6 Polynomial trajectory over 1 s
+// from one configuration at rest to another at rest (TrajectoryInitialConstraints and
+// TrajectoryTerminalConstraints), minimizing the sum of squared torques on the grid (plus a
+// little jerk), under the user-guide position, velocity and torque limits (position and velocity
+// tightened by 0.02 rad and 0.05 rad/s at the instances, so that they hold between them).
+//
+//   kinova_minimum_torque_trajectory [--urdf PATH] [--output DIR] [--derivative-test] [--quiet]
+//
+// Prints the solve summary and the torque cost against the quintic straight-line motion that
+// starts the solve, checks the solution on a 1000-sample grid and writes DIR/minimum_torque.csv
+// (and .png with gnuplot).
+#include <IpIpoptApplication.hpp>
+#include <filesystem>
+#include <iostream>
+
+#include "KinovaConstants.h"
+#include "RAPTOR.h"
+#include "TrajectoryReport.h"
+
+using namespace RAPTOR;
+
+namespace {
+
+constexpr int DEGREE = 6;
+constexpr double DURATION = 1.0;
+constexpr double POSITION_MARGIN = 0.02;  // rad
+constexpr double VELOCITY_MARGIN = 0.05;  // rad/s
+
+class MinimumTorqueProblem : public Optimizer {
+  public:
+    void set_parameters(std::shared_ptr<const Model> model, const VecX& q_start, const VecX& q_end,
+                        int N) {
+        traj = std::make_shared<Polynomial>(DURATION, N, 7, Chebyshev, DEGREE);
+        dynamics = std::make_shared<InverseDynamics>(model, traj);
+        // The limits hold at the N instances; between them a polynomial pushed against a limit
+        // overshoots a little, so the optimization uses limits tightened by these margins and the
+        // 1000-sample check holds the true ones.
+        const VecX velocity =
+            Eigen::Map<const VecX>(Kinova::VELOCITY_LIMITS, 7).array() - VELOCITY_MARGIN;
+        const VecX lower =
+            Eigen::Map<const VecX>(Kinova::JOINT_LIMITS_LOWER, 7).array() + POSITION_MARGIN;
+        const VecX upper =
+            Eigen::Map<const VecX>(Kinova::JOINT_LIMITS_UPPER, 7).array() - POSITION_MARGIN;
+        add_constraint(std::make_shared<JointLimits>(traj, lower, upper, model->joint_names()));
+        add_constraint(
+            std::make_shared<VelocityLimits>(traj, -velocity, velocity, model->joint_names()));
+        add_constraint(std::make_shared<TorqueLimits>(
+            dynamics, Eigen::Map<const VecX>(Kinova::TORQUE_LIMITS, 7)));
+        add_constraint(std::make_shared<TrajectoryInitialConstraints>(traj, q_start, VecX::Zero(7),
+                                                                      VecX::Zero(7)));
+        add_constraint(std::make_shared<TrajectoryTerminalConstraints>(traj, q_end, VecX::Zero(7),
+                                                                       VecX::Zero(7)));
+        torque = std::make_shared<MinimizeTorque>(dynamics);
+        add_cost(torque, 1.0 / N);
+        // A little smoothing keeps the free coefficients from swinging between instances.
+        add_cost(std::make_shared<MinimizeJerk>(traj), 1e-3);
+        // Start from the quintic straight-line motion (a6 = 0).
+        initial_guess = VecX::Zero(traj->varLength);
+        for (int j = 0; j < 7; j++) {
+            const double d = q_end(j) - q_start(j), T = DURATION;
+            initial_guess(j * (DEGREE + 1)) = q_start(j);
+            initial_guess(j * (DEGREE + 1) + 3) = 10 * d / std::pow(T, 3);
+            initial_guess(j * (DEGREE + 1) + 4) = -15 * d / std::pow(T, 4);
+            initial_guess(j * (DEGREE + 1) + 5) = 6 * d / std::pow(T, 5);
+        }
+    }
+    std::shared_ptr<InverseDynamics> dynamics;
+    std::shared_ptr<MinimizeTorque> torque;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    std::string urdf = std::string(RAPTOR_ROBOTS_DIR) + "/kinova-gen3/gen3.urdf";
+    std::string output = ".";
+    bool derivative_test = false, quiet = false;
+    for (int k = 1; k < argc; k++) {
+        const std::string arg = argv[k];
+        if (arg == "--derivative-test") {
+            derivative_test = true;
+        } else if (arg == "--quiet") {
+            quiet = true;
+        } else if ((arg == "--urdf" || arg == "--output") && k + 1 < argc) {
+            (arg == "--urdf" ? urdf : output) = argv[++k];
+        } else {
+            std::cerr << "usage: " << argv[0]
+                      << " [--urdf PATH] [--output DIR] [--derivative-test] [--quiet]\n";
+            return 2;
+        }
+    }
+    try {
+        const auto model = std::make_shared<const Model>(Model::from_urdf(urdf));
+        const VecX q_start = (VecX(7) << 0.0, 0.3, 0.0, 1.2, 0.0, 1.0, 0.0).finished();
+        const VecX q_end = (VecX(7) << 0.9, -0.4, 0.5, 0.6, -0.4, 0.8, 0.7).finished();
+        Ipopt::SmartPtr<MinimumTorqueProblem> problem = new MinimumTorqueProblem();
+        problem->set_parameters(model, q_start, q_end, derivative_test ? 6 : 24);
+        problem->torque->compute(problem->initial_guess, false);
+        const double straight_cost = problem->torque->f / problem->traj->N;
+        std::cout << "Kinova Gen3 minimum-torque motion over " << DURATION << " s, degree-"
+                  << DEGREE << " polynomials, " << problem->traj->varLength
+                  << " variables\nstraight-line quintic motion: mean "
+                  << "squared torque " << straight_cost << " (N m)^2\n";
+
+        Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+        app->Options()->SetNumericValue("tol", 1e-7);
+        app->Options()->SetNumericValue("constr_viol_tol", 1e-7);
+        app->Options()->SetStringValue("linear_solver", "mumps");
+        app->Options()->SetNumericValue("max_cpu_time", 60.0);
+        app->Options()->SetIntegerValue("print_level", quiet ? 0 : 5);
+        if (derivative_test) {
+            app->Options()->SetStringValue("derivative_test", "second-order");
+            app->Options()->SetNumericValue("point_perturbation_radius", 0.1);
+            app->Options()->SetIntegerValue("max_iter", 0);
+        }
+        if (app->Initialize() != Ipopt::Solve_Succeeded) {
+            return 1;
+        }
+        const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(problem);
+        if (derivative_test) {
+            return 0;
+        }
+        problem->torque->compute(problem->solution, false);
+        const double optimized_cost = problem->torque->f / problem->traj->N;
+        std::cout << "Ipopt status " << static_cast<int>(status) << ", " << problem->iterations
+                  << " iterations, " << problem->solve_time << " s, objective "
+                  << problem->obj_value << "\nmean squared torque " << optimized_cost
+                  << " (N m)^2, " << 100.0 * (1.0 - optimized_cost / straight_cost)
+                  << "% below the straight-line motion\n";
+        problem->summarize_constraints();
+
+        std::filesystem::create_directories(output);
+        examples::FineGridLimits limits;
+        limits.q_lower = Eigen::Map<const VecX>(Kinova::JOINT_LIMITS_LOWER, 7);
+        limits.q_upper = Eigen::Map<const VecX>(Kinova::JOINT_LIMITS_UPPER, 7);
+        limits.velocity = Eigen::Map<const VecX>(Kinova::VELOCITY_LIMITS, 7);
+        limits.torque = Eigen::Map<const VecX>(Kinova::TORQUE_LIMITS, 7);
+        const std::string csv = output + "/minimum_torque.csv";
+        const auto fine = std::make_shared<Polynomial>(DURATION, 1000, 7, Uniform, DEGREE);
+        const examples::FineGridReport report =
+            examples::evaluate_on_fine_grid(model, fine, problem->solution, limits, csv);
+        examples::print_report(report);
+        const bool fine_grid_ok = report.position_margin >= -1e-6 &&
+                                  report.velocity_margin >= -1e-6 && report.torque_margin >= -1e-6;
+        std::cout << "wrote " << csv << "\n";
+        examples::plot_with_gnuplot(csv, output + "/minimum_torque.png", 7, limits);
+        return status == Ipopt::Solve_Succeeded && problem->ifFeasible && fine_grid_ok ? 0 : 1;
+    } catch (const RaptorError& e) {
+        std::cerr << "error: " << e.what() << "\n";
+        return 1;
+    }
+}
