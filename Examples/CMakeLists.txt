@@ -1,3 +1,4 @@
-# Examples find the project's robot descriptions through this definition, so they run from any
-# directory; each takes the URDF path as its first argument to override it.
+# Examples find the project's robot descriptions through RAPTOR_ROBOTS_DIR, so they run from any
+# directory; each takes the URDF path (or a task file) on the command line to use another.
 add_subdirectory(Kinova)
+add_subdirectory(URDF)

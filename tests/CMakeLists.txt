@@ -94,3 +94,25 @@ add_test(NAME example_kinova_collision_avoidance_inverse_kinematics
   COMMAND kinova_collision_avoidance_inverse_kinematics --quiet)
 add_test(NAME example_kinova_minimum_torque_trajectory
   COMMAND kinova_minimum_torque_trajectory --quiet --output ${CMAKE_CURRENT_BINARY_DIR}/out_minimum_torque)
+
+# The URDF planner: both task files solve (Kinova Gen3, Franka Panda), the derivative checker
+# passes on the Panda task, and bad task files give a message naming the field.
+set(TASKS ${PROJECT_SOURCE_DIR}/Examples/URDF/tasks)
+add_test(NAME example_urdf_planner_kinova COMMAND urdf_planner ${TASKS}/kinova_gen3.yaml --quiet
+  --output ${CMAKE_CURRENT_BINARY_DIR}/out_urdf_kinova)
+add_test(NAME example_urdf_planner_panda COMMAND urdf_planner ${TASKS}/franka_panda.yaml --quiet
+  --output ${CMAKE_CURRENT_BINARY_DIR}/out_urdf_panda)
+add_test(NAME example_urdf_planner_panda_derivatives COMMAND urdf_planner ${TASKS}/franka_panda.yaml
+  --derivative-test --N 4)
+set_tests_properties(example_urdf_planner_panda_derivatives PROPERTIES
+  PASS_REGULAR_EXPRESSION "No errors detected by derivative checker")
+foreach(case "missing_goal:missing_goal.yaml: goal: missing" "unknown_frame:robot.end_effector: unknown frame 'gripper_tip'"
+        "wrong_size:start.q: has 6 values, expected 7" "missing_urdf:robot.urdf: missing"
+        "bad_obstacle:obstacles.0..box.half_sizes: missing" "bad_trajectory_type:trajectory.type: 'spline'")
+  string(REPLACE ":" ";" parts "${case}")
+  list(GET parts 0 name)
+  list(SUBLIST parts 1 -1 message_parts)
+  string(REPLACE ";" ":" message "${message_parts}")
+  add_test(NAME urdf_planner_bad_task_${name} COMMAND urdf_planner ${RAPTOR_TEST_DATA_DIR}/tasks/${name}.yaml)
+  set_tests_properties(urdf_planner_bad_task_${name} PROPERTIES PASS_REGULAR_EXPRESSION "${message}")
+endforeach()

@@ -186,3 +186,28 @@ BOOST_AUTO_TEST_CASE(bad_urdfs_give_clear_messages) {
     check_rejected("zero_axis.urdf", "joint 'j1': axis must be a finite non-zero vector");
     check_rejected("negative_damping.urdf", "joint 'j1': damping must be finite and >= 0");
 }
+
+BOOST_AUTO_TEST_CASE(urdf_with_meshes_loads_and_ignores_them) {
+    const Model model = Model::from_urdf(kData + "with_meshes.urdf");
+    BOOST_TEST(model.nv() == 2);
+    BOOST_TEST(std::abs(model.total_mass() - 1.5) < 1e-15);
+}
+
+BOOST_AUTO_TEST_CASE(franka_panda_matches_published_figures) {
+    const Model model =
+        Model::from_urdf(std::string(RAPTOR_ROBOTS_DIR) + "/franka-panda/panda.urdf");
+    BOOST_TEST(model.nv() == 9);  // 7 arm joints and the two prismatic fingers
+    BOOST_TEST(model.joint_names()[3] == "panda_joint4");
+    BOOST_TEST(model.position_upper()(3) == -0.0698);
+    BOOST_TEST(model.effort_limits()(4) == 12.0);
+    BOOST_TEST(model.velocity_limits()(6) == 2.61);
+    BOOST_TEST((model.joint_types()[7] == JointType::Prismatic));
+    BOOST_TEST(model.parents()[8] == 6);  // both fingers hang on the hand (body of joint 7)
+    const double mass = 0.629769 + 4.970684 + 0.646926 + 3.228604 + 3.587895 + 1.225946 + 1.666555 +
+                        0.735522 + 0.73 + 0.015 + 0.015;
+    BOOST_TEST(std::abs(model.total_mass() - mass) < 1e-12);
+    BOOST_TEST(model.frame("panda_hand_tcp").joint == 6);
+    BOOST_TEST(
+        (model.frame("panda_hand_tcp").placement.p - Eigen::Vector3d(0, 0, 0.107 + 0.1034)).norm() <
+        1e-15);
+}

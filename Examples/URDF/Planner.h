@@ -1,0 +1,35 @@
+#ifndef RAPTOR_EXAMPLES_PLANNER_H
+#define RAPTOR_EXAMPLES_PLANNER_H
+
+#include "PlannerTask.h"
+#include "RAPTOR.h"
+
+namespace RAPTOR {
+namespace planner {
+
+/// The trajectory problem of a PlannerTask, for any URDF arm:
+///  - armour: ArmourBezierCurves from the start state; cost |q(T) - goal|^2 (goal q) or the
+///    TargetPose cost of the end effector (goal pose);
+///  - polynomial: Polynomial of the task's degree; the start state as TrajectoryInitialConstraints;
+///    the goal as TrajectoryTerminalConstraints at rest (goal q) or as KinematicsConstraints at
+///    the last instance plus zero final velocity and acceleration (goal pose); cost 1e-4 jerk.
+/// Always: joint position, velocity and torque limits, and collision avoidance of the task's
+/// spheres against its obstacles with its safety margin.
+class Planner : public Optimizer {
+  public:
+    void set_parameters(const PlannerTask& task);
+
+    /// A trajectory of the task's family on another grid.
+    std::shared_ptr<Trajectories> make_trajectory(int N, TimeDiscretization grid) const;
+    /// The straight joint-space motion to the goal configuration (only with a goal q).
+    VecX straight_motion() const;
+
+    PlannerTask task;
+    std::shared_ptr<InverseDynamics> dynamics;
+    std::shared_ptr<CollisionAvoidance> collision;
+};
+
+}  // namespace planner
+}  // namespace RAPTOR
+
+#endif

@@ -1,0 +1,333 @@
+#include "PlannerTask.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "Spatial.h"
+
+namespace RAPTOR {
+namespace planner {
+
+namespace {
+
+class Reader {
+  public:
+    explicit Reader(std::string file) : file_(std::move(file)) {}
+
+    [[noreturn]] void fail(const std::string& field, const std::string& reason) const {
+        throw RaptorError(file_ + ": " + field + ": " + reason);
+    }
+
+    YAML::Node required(const YAML::Node& node, const std::string& key,
+                        const std::string& field) const {
+        if (!node.IsMap() || !node[key]) {
+            fail(field, "missing");
+        }
+        return node[key];
+    }
+
+    double number(const YAML::Node& node, const std::string& field,
+                  bool allow_infinite = false) const {
+        try {
+            const double value = node.as<double>();
+            if (std::isnan(value) || (!allow_infinite && std::isinf(value))) {
+                fail(field, "not a finite number");
+            }
+            return value;
+        } catch (const YAML::Exception&) {
+            fail(field, "expected a number");
+        }
+    }
+
+    VecX vector(const YAML::Node& node, const std::string& field, int size,
+                bool allow_infinite = false) const {
+        if (!node.IsSequence()) {
+            fail(field, "expected a list of " + std::to_string(size) + " numbers");
+        }
+        if (static_cast<int>(node.size()) != size) {
+            fail(field, "has " + std::to_string(node.size()) + " values, expected " +
+                            std::to_string(size));
+        }
+        VecX out(size);
+        for (int k = 0; k < size; k++) {
+            out(k) = number(node[k], field + "[" + std::to_string(k) + "]", allow_infinite);
+        }
+        return out;
+    }
+
+    std::string text(const YAML::Node& node, const std::string& field) const {
+        try {
+            return node.as<std::string>();
+        } catch (const YAML::Exception&) {
+            fail(field, "expected a string");
+        }
+    }
+
+    Eigen::Matrix3d rotation(const YAML::Node& node, const std::string& field) const {
+        const VecX rpy = vector(node, field, 3);
+        return rpy_to_rotation(rpy(0), rpy(1), rpy(2));
+    }
+
+  private:
+    std::string file_;
+};
+
+}  // namespace
+
+std::vector<CollisionSphere> automatic_spheres(const Model& model, double radius, double spacing) {
+    std::vector<CollisionSphere> spheres;
+    for (int body = 0; body < model.nv(); body++) {
+        std::vector<Eigen::Vector3d> ends;
+        for (int child = 0; child < model.nv(); child++) {
+            if (model.parents()[child] == body) {
+                ends.push_back(model.joint_placements()[child].p);
+            }
+        }
+        for (const Frame& frame : model.frames()) {
+            if (frame.joint == body) {
+                ends.push_back(frame.placement.p);
+            }
+        }
+        const std::string& link = model.body_names()[body];
+        int count = 0;
+        for (const Eigen::Vector3d& end : ends) {
+            if (end.norm() < 1e-6) {
+                continue;
+            }
+            const int n = static_cast<int>(std::ceil(end.norm() / spacing)) + 1;
+            for (int k = count == 0 ? 0 : 1; k < n; k++) {  // the origin sphere once per body
+                spheres.push_back({link, end * (static_cast<double>(k) / (n - 1)), radius,
+                                   link + "_" + std::to_string(count++)});
+            }
+        }
+        if (count == 0) {
+            spheres.push_back({link, Eigen::Vector3d::Zero(), radius, link + "_0"});
+        }
+    }
+    return spheres;
+}
+
+PlannerTask load_task(const std::string& path) {
+    PlannerTask task;
+    task.file = path;
+    Reader read(path);
+    YAML::Node root;
+    try {
+        root = YAML::LoadFile(path);
+    } catch (const YAML::BadFile&) {
+        throw RaptorError(path + ": cannot open the task file");
+    } catch (const YAML::Exception& e) {
+        throw RaptorError(path + ": not valid YAML: " + e.what());
+    }
+    if (!root.IsMap()) {
+        throw RaptorError(path + ": expected a YAML map at the top level");
+    }
+
+    const YAML::Node robot = read.required(root, "robot", "robot");
+    const std::string urdf = read.text(read.required(robot, "urdf", "robot.urdf"), "robot.urdf");
+    // Relative paths are relative to the task file; "ROBOTS/" is the project's Robots folder.
+    const std::string robots_prefix = "ROBOTS/";
+    if (urdf.rfind(robots_prefix, 0) == 0) {
+        task.urdf = std::string(RAPTOR_ROBOTS_DIR) + "/" + urdf.substr(robots_prefix.size());
+    } else if (std::filesystem::path(urdf).is_absolute()) {
+        task.urdf = urdf;
+    } else {
+        task.urdf = (std::filesystem::path(path).parent_path() / urdf).string();
+    }
+    try {
+        task.model = std::make_shared<const Model>(Model::from_urdf(task.urdf));
+    } catch (const RaptorError& e) {
+        read.fail("robot.urdf", e.what());
+    }
+    const Model& model = *task.model;
+    const int n = model.nv();
+    task.end_effector =
+        read.text(read.required(robot, "end_effector", "robot.end_effector"), "robot.end_effector");
+    try {
+        model.frame_id(task.end_effector);
+    } catch (const RaptorError&) {
+        read.fail("robot.end_effector",
+                  "unknown frame '" + task.end_effector + "' in " + task.urdf);
+    }
+
+    if (root["trajectory"]) {
+        const YAML::Node t = root["trajectory"];
+        if (t["type"]) {
+            task.trajectory = read.text(t["type"], "trajectory.type");
+            if (task.trajectory != "armour" && task.trajectory != "polynomial") {
+                read.fail("trajectory.type",
+                          "'" + task.trajectory + "', expected armour or polynomial");
+            }
+        }
+        if (t["duration"]) {
+            task.duration = read.number(t["duration"], "trajectory.duration");
+            if (!(task.duration > 0)) {
+                read.fail("trajectory.duration", "must be > 0");
+            }
+        }
+        if (t["instances"]) {
+            task.instances = static_cast<int>(read.number(t["instances"], "trajectory.instances"));
+            if (task.instances < 2) {
+                read.fail("trajectory.instances", "must be >= 2");
+            }
+        }
+        if (t["degree"]) {
+            task.degree = static_cast<int>(read.number(t["degree"], "trajectory.degree"));
+            if (task.degree < 5) {
+                read.fail("trajectory.degree",
+                          "must be >= 5 (start and goal states need 6 coefficients)");
+            }
+        }
+    }
+
+    const YAML::Node start = read.required(root, "start", "start");
+    task.q0 = read.vector(read.required(start, "q", "start.q"), "start.q", n);
+    task.q_d0 = start["q_d"] ? read.vector(start["q_d"], "start.q_d", n) : VecX::Zero(n);
+    task.q_dd0 = start["q_dd"] ? read.vector(start["q_dd"], "start.q_dd", n) : VecX::Zero(n);
+
+    const YAML::Node goal = read.required(root, "goal", "goal");
+    if (goal["q"]) {
+        task.goal_q = read.vector(goal["q"], "goal.q", n);
+    } else if (goal["pose"]) {
+        const YAML::Node pose = goal["pose"];
+        task.goal_position = Eigen::Vector3d(read.vector(
+            read.required(pose, "position", "goal.pose.position"), "goal.pose.position", 3));
+        if (pose["rpy"]) {
+            task.goal_rotation = read.rotation(pose["rpy"], "goal.pose.rpy");
+        }
+        if (pose["position_tolerance"]) {
+            task.position_tolerance =
+                read.number(pose["position_tolerance"], "goal.pose.position_tolerance");
+        }
+        if (pose["rotation_tolerance"]) {
+            task.rotation_tolerance =
+                read.number(pose["rotation_tolerance"], "goal.pose.rotation_tolerance");
+        }
+    } else {
+        read.fail("goal", "needs q (a configuration) or pose (position and optionally rpy)");
+    }
+
+    task.position_lower = model.position_lower();
+    task.position_upper = model.position_upper();
+    task.velocity_limit = model.velocity_limits();
+    task.torque_limit = model.effort_limits();
+    if (root["limits"]) {
+        const YAML::Node limits = root["limits"];
+        if (limits["position_lower"]) {
+            task.position_lower =
+                read.vector(limits["position_lower"], "limits.position_lower", n, true);
+        }
+        if (limits["position_upper"]) {
+            task.position_upper =
+                read.vector(limits["position_upper"], "limits.position_upper", n, true);
+        }
+        if (limits["velocity"]) {
+            task.velocity_limit = read.vector(limits["velocity"], "limits.velocity", n);
+        }
+        if (limits["torque"]) {
+            task.torque_limit = read.vector(limits["torque"], "limits.torque", n);
+        }
+    }
+    for (int j = 0; j < n; j++) {
+        if (task.position_lower(j) > task.position_upper(j)) {
+            read.fail("limits",
+                      "joint " + model.joint_names()[j] + " has lower position limit above upper");
+        }
+        if (!(task.velocity_limit(j) > 0) || !(task.torque_limit(j) > 0)) {
+            read.fail("limits",
+                      "joint " + model.joint_names()[j] + " needs velocity and torque limits > 0");
+        }
+    }
+
+    if (root["obstacles"]) {
+        const YAML::Node obstacles = root["obstacles"];
+        if (!obstacles.IsSequence()) {
+            read.fail("obstacles", "expected a list");
+        }
+        for (size_t k = 0; k < obstacles.size(); k++) {
+            const std::string field = "obstacles[" + std::to_string(k) + "]";
+            const YAML::Node o = obstacles[k];
+            const std::string name =
+                o["name"] ? read.text(o["name"], field + ".name") : "obstacle_" + std::to_string(k);
+            if (o["box"]) {
+                BoxObstacle box;
+                box.name = name;
+                box.center = read.vector(read.required(o["box"], "center", field + ".box.center"),
+                                         field + ".box.center", 3);
+                box.half_sizes =
+                    read.vector(read.required(o["box"], "half_sizes", field + ".box.half_sizes"),
+                                field + ".box.half_sizes", 3);
+                if (o["box"]["rpy"]) {
+                    box.rotation = read.rotation(o["box"]["rpy"], field + ".box.rpy");
+                }
+                if (!(box.half_sizes.minCoeff() > 0)) {
+                    read.fail(field + ".box.half_sizes", "must be > 0");
+                }
+                task.boxes.push_back(box);
+            } else if (o["sphere"]) {
+                SphereObstacle s;
+                s.name = name;
+                s.center =
+                    read.vector(read.required(o["sphere"], "center", field + ".sphere.center"),
+                                field + ".sphere.center", 3);
+                s.radius =
+                    read.number(read.required(o["sphere"], "radius", field + ".sphere.radius"),
+                                field + ".sphere.radius");
+                task.sphere_obstacles.push_back(s);
+            } else {
+                read.fail(field, "needs box or sphere");
+            }
+        }
+    }
+
+    double radius = 0.06, spacing = 0.08;
+    if (root["collision_spheres"]) {
+        const YAML::Node cs = root["collision_spheres"];
+        if (cs.IsMap()) {
+            if (cs["radius"]) {
+                radius = read.number(cs["radius"], "collision_spheres.radius");
+            }
+            if (cs["spacing"]) {
+                spacing = read.number(cs["spacing"], "collision_spheres.spacing");
+            }
+        } else if (cs.IsSequence()) {
+            for (size_t k = 0; k < cs.size(); k++) {
+                const std::string field = "collision_spheres[" + std::to_string(k) + "]";
+                CollisionSphere s;
+                s.frame =
+                    read.text(read.required(cs[k], "frame", field + ".frame"), field + ".frame");
+                try {
+                    model.frame_id(s.frame);
+                } catch (const RaptorError&) {
+                    read.fail(field + ".frame", "unknown frame '" + s.frame + "' in " + task.urdf);
+                }
+                s.center = cs[k]["center"] ? read.vector(cs[k]["center"], field + ".center", 3)
+                                           : VecX::Zero(3);
+                s.radius = read.number(read.required(cs[k], "radius", field + ".radius"),
+                                       field + ".radius");
+                s.name = s.frame + "#" + std::to_string(k);
+                task.spheres.push_back(s);
+            }
+        } else {
+            read.fail("collision_spheres", "expected {radius, spacing} or a list of spheres");
+        }
+    }
+    if (!(radius > 0) || !(spacing > 0)) {
+        read.fail("collision_spheres", "radius and spacing must be > 0");
+    }
+    if (task.spheres.empty()) {
+        task.spheres = automatic_spheres(model, radius, spacing);
+    }
+    if (root["safety_margin"]) {
+        task.safety_margin = read.number(root["safety_margin"], "safety_margin");
+    }
+    if (root["output"]) {
+        task.output = read.text(root["output"], "output");
+    }
+    return task;
+}
+
+}  // namespace planner
+}  // namespace RAPTOR

@@ -1,0 +1,54 @@
+#ifndef RAPTOR_EXAMPLES_PLANNER_TASK_H
+#define RAPTOR_EXAMPLES_PLANNER_TASK_H
+
+// A planning task for any URDF arm, read from a YAML file (see README.md for the format).
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "CollisionAvoidance.h"
+#include "Model.h"
+
+namespace RAPTOR {
+namespace planner {
+
+struct PlannerTask {
+    std::string file;  // the task file, for messages
+    std::string urdf;  // resolved path
+    std::shared_ptr<const Model> model;
+    std::string end_effector;
+
+    std::string trajectory = "armour";  // "armour" or "polynomial"
+    double duration = 1.0;
+    int instances = 16;
+    int degree = 7;
+
+    VecX q0, q_d0, q_dd0;
+    std::optional<VecX> goal_q;
+    std::optional<Eigen::Vector3d> goal_position;
+    std::optional<Eigen::Matrix3d> goal_rotation;
+    double position_tolerance = 1e-3, rotation_tolerance = 1e-2;
+
+    VecX position_lower, position_upper, velocity_limit, torque_limit;
+    std::vector<BoxObstacle> boxes;
+    std::vector<SphereObstacle> sphere_obstacles;
+    std::vector<CollisionSphere> spheres;
+    double safety_margin = 0.02;
+    std::string output = ".";
+};
+
+/// Reads and checks a task file: every problem raises RaptorError "<file>: <field>: <reason>"
+/// (missing field, wrong number of values, unknown frame, a URDF that does not load, ...).
+PlannerTask load_task(const std::string& path);
+
+/// Spheres along each body's segments: from the body's frame origin to each child joint and to
+/// each frame welded to it, at most `spacing` apart, all of `radius`; a body with no segment gets
+/// one sphere at its origin.
+std::vector<CollisionSphere> automatic_spheres(const Model& model, double radius, double spacing);
+
+}  // namespace planner
+}  // namespace RAPTOR
+
+#endif
