@@ -74,6 +74,8 @@ if(RAPTOR_BUILD_EXAMPLES)
   add_subdirectory(Examples)
 endif()
 
+add_subdirectory(benchmarks)
+
 if(RAPTOR_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -70,7 +70,8 @@ void InverseDynamics::weighted_hessian(const VecX& z,
 void InverseDynamics::compute(const VecX& z, bool compute_derivatives, bool compute_hessian) {
     compute_derivatives = compute_derivatives || compute_hessian;
     const int level = compute_hessian ? 3 : (compute_derivatives ? 2 : 1);
-    traj->compute(z, compute_derivatives, compute_hessian);
+    // Linear trajectories have zero Hessians: never ask for (or store) them.
+    traj->compute(z, compute_derivatives, compute_hessian && !traj->hessian_is_zero());
     if (cached_level_ >= level && z == cached_z_) {
         return;
     }

@@ -414,14 +414,18 @@ std::string Model::summary() const {
     out << "Model '" << name_ << "' from " << source_ << "\n";
     out << "  nq = " << nq() << ", nv = " << nv() << ", total mass = " << total_mass()
         << " kg, gravity = (" << gravity_.transpose() << ")\n";
-    out << "  " << std::left << std::setw(4) << "#" << std::setw(14) << "joint" << std::setw(11)
+    size_t width = 6;
+    for (const auto& name : joint_names_) {
+        width = std::max(width, name.size() + 2);
+    }
+    out << "  " << std::left << std::setw(4) << "#" << std::setw(width) << "joint" << std::setw(11)
         << "type" << std::setw(8) << "parent" << std::setw(10) << "lower" << std::setw(10)
         << "upper" << std::setw(10) << "velocity" << std::setw(9) << "effort" << std::setw(9)
         << "mass"
         << "body\n";
     out << std::fixed << std::setprecision(4);
     for (int i = 0; i < nv_; i++) {
-        out << "  " << std::setw(4) << i << std::setw(14) << joint_names_[i] << std::setw(11)
+        out << "  " << std::setw(4) << i << std::setw(width) << joint_names_[i] << std::setw(11)
             << RAPTOR::to_string(joint_types_[i]) << std::setw(8) << parents_[i] << std::setw(10)
             << position_lower_(i) << std::setw(10) << position_upper_(i) << std::setw(10)
             << velocity_limits_(i) << std::setw(9) << effort_limits_(i) << std::setw(9)

@@ -116,3 +116,11 @@ foreach(case "missing_goal:missing_goal.yaml: goal: missing" "unknown_frame:robo
   add_test(NAME urdf_planner_bad_task_${name} COMMAND urdf_planner ${RAPTOR_TEST_DATA_DIR}/tasks/${name}.yaml)
   set_tests_properties(urdf_planner_bad_task_${name} PROPERTIES PASS_REGULAR_EXPRESSION "${message}")
 endforeach()
+
+# Benchmarks are not pass/fail; these smoke tests only keep them building and running.
+add_test(NAME benchmark_smoke_instruction_counts COMMAND raptor_instruction_counts rnea_weighted_hessian 3)
+add_test(NAME benchmark_smoke_reference_scene COMMAND raptor_reference_scene 1)
+if(TARGET raptor_benchmarks)
+  add_test(NAME benchmark_smoke_google_benchmark COMMAND raptor_benchmarks
+    --benchmark_filter=BM_Rnea$|BM_FrameJacobian|BM_ConstraintBlock/3 --benchmark_min_time=0.001)
+endif()

@@ -1,0 +1,166 @@
+// Google Benchmark timings (noisy on shared machines: compare ratios within one run, and use
+// count_instructions.sh for stable figures). Kinova Gen3, random states.
+//
+//   raptor_benchmarks [--benchmark_filter=REGEX] [--benchmark_min_time=SECONDS]
+#include <IpIpoptApplication.hpp>
+#include <benchmark/benchmark.h>
+
+#include <random>
+
+#include "KinovaCollisionSpheres.h"
+#include "KinovaConstants.h"
+#include "KinovaTrajectoryOptimizer.h"
+#include "RAPTOR.h"
+
+using namespace RAPTOR;
+
+namespace {
+
+std::shared_ptr<const Model> kinova() {
+    static const auto model = std::make_shared<const Model>(
+        Model::from_urdf(std::string(RAPTOR_ROBOTS_DIR) + "/kinova-gen3/gen3.urdf"));
+    return model;
+}
+
+struct States {
+    std::vector<VecX> q, v, a, lambda;
+    explicit States(int n, int count = 16) {
+        std::mt19937 rng(1);
+        std::uniform_real_distribution<double> u(-1.0, 1.0);
+        for (int k = 0; k < count; k++) {
+            q.push_back(VecX::NullaryExpr(n, [&]() { return 3.0 * u(rng); }));
+            v.push_back(VecX::NullaryExpr(n, [&]() { return 2.0 * u(rng); }));
+            a.push_back(VecX::NullaryExpr(n, [&]() { return 4.0 * u(rng); }));
+            lambda.push_back(VecX::NullaryExpr(n, [&]() { return u(rng); }));
+        }
+    }
+};
+
+void BM_Rnea(benchmark::State& state) {
+    Rnea solver(kinova());
+    States s(7);
+    int k = 0;
+    for (auto _ : state) {
+        solver.compute(s.q[k % 16], s.v[k % 16], s.a[k % 16]);
+        benchmark::DoNotOptimize(solver.tau.data());
+        k++;
+    }
+}
+BENCHMARK(BM_Rnea);
+
+void BM_RneaDerivatives(benchmark::State& state) {
+    RneaDerivatives solver(kinova());
+    States s(7);
+    int k = 0;
+    for (auto _ : state) {
+        solver.compute(s.q[k % 16], s.v[k % 16], s.a[k % 16]);
+        benchmark::DoNotOptimize(solver.dtau_dq.data());
+        k++;
+    }
+}
+BENCHMARK(BM_RneaDerivatives);
+
+void BM_RneaWeightedHessian(benchmark::State& state) {
+    RneaSecondDerivatives solver(kinova());
+    States s(7);
+    int k = 0;
+    for (auto _ : state) {
+        solver.compute_weighted(s.q[k % 16], s.v[k % 16], s.a[k % 16], s.lambda[k % 16]);
+        benchmark::DoNotOptimize(solver.H_qq.data());
+        k++;
+    }
+}
+BENCHMARK(BM_RneaWeightedHessian);
+
+void BM_RneaSecondOrderTensors(benchmark::State& state) {
+    RneaSecondDerivatives solver(kinova());
+    States s(7);
+    int k = 0;
+    for (auto _ : state) {
+        solver.compute(s.q[k % 16], s.v[k % 16], s.a[k % 16]);
+        benchmark::DoNotOptimize(solver.d2tau_dq2[0].data());
+        k++;
+    }
+}
+BENCHMARK(BM_RneaSecondOrderTensors);
+
+void BM_FrameJacobian(benchmark::State& state) {
+    FrameKinematics fk(kinova(), "end_effector_link");
+    States s(7);
+    int k = 0;
+    for (auto _ : state) {
+        fk.compute(s.q[k % 16], true, false);
+        benchmark::DoNotOptimize(fk.jacobian_position.data());
+        k++;
+    }
+}
+BENCHMARK(BM_FrameJacobian);
+
+/// Trajectory-level inverse dynamics with Hessian, N = 16: a fresh z each call.
+void BM_InverseDynamicsHessianN16(benchmark::State& state) {
+    auto traj = std::make_shared<Polynomial>(1.0, 16, 7, Chebyshev, 5);
+    InverseDynamics id(kinova(), traj);
+    States s(traj->varLength);
+    int k = 0;
+    for (auto _ : state) {
+        id.compute(s.q[k % 16] * 0.3, true, true);
+        benchmark::DoNotOptimize(id.ptau_pz_pz(0, 0).data());
+        k++;
+    }
+}
+BENCHMARK(BM_InverseDynamicsHessianN16)->Unit(benchmark::kMillisecond);
+
+/// Each constraint block of the Kinova trajectory problem: values and Jacobian, then the
+/// weighted Hessian, at a fresh z each call.
+void BM_ConstraintBlock(benchmark::State& state) {
+    Kinova::TrajectoryOptimizer problem;
+    problem.set_parameters(kinova(), Kinova::TrajectoryTask::default_scene());
+    Constraints& block = *problem.constraints[state.range(0)];
+    state.SetLabel(block.name);
+    block.compute_bounds();
+    States s(7);
+    MatX H = MatX::Zero(block.varLength, block.varLength);
+    VecX lambda = VecX::Ones(block.m);
+    int k = 0;
+    for (auto _ : state) {
+        const VecX z = problem.task.q0 + 0.1 * s.lambda[k % 16];
+        block.compute(z, true, false);
+        block.weighted_hessian(z, lambda, H);
+        benchmark::DoNotOptimize(H.data());
+        k++;
+    }
+}
+BENCHMARK(BM_ConstraintBlock)->DenseRange(0, 3)->Unit(benchmark::kMicrosecond);
+
+void solve(benchmark::State& state, Ipopt::SmartPtr<Optimizer> problem, double tol) {
+    Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+    app->Options()->SetNumericValue("tol", tol);
+    app->Options()->SetNumericValue("constr_viol_tol", tol);
+    app->Options()->SetStringValue("linear_solver", "mumps");
+    app->Options()->SetStringValue("mu_strategy", "adaptive");
+    app->Options()->SetIntegerValue("print_level", 0);
+    app->Initialize();
+    app->OptimizeTNLP(problem);
+    double callbacks = 0.0;
+    for (const auto& entry : problem->timing) {
+        callbacks += entry.seconds;
+    }
+    state.counters["iterations"] = problem->iterations;
+    state.counters["callbacks_share"] = callbacks / problem->solve_time;
+}
+
+void BM_SolveKinovaTrajectory(benchmark::State& state) {
+    for (auto _ : state) {
+        Kinova::TrajectoryTask task = Kinova::TrajectoryTask::default_scene();
+        task.polynomial = state.range(0) == 1;
+        Ipopt::SmartPtr<Kinova::TrajectoryOptimizer> problem = new Kinova::TrajectoryOptimizer();
+        problem->set_parameters(kinova(), task);
+        solve(state, Ipopt::SmartPtr<Optimizer>(GetRawPtr(problem)), 1e-6);
+    }
+    state.SetLabel(state.range(0) == 1 ? "polynomial" : "armour");
+}
+BENCHMARK(BM_SolveKinovaTrajectory)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+}  // namespace
+
+BENCHMARK_MAIN();

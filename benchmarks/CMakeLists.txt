@@ -1,0 +1,22 @@
+# Benchmarks are never part of the tests' pass/fail; a smoke test only runs each binary briefly so
+# that they keep building and running.
+add_executable(raptor_instruction_counts InstructionCounts.cpp)
+target_link_libraries(raptor_instruction_counts PRIVATE RAPTOR::raptor)
+target_compile_definitions(raptor_instruction_counts PRIVATE RAPTOR_ROBOTS_DIR="${RAPTOR_ROBOTS_DIR}")
+target_compile_options(raptor_instruction_counts PRIVATE -Wall -Wextra)
+
+add_executable(raptor_reference_scene ReferenceScene.cpp)
+target_link_libraries(raptor_reference_scene PRIVATE RAPTOR::raptor)
+target_include_directories(raptor_reference_scene PRIVATE ${PROJECT_SOURCE_DIR}/Examples/Kinova)
+target_compile_definitions(raptor_reference_scene PRIVATE RAPTOR_ROBOTS_DIR="${RAPTOR_ROBOTS_DIR}")
+target_compile_options(raptor_reference_scene PRIVATE -Wall -Wextra)
+
+find_package(benchmark QUIET)
+if(benchmark_FOUND AND RAPTOR_BUILD_EXAMPLES)
+  add_executable(raptor_benchmarks Benchmarks.cpp)
+  target_link_libraries(raptor_benchmarks PRIVATE kinova_trajectory_problem benchmark::benchmark)
+  target_compile_definitions(raptor_benchmarks PRIVATE RAPTOR_ROBOTS_DIR="${RAPTOR_ROBOTS_DIR}")
+  target_compile_options(raptor_benchmarks PRIVATE -Wall -Wextra)
+else()
+  message(STATUS "Google Benchmark (libbenchmark-dev) not found: raptor_benchmarks is not built")
+endif()

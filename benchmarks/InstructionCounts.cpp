@@ -1,0 +1,78 @@
+// Runs one algorithm a given number of times on random Kinova Gen3 states, for instruction
+// counting with callgrind: count_instructions.sh runs it with two iteration counts and divides
+// the difference of the totals by the difference of the counts, which removes start-up costs.
+//
+//   raptor_instruction_counts ALGORITHM ITERATIONS
+#include <iostream>
+#include <random>
+#include <string>
+
+#include "RAPTOR.h"
+
+using namespace RAPTOR;
+
+int main(int argc, char** argv) {
+    if (argc != 3) {
+        std::cerr << "usage: " << argv[0] << " ALGORITHM ITERATIONS\n";
+        return 2;
+    }
+    const std::string algorithm = argv[1];
+    const int iterations = std::atoi(argv[2]);
+    const auto model = std::make_shared<const Model>(
+        Model::from_urdf(std::string(RAPTOR_ROBOTS_DIR) + "/kinova-gen3/gen3.urdf"));
+    const int n = model->nv();
+    std::mt19937 rng(1);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    // A small pool of random states, cycled, so that every call works on fresh numbers.
+    const int pool = 16;
+    std::vector<VecX> q(pool), v(pool), a(pool), lambda(pool);
+    for (int k = 0; k < pool; k++) {
+        q[k] = VecX::NullaryExpr(n, [&]() { return 3.0 * u(rng); });
+        v[k] = VecX::NullaryExpr(n, [&]() { return 2.0 * u(rng); });
+        a[k] = VecX::NullaryExpr(n, [&]() { return 4.0 * u(rng); });
+        lambda[k] = VecX::NullaryExpr(n, [&]() { return u(rng); });
+    }
+    double sink = 0.0;
+    if (algorithm == "rnea") {
+        Rnea solver(model);
+        for (int it = 0; it < iterations; it++) {
+            solver.compute(q[it % pool], v[it % pool], a[it % pool]);
+            sink += solver.tau(0);
+        }
+    } else if (algorithm == "rnea_derivatives") {
+        RneaDerivatives solver(model);
+        for (int it = 0; it < iterations; it++) {
+            solver.compute(q[it % pool], v[it % pool], a[it % pool]);
+            sink += solver.dtau_dq(0, 0);
+        }
+    } else if (algorithm == "rnea_weighted_hessian") {
+        RneaSecondDerivatives solver(model);
+        for (int it = 0; it < iterations; it++) {
+            solver.compute_weighted(q[it % pool], v[it % pool], a[it % pool], lambda[it % pool]);
+            sink += solver.H_qq(0, 0);
+        }
+    } else if (algorithm == "rnea_second_order_tensors") {
+        RneaSecondDerivatives solver(model);
+        for (int it = 0; it < iterations; it++) {
+            solver.compute(q[it % pool], v[it % pool], a[it % pool]);
+            sink += solver.d2tau_dq2[0](0, 0);
+        }
+    } else if (algorithm == "frame_jacobian") {
+        FrameKinematics fk(model, "end_effector_link");
+        for (int it = 0; it < iterations; it++) {
+            fk.compute(q[it % pool], true, false);
+            sink += fk.jacobian_position(0, 0);
+        }
+    } else if (algorithm == "frame_hessian") {
+        FrameKinematics fk(model, "end_effector_link");
+        for (int it = 0; it < iterations; it++) {
+            fk.compute(q[it % pool], true, true);
+            sink += fk.hessian_position[0](0, 0);
+        }
+    } else {
+        std::cerr << "unknown algorithm '" << algorithm << "'\n";
+        return 2;
+    }
+    std::cout << "checksum " << sink << "\n";
+    return 0;
+}

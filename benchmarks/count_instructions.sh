@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# Instructions per call of each single-configuration algorithm on the Kinova Gen3, counted with
+# callgrind (repeatable, unlike timings on a shared machine). Each algorithm runs twice, with
+# ITER1 and ITER2 calls; per call = (I(ITER2) - I(ITER1)) / (ITER2 - ITER1).
+#
+#   benchmarks/count_instructions.sh [BUILD_DIR]      (default: build)
+set -euo pipefail
+build=${1:-build}
+exe="$build/benchmarks/raptor_instruction_counts"
+ITER1=${ITER1:-200}
+ITER2=${ITER2:-1200}
+if ! command -v valgrind > /dev/null; then
+  echo "valgrind is not installed (apt-get install valgrind)" >&2
+  exit 1
+fi
+count() {
+  local out
+  out=$(valgrind --tool=callgrind --callgrind-out-file=/dev/null "$exe" "$1" "$2" 2>&1 | grep -E "Collected" | awk '{print $4}' | tr -d ,)
+  echo "$out"
+}
+printf "%-28s %14s\n" "algorithm" "instructions/call"
+for algorithm in rnea rnea_derivatives rnea_weighted_hessian rnea_second_order_tensors frame_jacobian frame_hessian; do
+  i1=$(count "$algorithm" "$ITER1")
+  i2=$(count "$algorithm" "$ITER2")
+  printf "%-28s %14d\n" "$algorithm" $(( (i2 - i1) / (ITER2 - ITER1) ))
+done
