@@ -173,7 +173,9 @@ void CollisionAvoidance::evaluate(const VecX& z, bool compute_derivatives, bool 
 }
 
 void CollisionAvoidance::weighted_hessian(const VecX& z, const VecX& lambda, MatX& H) {
-    check_size(name + "::weighted_hessian", "lambda", lambda.size(), m);
+    if (lambda.size() != m) {
+        check_size(name + "::weighted_hessian", "lambda", lambda.size(), m);
+    }
     for (auto& center : centers) {
         center->compute(z, true, true);
     }

@@ -20,8 +20,10 @@ Constraints::Constraints(std::string name_in, int m_in, int varLength_in)
 }
 
 void Constraints::compute(const VecX& z, bool compute_derivatives, bool compute_hessian) {
-    check_size(name + "::compute", "z", z.size(), varLength);
-    check_finite(name + "::compute", "z", z);
+    if (z.size() != varLength || !z.allFinite()) {
+        check_size(name + "::compute", "z", z.size(), varLength);
+        check_finite(name + "::compute", "z", z);
+    }
     compute_derivatives = compute_derivatives || compute_hessian;
     const int level = compute_hessian ? 3 : (compute_derivatives ? 2 : 1);
     if (cached_level_ >= level && z == cached_z_) {
@@ -57,7 +59,9 @@ void Constraints::compute_bounds() {
 }
 
 void Constraints::weighted_hessian(const VecX& z, const VecX& lambda, MatX& H) {
-    check_size(name + "::weighted_hessian", "lambda", lambda.size(), m);
+    if (lambda.size() != m) {
+        check_size(name + "::weighted_hessian", "lambda", lambda.size(), m);
+    }
     compute(z, true, true);
     for (int k = 0; k < m; k++) {
         if (lambda(k) != 0.0) {

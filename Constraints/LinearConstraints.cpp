@@ -35,7 +35,9 @@ void LinearConstraints::evaluate(const VecX& z, bool, bool) {
 }
 
 void LinearConstraints::weighted_hessian(const VecX&, const VecX& lambda, MatX&) {
-    check_size(name + "::weighted_hessian", "lambda", lambda.size(), m);
+    if (lambda.size() != m) {
+        check_size(name + "::weighted_hessian", "lambda", lambda.size(), m);
+    }
 }
 
 void LinearConstraints::fill_bounds() {

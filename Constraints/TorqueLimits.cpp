@@ -91,7 +91,9 @@ void TorqueLimits::evaluate(const VecX& z, bool compute_derivatives, bool comput
 }
 
 void TorqueLimits::weighted_hessian(const VecX& z, const VecX& lambda, MatX& H) {
-    check_size(name + "::weighted_hessian", "lambda", lambda.size(), m);
+    if (lambda.size() != m) {
+        check_size(name + "::weighted_hessian", "lambda", lambda.size(), m);
+    }
     for (int i = 0; i < lambda_per_instance_.size(); i++) {
         lambda_per_instance_(i).setZero();
     }

@@ -89,7 +89,9 @@ void TrajectoryLimits::evaluate(const VecX& z, bool compute_derivatives, bool co
 }
 
 void TrajectoryLimits::weighted_hessian(const VecX& z, const VecX& lambda, MatX& H) {
-    check_size(name + "::weighted_hessian", "lambda", lambda.size(), m);
+    if (lambda.size() != m) {
+        check_size(name + "::weighted_hessian", "lambda", lambda.size(), m);
+    }
     if (traj->hessian_is_zero()) {
         return;
     }

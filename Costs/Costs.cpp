@@ -12,8 +12,10 @@ Costs::Costs(std::string name_in, int varLength_in)
 }
 
 void Costs::compute(const VecX& z, bool compute_derivatives, bool compute_hessian) {
-    check_size(name + "::compute", "z", z.size(), varLength);
-    check_finite(name + "::compute", "z", z);
+    if (z.size() != varLength || !z.allFinite()) {
+        check_size(name + "::compute", "z", z.size(), varLength);
+        check_finite(name + "::compute", "z", z);
+    }
     compute_derivatives = compute_derivatives || compute_hessian;
     const int level = compute_hessian ? 3 : (compute_derivatives ? 2 : 1);
     if (cached_level_ >= level && z == cached_z_) {

@@ -13,6 +13,8 @@ FrameKinematics::FrameKinematics(std::shared_ptr<const Model> model_in,
         throw RaptorError("FrameKinematics: model is null");
     }
     frame_id = model->frame_id(frame_name);
+    frame_joint_ = model->frames()[frame_id].joint;
+    frame_in_body_ = model->frames()[frame_id].placement * offset;
     for (int k = model->frames()[frame_id].joint; k >= 0; k = model->parents()[k]) {
         chain.insert(chain.begin(), k);
     }
@@ -38,12 +40,13 @@ void FrameKinematics::compute(const VecX& q, bool compute_derivatives, bool comp
     for (int k : chain) {
         const Transform X = joint_transform(*model, k, q(k));
         X_world_[k] = parent < 0 ? X : X_world_[parent] * X;
-        axis_world_[k] = X_world_[k].R * model->joint_axes()[k];
+        const Eigen::Vector3d& axis = model->joint_axes()[k];
+        axis_world_[k] = axis == Eigen::Vector3d::UnitZ() ? Eigen::Vector3d(X_world_[k].R.col(2))
+                                                          : Eigen::Vector3d(X_world_[k].R * axis);
         parent = k;
     }
-    const Frame& frame = model->frames()[frame_id];
     const Transform pose =
-        (frame.joint < 0 ? frame.placement : X_world_[frame.joint] * frame.placement) * offset;
+        frame_joint_ < 0 ? frame_in_body_ : X_world_[frame_joint_] * frame_in_body_;
     position = pose.p;
     rotation = pose.R;
     if (!compute_derivatives) {

@@ -51,6 +51,8 @@ class FrameKinematics {
     MatX jacobian_rpy;  // 3 x nv
 
   private:
+    int frame_joint_ = -1;     // the body carrying the frame
+    Transform frame_in_body_;  // frame placement times offset, composed once
     std::vector<Transform> X_world_;
     std::vector<Eigen::Vector3d> axis_world_;
 };

@@ -1,5 +1,7 @@
 #include "JointTransforms.h"
 
+#include <cmath>
+
 namespace RAPTOR {
 
 Vec6 motion_subspace(const Model& model, int i) {
@@ -18,7 +20,27 @@ Transform joint_transform(const Model& model, int i, double q_i) {
     if (model.joint_types()[i] == JointType::Prismatic) {
         return Transform(placement.R, placement.p + placement.R * (axis * q_i));
     }
-    return Transform(placement.R * Eigen::AngleAxisd(q_i, axis).toRotationMatrix(), placement.p);
+    const double c = std::cos(q_i), s = std::sin(q_i);
+    const Eigen::Matrix3d& P = placement.R;
+    Transform X;
+    X.p = placement.p;
+    // Rotations about a coordinate axis (most URDFs) mix two columns of the placement only.
+    if (axis.x() == 0.0 && axis.y() == 0.0 && axis.z() == 1.0) {
+        X.R.col(0) = c * P.col(0) + s * P.col(1);
+        X.R.col(1) = c * P.col(1) - s * P.col(0);
+        X.R.col(2) = P.col(2);
+    } else if (axis.x() == 1.0 && axis.y() == 0.0 && axis.z() == 0.0) {
+        X.R.col(0) = P.col(0);
+        X.R.col(1) = c * P.col(1) + s * P.col(2);
+        X.R.col(2) = c * P.col(2) - s * P.col(1);
+    } else if (axis.x() == 0.0 && axis.y() == 1.0 && axis.z() == 0.0) {
+        X.R.col(0) = c * P.col(0) - s * P.col(2);
+        X.R.col(1) = P.col(1);
+        X.R.col(2) = c * P.col(2) + s * P.col(0);
+    } else {
+        X.R = P * Eigen::AngleAxisd(q_i, axis).toRotationMatrix();
+    }
+    return X;
 }
 
 void compute_joint_transforms(const Model& model, const Eigen::VectorXd& q,

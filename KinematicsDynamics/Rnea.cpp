@@ -24,6 +24,7 @@ Rnea::Rnea(std::shared_ptr<const Model> model_in) : model(std::move(model_in)) {
     Uv_.resize(n_);
     Ua_.resize(n_);
     F_.resize(n_);
+    Iv_.resize(n_);
 }
 
 void Rnea::check_inputs(const char* who, const VecX& q, const VecX& v, const VecX& a) const {
@@ -46,7 +47,8 @@ void Rnea::rigid_body_pass(const VecX& q, const VecX& v, const VecX& a) {
         }
         v_[i] = Uv_[i] + S_[i] * v(i);
         a_[i] = Ua_[i] + S_[i] * a(i) + cross_motion(v_[i], S_[i] * v(i));
-        F_[i] = inertia_[i] * a_[i] + cross_force(v_[i], inertia_[i] * v_[i]);
+        Iv_[i] = inertia_[i] * v_[i];
+        F_[i] = inertia_[i] * a_[i] + cross_force(v_[i], Iv_[i]);
     }
     for (int i = n_ - 1; i >= 0; i--) {
         tau(i) = S_[i].dot(F_[i]);

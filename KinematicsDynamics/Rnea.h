@@ -41,6 +41,7 @@ class Rnea {
     std::vector<Vec6> v_, a_;    // velocity and acceleration
     std::vector<Vec6> Uv_, Ua_;  // the parent's velocity and acceleration seen in body i
     std::vector<Vec6> F_;        // force transmitted by joint i (body i and its subtree)
+    std::vector<Vec6> Iv_;       // momentum I_i v_i
 };
 
 /// tau = RNEA(q, v, a) in one call (allocates; use Rnea in loops).

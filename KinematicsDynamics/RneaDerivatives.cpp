@@ -38,32 +38,44 @@ void RneaDerivatives::first_order_pass(const VecX& v) {
         for (int i = k; i < n_; i++) {
             const int p = parents[i];
             const Vec6& S = S_[i];
+            const SpatialInertia& I = inertia_[i];
             Vec6& Udv = Udv_[at(d, i)];
             Vec6& Uda = Uda_[at(d, i)];
-            if (p < k) {  // the parent is outside k's subtree (or is the base)
+            const bool inside = p >= k;  // the parent is in k's subtree
+            if (kind == 2) {
+                // An acceleration direction moves nothing: dv = 0, df = I da (a column of M).
                 Udv.setZero();
-                Uda.setZero();
-            } else {
+                Uda = inside ? X_[i].inverse_act_motion(da_[at(d, p)]) : Vec6::Zero();
+                Vec6 da = Uda;
+                if (i == k) {
+                    da += S;
+                }
+                dv_[at(d, i)].setZero();
+                da_[at(d, i)] = da;
+                dF_[at(d, i)] = I * da;
+                continue;
+            }
+            if (inside) {
                 Udv = X_[i].inverse_act_motion(dv_[at(d, p)]);
                 Uda = X_[i].inverse_act_motion(da_[at(d, p)]);
+            } else {
+                Udv.setZero();
+                Uda.setZero();
             }
             Vec6 dv = Udv, da = Uda;
             if (i == k) {
                 if (kind == 0) {
                     dv -= cross_motion(S, Uv_[i]);
                     da -= cross_motion(S, Ua_[i]);
-                } else if (kind == 1) {
+                } else {
                     dv += S;
                     da += cross_motion(v_[i], S);
-                } else {
-                    da += S;
                 }
             }
             da += cross_motion(dv, S * v(i));
-            const SpatialInertia& I = inertia_[i];
             dv_[at(d, i)] = dv;
             da_[at(d, i)] = da;
-            dF_[at(d, i)] = I * da + cross_force(dv, I * v_[i]) + cross_force(v_[i], I * dv);
+            dF_[at(d, i)] = I * da + cross_force(dv, Iv_[i]) + cross_force(v_[i], I * dv);
         }
         for (int i = n_ - 1; i >= 0; i--) {
             const Vec6& dF = dF_[at(d, i)];

@@ -63,7 +63,7 @@ void RneaSecondDerivatives::second_order_pair(int d1, int d2, const VecX& v, Vec
         const Vec6& dv2 = dv_[at(d2, i)];
         ev_[i] = ev;
         ea_[i] = ea;
-        eF_[i] = I * ea + cross_force(ev, I * v_[i]) + cross_force(v_[i], I * ev) +
+        eF_[i] = I * ea + cross_force(ev, Iv_[i]) + cross_force(v_[i], I * ev) +
                  cross_force(dv1, I * dv2) + cross_force(dv2, I * dv1);
     }
     for (int i = n_ - 1; i >= 0; i--) {

@@ -130,9 +130,12 @@ std::vector<int> z_range(int first, int count) {
 }
 
 void Trajectories::check_decision_vector(const VecX& z, const char* caller) const {
-    const std::string where = name() + "::" + caller;
-    check_size(where, "z", z.size(), varLength);
-    check_finite(where, "z", z);
+    // Messages are built only on failure: this runs on every compute.
+    if (z.size() != varLength || !z.allFinite()) {
+        const std::string where = name() + "::" + caller;
+        check_size(where, "z", z.size(), varLength);
+        check_finite(where, "z", z);
+    }
 }
 
 void Trajectories::compute(const VecX& z, bool compute_derivatives, bool compute_hessian) {

@@ -17,8 +17,15 @@ inline double sign(double x) {
 }
 
 /// Throws RaptorError "<where>: <what> has size <actual>, expected <expected>" unless equal.
+/// The const char* form builds no string unless it throws (for hot paths).
 void check_size(const std::string& where, const std::string& what, Eigen::Index actual,
                 Eigen::Index expected);
+inline void check_size(const char* where, const char* what, Eigen::Index actual,
+                       Eigen::Index expected) {
+    if (actual != expected) {
+        check_size(std::string(where), std::string(what), actual, expected);
+    }
+}
 
 /// Throws RaptorError naming the first non-finite entry of v.
 void check_finite(const std::string& where, const std::string& what, const Eigen::VectorXd& v);

@@ -2,8 +2,8 @@
 // count_instructions.sh for stable figures). Kinova Gen3, random states.
 //
 //   raptor_benchmarks [--benchmark_filter=REGEX] [--benchmark_min_time=SECONDS]
-#include <IpIpoptApplication.hpp>
 #include <benchmark/benchmark.h>
+#include <IpIpoptApplication.hpp>
 
 #include <random>
 

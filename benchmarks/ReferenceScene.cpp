@@ -24,10 +24,12 @@ class ReferenceScene : public Optimizer {
         traj = std::make_shared<ArmourBezierCurves>(1.0, 16, 7, Chebyshev, zero, zero, zero);
         auto dynamics = std::make_shared<InverseDynamics>(model, traj);
         const VecX velocity = Eigen::Map<const VecX>(Kinova::VELOCITY_LIMITS, 7);
-        add_constraint(std::make_shared<JointLimits>(traj, Eigen::Map<const VecX>(Kinova::JOINT_LIMITS_LOWER, 7),
-                                                     Eigen::Map<const VecX>(Kinova::JOINT_LIMITS_UPPER, 7)));
+        add_constraint(std::make_shared<JointLimits>(
+            traj, Eigen::Map<const VecX>(Kinova::JOINT_LIMITS_LOWER, 7),
+            Eigen::Map<const VecX>(Kinova::JOINT_LIMITS_UPPER, 7)));
         add_constraint(std::make_shared<VelocityLimits>(traj, -velocity, velocity));
-        add_constraint(std::make_shared<TorqueLimits>(dynamics, Eigen::Map<const VecX>(Kinova::TORQUE_LIMITS, 7)));
+        add_constraint(std::make_shared<TorqueLimits>(
+            dynamics, Eigen::Map<const VecX>(Kinova::TORQUE_LIMITS, 7)));
         std::vector<BoxObstacle> boxes;
         for (int i = 0; i < 5; i++) {
             BoxObstacle box;
@@ -36,7 +38,8 @@ class ReferenceScene : public Optimizer {
             box.name = "box_" + std::to_string(i);
             boxes.push_back(box);
         }
-        add_constraint(std::make_shared<CollisionAvoidance>(model, traj, Kinova::collision_spheres(), boxes));
+        add_constraint(
+            std::make_shared<CollisionAvoidance>(model, traj, Kinova::collision_spheres(), boxes));
         add_cost(std::make_shared<TargetConfiguration>(traj, VecX::Ones(7), std::vector<int>{8}));
         initial_guess = zero;
     }
@@ -62,9 +65,10 @@ int main(int argc, char** argv) {
         for (const auto& entry : problem->timing) {
             callbacks += entry.seconds;
         }
-        std::cout << "reference scene: status " << static_cast<int>(status) << ", " << problem->iterations
-                  << " iterations, total " << 1e3 * problem->solve_time << " ms, callbacks " << 1e3 * callbacks
-                  << " ms, Ipopt " << 1e3 * (problem->solve_time - callbacks) << " ms, objective "
+        std::cout << "reference scene: status " << static_cast<int>(status) << ", "
+                  << problem->iterations << " iterations, total " << 1e3 * problem->solve_time
+                  << " ms, callbacks " << 1e3 * callbacks << " ms, Ipopt "
+                  << 1e3 * (problem->solve_time - callbacks) << " ms, objective "
                   << problem->obj_value << ", max violation " << problem->max_violation << "\n";
     }
     return 0;
