@@ -25,11 +25,10 @@ void Constraints::compute(const VecX& z, bool compute_derivatives, bool compute_
         check_finite(name + "::compute", "z", z);
     }
     compute_derivatives = compute_derivatives || compute_hessian;
-    const int level = compute_hessian ? 3 : (compute_derivatives ? 2 : 1);
-    if (cached_level_ >= level && z == cached_z_) {
+    const int level = EvaluationCache::order(compute_derivatives, compute_hessian);
+    if (cache_.up_to_date(z, level)) {
         return;
     }
-    cached_level_ = 0;
     if (compute_hessian && pg_pz_pz.size() != m) {
         pg_pz_pz.resize(m);
         for (int k = 0; k < m; k++) {
@@ -37,8 +36,7 @@ void Constraints::compute(const VecX& z, bool compute_derivatives, bool compute_
         }
     }
     evaluate(z, compute_derivatives, compute_hessian);
-    cached_z_ = z;
-    cached_level_ = level;
+    cache_.store(z, level);
 }
 
 void Constraints::compute_bounds() {

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "EvaluationCache.h"
 #include "Utils.h"
 
 namespace RAPTOR {
@@ -70,8 +71,7 @@ class Constraints {
     void finish_pattern();
 
   private:
-    VecX cached_z_;
-    int cached_level_ = 0;
+    EvaluationCache cache_;
 };
 
 }  // namespace RAPTOR

@@ -17,17 +17,15 @@ void Costs::compute(const VecX& z, bool compute_derivatives, bool compute_hessia
         check_finite(name + "::compute", "z", z);
     }
     compute_derivatives = compute_derivatives || compute_hessian;
-    const int level = compute_hessian ? 3 : (compute_derivatives ? 2 : 1);
-    if (cached_level_ >= level && z == cached_z_) {
+    const int level = EvaluationCache::order(compute_derivatives, compute_hessian);
+    if (cache_.up_to_date(z, level)) {
         return;
     }
-    cached_level_ = 0;
     if (compute_hessian) {
         hess_f.setZero();
     }
     evaluate(z, compute_derivatives, compute_hessian);
-    cached_z_ = z;
-    cached_level_ = level;
+    cache_.store(z, level);
 }
 
 }  // namespace RAPTOR

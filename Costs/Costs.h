@@ -4,6 +4,7 @@
 #include <Eigen/Dense>
 #include <string>
 
+#include "EvaluationCache.h"
 #include "Utils.h"
 
 namespace RAPTOR {
@@ -31,8 +32,7 @@ class Costs {
     virtual void evaluate(const VecX& z, bool compute_derivatives, bool compute_hessian) = 0;
 
   private:
-    VecX cached_z_;
-    int cached_level_ = 0;
+    EvaluationCache cache_;
 };
 
 }  // namespace RAPTOR

@@ -35,13 +35,12 @@ ForwardKinematics::ForwardKinematics(std::shared_ptr<const Model> model_in,
 
 void ForwardKinematics::compute(const VecX& z, bool compute_derivatives, bool compute_hessian) {
     compute_derivatives = compute_derivatives || compute_hessian;
-    const int level = compute_hessian ? 3 : (compute_derivatives ? 2 : 1);
+    const int level = EvaluationCache::order(compute_derivatives, compute_hessian);
     // Linear trajectories have zero Hessians: never ask for (or store) them.
     traj->compute(z, compute_derivatives, compute_hessian && !traj->hessian_is_zero());
-    if (cached_level_ >= level && z == cached_z_) {
+    if (cache_.up_to_date(z, level)) {
         return;
     }
-    cached_level_ = 0;
     const int N = traj->N, L = traj->varLength, n = model->nv();
     if (compute_hessian && pp_pz_pz.size() == 0) {
         pp_pz_pz.resize(3, N);
@@ -83,8 +82,7 @@ void ForwardKinematics::compute(const VecX& z, bool compute_derivatives, bool co
         }
         chain_hessians(i, 12);
     }
-    cached_z_ = z;
-    cached_level_ = level;
+    cache_.store(z, level);
 }
 
 void ForwardKinematics::chain_hessians(int i, int count) {

@@ -3,6 +3,8 @@
 
 #include <memory>
 
+#include "EvaluationCache.h"
+
 #include "FrameKinematics.h"
 #include "Trajectories.h"
 
@@ -49,8 +51,7 @@ class ForwardKinematics {
     /// The Hessians of the first `count` of (p_x, p_y, p_z, R entries) at instance i.
     void chain_hessians(int i, int count);
 
-    VecX cached_z_;
-    int cached_level_ = 0;
+    EvaluationCache cache_;
     MatX jacobian_entries_;  // 9 x nv
     MatX scratch_;           // nv x L
 };

@@ -3,6 +3,8 @@
 
 #include <memory>
 
+#include "EvaluationCache.h"
+
 #include "RneaSecondDerivatives.h"
 #include "Trajectories.h"
 
@@ -39,8 +41,7 @@ class InverseDynamics {
     Eigen::Array<MatX, Eigen::Dynamic, Eigen::Dynamic> ptau_pz_pz;
 
   private:
-    VecX cached_z_;
-    int cached_level_ = 0;
+    EvaluationCache cache_;
     MatX P_;   // 3 nv x L: stacked trajectory Jacobians at one instance
     MatX T_;   // 3 nv x 3 nv: tensor slice of one joint
     MatX TP_;  // 3 nv x L

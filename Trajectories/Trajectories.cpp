@@ -141,17 +141,15 @@ void Trajectories::check_decision_vector(const VecX& z, const char* caller) cons
 void Trajectories::compute(const VecX& z, bool compute_derivatives, bool compute_hessian) {
     check_decision_vector(z, "compute");
     compute_derivatives = compute_derivatives || compute_hessian;
-    const int level = compute_hessian ? 3 : (compute_derivatives ? 2 : 1);
-    if (cached_level_ >= level && z == cached_z_) {
+    const int level = EvaluationCache::order(compute_derivatives, compute_hessian);
+    if (cache_.up_to_date(z, level)) {
         return;
     }
     if (compute_hessian && !hessians_allocated_) {
         allocate_hessians();
     }
-    cached_level_ = 0;  // stays invalid if compute_grid throws
     compute_grid(z, compute_derivatives, compute_hessian);
-    cached_z_ = z;
-    cached_level_ = level;
+    cache_.store(z, level);
 }
 
 void Trajectories::compute_grid(const VecX& z, bool compute_derivatives, bool compute_hessian) {

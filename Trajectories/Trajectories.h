@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "EvaluationCache.h"
 #include "Utils.h"
 
 namespace RAPTOR {
@@ -101,9 +102,7 @@ class Trajectories {
     void allocate(int varLength, int Nact);
     void allocate_hessians();
 
-    VecX cached_z_;
-    /// 0: nothing valid, 1: values, 2: values and Jacobians, 3: also Hessians.
-    int cached_level_ = 0;
+    EvaluationCache cache_;
     bool hessians_allocated_ = false;
 };
 

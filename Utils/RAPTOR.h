@@ -3,6 +3,7 @@
 
 // Umbrella header for the whole public API: #include <RAPTOR/RAPTOR.h>.
 
+#include "EvaluationCache.h"
 #include "RaptorError.h"
 #include "Utils.h"
 
