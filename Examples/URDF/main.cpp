@@ -12,6 +12,7 @@
 #include <iostream>
 
 #include "Planner.h"
+#include "SolveHelpers.h"
 #include "TrajectoryReport.h"
 
 using namespace RAPTOR;
@@ -58,44 +59,19 @@ int main(int argc, char** argv) {
                   << task.spheres.size() << " collision spheres, "
                   << task.boxes.size() + task.sphere_obstacles.size() << " obstacles\n";
         if (task.goal_q && problem->collision) {
-            problem->collision->compute(problem->straight_motion(), false);
-            int row = 0;
-            const double clearance = problem->collision->g.minCoeff(&row);
-            std::cout << "straight joint-space motion: smallest clearance " << clearance << " m ("
-                      << problem->collision->row_description(row)
-                      << "): " << (clearance < 0.0 ? "it collides" : "collision-free") << "\n";
+            examples::print_clearance(*problem->collision, problem->straight_motion(),
+                                      "straight joint-space motion");
         }
 
-        Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
-        app->Options()->SetNumericValue("tol", 1e-6);
-        app->Options()->SetNumericValue("constr_viol_tol", 1e-6);
-        app->Options()->SetNumericValue("max_cpu_time", 120.0);
-        app->Options()->SetIntegerValue("max_iter", 500);
-        app->Options()->SetStringValue("linear_solver", "mumps");
-        app->Options()->SetStringValue("mu_strategy", "adaptive");
-        app->Options()->SetIntegerValue("print_level", quiet ? 0 : 5);
-        if (derivative_test) {
-            app->Options()->SetStringValue("derivative_test", "second-order");
-            app->Options()->SetNumericValue("point_perturbation_radius", 0.1);
-            app->Options()->SetIntegerValue("max_iter", 0);
-        }
-        if (app->Initialize() != Ipopt::Solve_Succeeded) {
-            return 1;
-        }
+        examples::SolverSettings settings;
+        settings.quiet = quiet;
+        settings.derivative_test = derivative_test;
+        Ipopt::SmartPtr<Ipopt::IpoptApplication> app = examples::make_ipopt(settings);
         const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(problem);
         if (derivative_test) {
             return 0;
         }
-        std::cout << "Ipopt status " << static_cast<int>(status) << " ("
-                  << (status == Ipopt::Solve_Succeeded ? "success" : "not solved") << "), "
-                  << problem->iterations << " iterations, " << problem->solve_time
-                  << " s, objective " << problem->obj_value << "\nmax constraint violation "
-                  << problem->max_violation
-                  << (problem->max_violation_block.empty()
-                          ? ""
-                          : " in " + problem->max_violation_block + " (" +
-                                problem->max_violation_where + ")")
-                  << ", feasible: " << (problem->ifFeasible ? "yes" : "no") << "\n";
+        examples::print_solve_summary(*problem, status);
         problem->summarize_constraints();
 
         const std::string folder = output.empty() ? task.output : output;
@@ -112,12 +88,8 @@ int main(int argc, char** argv) {
         const examples::FineGridReport report = examples::evaluate_on_fine_grid(
             task.model, problem->make_trajectory(1000, Uniform), problem->solution, limits, csv);
         examples::print_report(report);
-        const bool fine_grid_ok = report.position_margin >= -1e-6 &&
-                                  report.velocity_margin >= -1e-6 &&
-                                  report.torque_margin >= -1e-6 && report.min_clearance >= 0.0;
-        std::cout << "fine grid: "
-                  << (fine_grid_ok ? "inside all limits and clear of every obstacle" : "VIOLATED")
-                  << "\nwrote " << csv << "\n";
+        const bool fine_grid_ok = examples::fine_grid_ok(report);
+        std::cout << "wrote " << csv << "\n";
         const std::string png =
             examples::plot_with_gnuplot(csv, folder + "/trajectory.png", model.nv(), limits);
         if (!png.empty()) {

@@ -14,6 +14,7 @@
 #include "KinovaCollisionSpheres.h"
 #include "KinovaConstants.h"
 #include "KinovaTrajectoryOptimizer.h"
+#include "SolveHelpers.h"
 
 using namespace RAPTOR;
 
@@ -74,20 +75,11 @@ int main(int argc, char** argv) {
                   << p_target.transpose() << "), pointing down, around " << scene.boxes.size()
                   << " boxes; " << problem->num_constraints() << " constraints\n";
 
-        Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
-        app->Options()->SetNumericValue("tol", 1e-8);
-        app->Options()->SetNumericValue("constr_viol_tol", 1e-7);
-        app->Options()->SetStringValue("linear_solver", "mumps");
-        app->Options()->SetNumericValue("max_cpu_time", 60.0);
-        app->Options()->SetIntegerValue("print_level", quiet ? 0 : 5);
-        if (derivative_test) {
-            app->Options()->SetStringValue("derivative_test", "second-order");
-            app->Options()->SetNumericValue("point_perturbation_radius", 0.1);
-            app->Options()->SetIntegerValue("max_iter", 0);
-        }
-        if (app->Initialize() != Ipopt::Solve_Succeeded) {
-            return 1;
-        }
+        examples::SolverSettings settings;
+        settings.tol = 1e-8;
+        settings.quiet = quiet;
+        settings.derivative_test = derivative_test;
+        Ipopt::SmartPtr<Ipopt::IpoptApplication> app = examples::make_ipopt(settings);
         const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(problem);
         if (derivative_test) {
             return 0;

@@ -15,6 +15,7 @@
 #include "KinovaCollisionSpheres.h"
 #include "KinovaConstants.h"
 #include "KinovaTrajectoryOptimizer.h"
+#include "SolveHelpers.h"
 #include "TrajectoryReport.h"
 
 using namespace RAPTOR;
@@ -66,48 +67,21 @@ int main(int argc, char** argv) {
         }
 
         // The straight joint-space motion runs into the obstacles: its smallest sphere clearance.
-        problem->collision->compute(problem->straight_motion(), false);
-        int row = 0;
-        const double clearance = problem->collision->g.minCoeff(&row);
-        std::cout << "straight joint-space motion: smallest clearance " << clearance << " m ("
-                  << problem->collision->row_description(row)
-                  << "): " << (clearance < 0.0 ? "it collides" : "collision-free") << "\n\n";
+        examples::print_clearance(*problem->collision, problem->straight_motion(),
+                                  "straight joint-space motion");
 
-        Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
-        app->Options()->SetNumericValue("tol", 1e-6);
-        app->Options()->SetNumericValue("constr_viol_tol", 1e-6);
-        app->Options()->SetNumericValue("max_cpu_time", 120.0);
-        app->Options()->SetIntegerValue("max_iter", 500);
-        app->Options()->SetStringValue("linear_solver", "mumps");
-        app->Options()->SetStringValue("hessian_approximation", "exact");
-        app->Options()->SetStringValue("mu_strategy", "adaptive");
-        app->Options()->SetIntegerValue("print_level", quiet ? 0 : 5);
-        app->Options()->SetStringValue("print_timing_statistics", timing ? "yes" : "no");
-        if (derivative_test) {
-            app->Options()->SetStringValue("derivative_test", "second-order");
-            app->Options()->SetNumericValue("derivative_test_perturbation", 1e-7);
-            app->Options()->SetNumericValue("point_perturbation_radius", 0.1);
-            app->Options()->SetIntegerValue("max_iter", 0);
-        }
-        if (app->Initialize() != Ipopt::Solve_Succeeded) {
-            std::cerr << "Ipopt failed to initialize\n";
-            return 1;
-        }
+        examples::SolverSettings settings;
+        settings.quiet = quiet;
+        settings.timing = timing;
+        settings.derivative_test = derivative_test;
+        settings.derivative_test_perturbation = 1e-7;
+        Ipopt::SmartPtr<Ipopt::IpoptApplication> app = examples::make_ipopt(settings);
         const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(problem);
         if (derivative_test) {
             return 0;
         }
 
-        std::cout << "\nIpopt status " << static_cast<int>(status) << " ("
-                  << (status == Ipopt::Solve_Succeeded ? "success" : "not solved") << "), "
-                  << problem->iterations << " iterations, " << problem->solve_time
-                  << " s, objective " << problem->obj_value << "\n";
-        std::cout << "max constraint violation " << problem->max_violation
-                  << (problem->max_violation_block.empty()
-                          ? ""
-                          : " in " + problem->max_violation_block + " (" +
-                                problem->max_violation_where + ")")
-                  << ", feasible: " << (problem->ifFeasible ? "yes" : "no") << "\n";
+        examples::print_solve_summary(*problem, status);
         std::cout << "solution z = " << problem->solution.transpose() << "\n\n";
         problem->summarize_constraints();
         if (timing) {
@@ -129,14 +103,7 @@ int main(int argc, char** argv) {
         const examples::FineGridReport report =
             examples::evaluate_on_fine_grid(model, fine, problem->solution, limits, csv);
         examples::print_report(report);
-        // Between the optimization's instances the spheres may come closer than the safety
-        // margin, but must not touch an obstacle; limits must hold to the solver's tolerance.
-        const bool fine_grid_ok = report.position_margin >= -1e-6 &&
-                                  report.velocity_margin >= -1e-6 &&
-                                  report.torque_margin >= -1e-6 && report.min_clearance >= 0.0;
-        std::cout << "fine grid: "
-                  << (fine_grid_ok ? "inside all limits and clear of every obstacle" : "VIOLATED")
-                  << "\n";
+        const bool fine_grid_ok = examples::fine_grid_ok(report);
         std::cout << "wrote " << csv << "\n";
         const std::string png =
             examples::plot_with_gnuplot(csv, output + "/trajectory.png", 7, limits);

@@ -15,6 +15,7 @@
 
 #include "KinovaConstants.h"
 #include "RAPTOR.h"
+#include "SolveHelpers.h"
 #include "TrajectoryReport.h"
 
 using namespace RAPTOR;
@@ -101,20 +102,11 @@ int main(int argc, char** argv) {
                   << " variables\nstraight-line quintic motion: mean "
                   << "squared torque " << straight_cost << " (N m)^2\n";
 
-        Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
-        app->Options()->SetNumericValue("tol", 1e-7);
-        app->Options()->SetNumericValue("constr_viol_tol", 1e-7);
-        app->Options()->SetStringValue("linear_solver", "mumps");
-        app->Options()->SetNumericValue("max_cpu_time", 60.0);
-        app->Options()->SetIntegerValue("print_level", quiet ? 0 : 5);
-        if (derivative_test) {
-            app->Options()->SetStringValue("derivative_test", "second-order");
-            app->Options()->SetNumericValue("point_perturbation_radius", 0.1);
-            app->Options()->SetIntegerValue("max_iter", 0);
-        }
-        if (app->Initialize() != Ipopt::Solve_Succeeded) {
-            return 1;
-        }
+        examples::SolverSettings settings;
+        settings.tol = 1e-7;
+        settings.quiet = quiet;
+        settings.derivative_test = derivative_test;
+        Ipopt::SmartPtr<Ipopt::IpoptApplication> app = examples::make_ipopt(settings);
         const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(problem);
         if (derivative_test) {
             return 0;
@@ -139,8 +131,7 @@ int main(int argc, char** argv) {
         const examples::FineGridReport report =
             examples::evaluate_on_fine_grid(model, fine, problem->solution, limits, csv);
         examples::print_report(report);
-        const bool fine_grid_ok = report.position_margin >= -1e-6 &&
-                                  report.velocity_margin >= -1e-6 && report.torque_margin >= -1e-6;
+        const bool fine_grid_ok = examples::fine_grid_ok(report);
         std::cout << "wrote " << csv << "\n";
         examples::plot_with_gnuplot(csv, output + "/minimum_torque.png", 7, limits);
         return status == Ipopt::Solve_Succeeded && problem->ifFeasible && fine_grid_ok ? 0 : 1;
