@@ -88,9 +88,11 @@ void Optimizer::prepare() {
     }
     row_offsets_.clear();
     jacobian_entries_.clear();
+    lambda_blocks_.clear();
     m_ = 0;
     for (const auto& block : constraints) {
         row_offsets_.push_back(m_);
+        lambda_blocks_.push_back(VecX::Zero(block->m));
         for (const auto& [row, col] : block->jacobian_pattern) {
             jacobian_entries_.emplace_back(m_ + row, col);
         }
@@ -293,8 +295,8 @@ bool Optimizer::eval_h(Index n, const Number* x, bool new_x, Number obj_factor, 
         }
         for (size_t b = 0; b < constraints.size(); b++) {
             Constraints& block = *constraints[b];
-            lambda_block_ = Eigen::Map<const VecX>(lambda + row_offsets_[b], block.m);
-            block.weighted_hessian(z_, lambda_block_, H_);
+            lambda_blocks_[b] = Eigen::Map<const VecX>(lambda + row_offsets_[b], block.m);
+            block.weighted_hessian(z_, lambda_blocks_[b], H_);
         }
     } catch (const std::exception& e) {
         std::cerr << "Optimizer::eval_h: " << e.what() << "\n";

@@ -113,7 +113,7 @@ class Optimizer : public Ipopt::TNLP {
     VecX z_;
     bool evaluated_ = false;
     MatX H_;
-    VecX lambda_block_;
+    std::vector<VecX> lambda_blocks_;  // one per block, sized once: eval_h does not allocate
     std::chrono::steady_clock::time_point start_;
 };
 
