@@ -24,6 +24,7 @@ InverseDynamics::InverseDynamics(std::shared_ptr<const Model> model_in,
     T_ = MatX::Zero(3 * n, 3 * n);
     TP_ = MatX::Zero(3 * n, L);
     Hx_ = MatX::Zero(3 * n, 3 * n);
+    gq_ = gv_ = ga_ = VecX::Zero(n);
 }
 
 void InverseDynamics::weighted_hessian(const VecX& z,
@@ -56,12 +57,12 @@ void InverseDynamics::weighted_hessian(const VecX& z,
         H.noalias() += P_.transpose() * TP_;
         if (!traj_linear) {
             // The trajectory's own curvature, weighted by the gradient of lambda^T tau.
-            const VecX gq = rnea.dtau_dq.transpose() * lambda(i);
-            const VecX gv = rnea.dtau_dv.transpose() * lambda(i);
-            const VecX ga = rnea.dtau_da.transpose() * lambda(i);
+            gq_.noalias() = rnea.dtau_dq.transpose() * lambda(i);
+            gv_.noalias() = rnea.dtau_dv.transpose() * lambda(i);
+            ga_.noalias() = rnea.dtau_da.transpose() * lambda(i);
             for (int m = 0; m < n; m++) {
-                H += gq(m) * traj->pq_pz_pz(m, i) + gv(m) * traj->pq_d_pz_pz(m, i) +
-                     ga(m) * traj->pq_dd_pz_pz(m, i);
+                H += gq_(m) * traj->pq_pz_pz(m, i) + gv_(m) * traj->pq_d_pz_pz(m, i) +
+                     ga_(m) * traj->pq_dd_pz_pz(m, i);
             }
         }
     }

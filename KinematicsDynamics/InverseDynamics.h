@@ -46,6 +46,7 @@ class InverseDynamics {
     MatX T_;   // 3 nv x 3 nv: tensor slice of one joint
     MatX TP_;  // 3 nv x L
     MatX Hx_;  // 3 nv x 3 nv: weighted Hessian in (q, v, a) at one instance
+    VecX gq_, gv_, ga_;  // gradient of lambda^T tau in q, v, a at one instance
 };
 
 }  // namespace RAPTOR
