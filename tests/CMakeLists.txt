@@ -8,7 +8,8 @@ function(raptor_add_test name)
   target_link_libraries(test_${name} PRIVATE RAPTOR::raptor Boost::unit_test_framework)
   target_compile_options(test_${name} PRIVATE -Wall -Wextra)
   target_compile_definitions(test_${name} PRIVATE BOOST_TEST_DYN_LINK
-    RAPTOR_ROBOTS_DIR="${RAPTOR_ROBOTS_DIR}" RAPTOR_TEST_DATA_DIR="${RAPTOR_TEST_DATA_DIR}")
+    RAPTOR_ROBOTS_DIR="${RAPTOR_ROBOTS_DIR}" RAPTOR_TEST_DATA_DIR="${RAPTOR_TEST_DATA_DIR}"
+    RAPTOR_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/Examples")
   target_include_directories(test_${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
     ${PROJECT_SOURCE_DIR}/Examples/Kinova)
   add_test(NAME ${name} COMMAND test_${name})
@@ -67,7 +68,10 @@ raptor_add_test(KinovaCollisionSpheres)
 raptor_add_test(Costs)
 
 raptor_add_test(Optimizer)
-target_link_libraries(test_Optimizer PRIVATE kinova_trajectory_problem)
+target_link_libraries(test_Optimizer PRIVATE kinova_trajectory_problem urdf_planner_problem)
+target_include_directories(test_Optimizer PRIVATE
+  ${PROJECT_SOURCE_DIR}/Examples/Kinova/CollisionAvoidanceInverseKinematics
+  ${PROJECT_SOURCE_DIR}/Examples/Kinova/MinimumTorqueTrajectory)
 
 # The examples, as tests: Ipopt's derivative checker on each problem, then each solve (the
 # executables exit non-zero unless Ipopt succeeds, the violation is <= 1e-6 and the 1000-sample

@@ -9,8 +9,11 @@
 
 #include "DynamicsFixtures.h"
 #include "FiniteDifference.h"
+#include "InverseKinematicsProblem.h"
 #include "JointLimits.h"
 #include "KinovaTrajectoryOptimizer.h"
+#include "MinimumTorqueProblem.h"
+#include "Planner.h"
 #include "Polynomial.h"
 
 using namespace RAPTOR;
@@ -101,6 +104,36 @@ BOOST_AUTO_TEST_CASE(kinova_problems_assemble_exact_derivatives) {
         // Near the straight motion, so that spheres meet the obstacles' faces, edges and corners.
         const VecX z = nlp.straight_motion() + test::random_state(nlp.traj->varLength, rng, 0.05);
         check_assembled_derivatives(nlp, z, 3);
+    }
+}
+
+BOOST_AUTO_TEST_CASE(other_example_problems_assemble_exact_derivatives) {
+    const auto model = test::kinova();
+    const Kinova::TrajectoryTask scene = Kinova::TrajectoryTask::default_scene();
+    std::mt19937 rng(7);
+    {
+        Kinova::InverseKinematicsProblem ik;
+        ik.set_parameters(model, scene.q0, Eigen::Vector3d(0.35, -0.35, 0.42),
+                          rpy_to_rotation(M_PI, 0, 0.3), scene.boxes);
+        check_assembled_derivatives(ik, scene.q0 + test::random_state(7, rng, 0.2), 4);
+    }
+    {
+        Kinova::MinimumTorqueProblem torque;
+        const VecX q_end = (VecX(7) << 0.9, -0.4, 0.5, 0.6, -0.4, 0.8, 0.7).finished();
+        torque.set_parameters(model, scene.q0, q_end, 4);
+        check_assembled_derivatives(
+            torque, torque.initial_guess + test::random_state(torque.traj->varLength, rng, 0.05),
+            5);
+    }
+    for (const char* file : {"franka_panda.yaml", "kinova_gen3.yaml"}) {
+        planner::PlannerTask task =
+            planner::load_task(std::string(RAPTOR_EXAMPLES_DIR) + "/URDF/tasks/" + file);
+        task.instances = 3;
+        planner::Planner planner;
+        planner.set_parameters(task);
+        check_assembled_derivatives(
+            planner,
+            planner.straight_motion() + test::random_state(planner.traj->varLength, rng, 0.02), 6);
     }
 }
 

@@ -11,6 +11,7 @@
 #include <IpIpoptApplication.hpp>
 #include <iostream>
 
+#include "InverseKinematicsProblem.h"
 #include "KinovaCollisionSpheres.h"
 #include "KinovaConstants.h"
 #include "KinovaTrajectoryOptimizer.h"
@@ -18,31 +19,7 @@
 
 using namespace RAPTOR;
 
-namespace {
-
-class InverseKinematicsProblem : public Optimizer {
-  public:
-    void set_parameters(std::shared_ptr<const Model> model, const VecX& q_start,
-                        const Eigen::Vector3d& p_target, const Eigen::Matrix3d& R_target,
-                        const std::vector<BoxObstacle>& boxes) {
-        traj = std::make_shared<Plain>(model->nv());
-        add_constraint(std::make_shared<JointLimits>(
-            traj, Eigen::Map<const VecX>(Kinova::JOINT_LIMITS_LOWER, 7),
-            Eigen::Map<const VecX>(Kinova::JOINT_LIMITS_UPPER, 7), model->joint_names()));
-        collision = std::make_shared<CollisionAvoidance>(
-            model, traj, Kinova::collision_spheres(), boxes, std::vector<SphereObstacle>{}, 0.01);
-        add_constraint(collision);
-        pose = std::make_shared<KinematicsConstraints>(model, traj, "end_effector_link",
-                                                       std::vector<int>{0}, p_target, R_target);
-        add_constraint(pose);
-        add_cost(std::make_shared<TargetConfiguration>(traj, q_start, std::vector<int>{0}));
-        initial_guess = q_start;
-    }
-    std::shared_ptr<CollisionAvoidance> collision;
-    std::shared_ptr<KinematicsConstraints> pose;
-};
-
-}  // namespace
+using Kinova::InverseKinematicsProblem;
 
 int main(int argc, char** argv) {
     std::string urdf = std::string(RAPTOR_ROBOTS_DIR) + "/kinova-gen3/gen3.urdf";

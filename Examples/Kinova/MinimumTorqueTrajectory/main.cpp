@@ -14,62 +14,16 @@
 #include <iostream>
 
 #include "KinovaConstants.h"
+#include "MinimumTorqueProblem.h"
 #include "RAPTOR.h"
 #include "SolveHelpers.h"
 #include "TrajectoryReport.h"
 
 using namespace RAPTOR;
 
-namespace {
-
-constexpr int DEGREE = 6;
-constexpr double DURATION = 1.0;
-constexpr double POSITION_MARGIN = 0.02;  // rad
-constexpr double VELOCITY_MARGIN = 0.05;  // rad/s
-
-class MinimumTorqueProblem : public Optimizer {
-  public:
-    void set_parameters(std::shared_ptr<const Model> model, const VecX& q_start, const VecX& q_end,
-                        int N) {
-        traj = std::make_shared<Polynomial>(DURATION, N, 7, Chebyshev, DEGREE);
-        dynamics = std::make_shared<InverseDynamics>(model, traj);
-        // The limits hold at the N instances; between them a polynomial pushed against a limit
-        // overshoots a little, so the optimization uses limits tightened by these margins and the
-        // 1000-sample check holds the true ones.
-        const VecX velocity =
-            Eigen::Map<const VecX>(Kinova::VELOCITY_LIMITS, 7).array() - VELOCITY_MARGIN;
-        const VecX lower =
-            Eigen::Map<const VecX>(Kinova::JOINT_LIMITS_LOWER, 7).array() + POSITION_MARGIN;
-        const VecX upper =
-            Eigen::Map<const VecX>(Kinova::JOINT_LIMITS_UPPER, 7).array() - POSITION_MARGIN;
-        add_constraint(std::make_shared<JointLimits>(traj, lower, upper, model->joint_names()));
-        add_constraint(
-            std::make_shared<VelocityLimits>(traj, -velocity, velocity, model->joint_names()));
-        add_constraint(std::make_shared<TorqueLimits>(
-            dynamics, Eigen::Map<const VecX>(Kinova::TORQUE_LIMITS, 7)));
-        add_constraint(std::make_shared<TrajectoryInitialConstraints>(traj, q_start, VecX::Zero(7),
-                                                                      VecX::Zero(7)));
-        add_constraint(std::make_shared<TrajectoryTerminalConstraints>(traj, q_end, VecX::Zero(7),
-                                                                       VecX::Zero(7)));
-        torque = std::make_shared<MinimizeTorque>(dynamics);
-        add_cost(torque, 1.0 / N);
-        // A little smoothing keeps the free coefficients from swinging between instances.
-        add_cost(std::make_shared<MinimizeJerk>(traj), 1e-3);
-        // Start from the quintic straight-line motion (a6 = 0).
-        initial_guess = VecX::Zero(traj->varLength);
-        for (int j = 0; j < 7; j++) {
-            const double d = q_end(j) - q_start(j), T = DURATION;
-            initial_guess(j * (DEGREE + 1)) = q_start(j);
-            initial_guess(j * (DEGREE + 1) + 3) = 10 * d / std::pow(T, 3);
-            initial_guess(j * (DEGREE + 1) + 4) = -15 * d / std::pow(T, 4);
-            initial_guess(j * (DEGREE + 1) + 5) = 6 * d / std::pow(T, 5);
-        }
-    }
-    std::shared_ptr<InverseDynamics> dynamics;
-    std::shared_ptr<MinimizeTorque> torque;
-};
-
-}  // namespace
+using Kinova::MINIMUM_TORQUE_DEGREE;
+using Kinova::MINIMUM_TORQUE_DURATION;
+using Kinova::MinimumTorqueProblem;
 
 int main(int argc, char** argv) {
     std::string urdf = std::string(RAPTOR_ROBOTS_DIR) + "/kinova-gen3/gen3.urdf";
@@ -97,9 +51,9 @@ int main(int argc, char** argv) {
         problem->set_parameters(model, q_start, q_end, derivative_test ? 6 : 24);
         problem->torque->compute(problem->initial_guess, false);
         const double straight_cost = problem->torque->f / problem->traj->N;
-        std::cout << "Kinova Gen3 minimum-torque motion over " << DURATION << " s, degree-"
-                  << DEGREE << " polynomials, " << problem->traj->varLength
-                  << " variables\nstraight-line quintic motion: mean "
+        std::cout << "Kinova Gen3 minimum-torque motion over " << MINIMUM_TORQUE_DURATION
+                  << " s, degree-" << MINIMUM_TORQUE_DEGREE << " polynomials, "
+                  << problem->traj->varLength << " variables\nstraight-line quintic motion: mean "
                   << "squared torque " << straight_cost << " (N m)^2\n";
 
         examples::SolverSettings settings;
@@ -127,7 +81,8 @@ int main(int argc, char** argv) {
         limits.velocity = Eigen::Map<const VecX>(Kinova::VELOCITY_LIMITS, 7);
         limits.torque = Eigen::Map<const VecX>(Kinova::TORQUE_LIMITS, 7);
         const std::string csv = output + "/minimum_torque.csv";
-        const auto fine = std::make_shared<Polynomial>(DURATION, 1000, 7, Uniform, DEGREE);
+        const auto fine = std::make_shared<Polynomial>(MINIMUM_TORQUE_DURATION, 1000, 7, Uniform,
+                                                       MINIMUM_TORQUE_DEGREE);
         const examples::FineGridReport report =
             examples::evaluate_on_fine_grid(model, fine, problem->solution, limits, csv);
         examples::print_report(report);
