@@ -42,10 +42,10 @@ class InverseDynamics {
 
   private:
     EvaluationCache cache_;
-    MatX P_;   // 3 nv x L: stacked trajectory Jacobians at one instance
-    MatX T_;   // 3 nv x 3 nv: tensor slice of one joint
-    MatX TP_;  // 3 nv x L
-    MatX Hx_;  // 3 nv x 3 nv: weighted Hessian in (q, v, a) at one instance
+    MatX P_;             // 3 nv x L: stacked trajectory Jacobians at one instance
+    MatX T_;             // 3 nv x 3 nv: tensor slice of one joint
+    MatX TP_;            // 3 nv x L
+    MatX Hx_;            // 3 nv x 3 nv: weighted Hessian in (q, v, a) at one instance
     VecX gq_, gv_, ga_;  // gradient of lambda^T tau in q, v, a at one instance
 };
 
