@@ -1,5 +1,6 @@
 #include "CollisionAvoidance.h"
 
+#include <limits>
 #include <set>
 
 namespace RAPTOR {
@@ -26,6 +27,49 @@ std::vector<std::pair<int, int>> self_pairs(const Model& model,
     }
     return pairs;
 }
+
+/// Farthest a sphere centre can get from the base frame's origin, over all configurations: the
+/// lengths of the rigid offsets along its chain add up (rotations keep lengths). Infinite when a
+/// prismatic joint is on the chain.
+double reach(const Model& model, const CollisionSphere& sphere) {
+    const Frame& frame = model.frames()[model.frame_id(sphere.frame)];
+    double length = sphere.center.norm() + frame.placement.p.norm();
+    for (int k = frame.joint; k >= 0; k = model.parents()[k]) {
+        if (model.joint_types()[k] == JointType::Prismatic) {
+            return std::numeric_limits<double>::infinity();
+        }
+        length += model.joint_placements()[k].p.norm();
+    }
+    return length;
+}
+
+}  // namespace
+
+std::vector<std::pair<int, int>> CollisionAvoidance::reachable_pairs(
+    const Model& model, const std::vector<CollisionSphere>& spheres,
+    const std::vector<BoxObstacle>& boxes, const std::vector<SphereObstacle>& obstacles,
+    double margin) {
+    std::vector<std::pair<int, int>> pairs;
+    const int nb = static_cast<int>(boxes.size());
+    const int no = nb + static_cast<int>(obstacles.size());
+    for (int s = 0; s < static_cast<int>(spheres.size()); s++) {
+        const double farthest = reach(model, spheres[s]);
+        for (int o = 0; o < no; o++) {
+            const double from_origin =
+                o < nb ? signed_distance(Eigen::Vector3d::Zero(), boxes[o])
+                       : signed_distance(Eigen::Vector3d::Zero(), obstacles[o - nb]);
+            // dist(c, o) >= dist(0, o) - |c|: rows that stay above the margin everywhere are left
+            // out.
+            if (from_origin - farthest - spheres[s].radius > margin + 1e-9) {
+                continue;
+            }
+            pairs.emplace_back(s, o);
+        }
+    }
+    return pairs;
+}
+
+namespace {
 
 int collision_rows(const std::shared_ptr<const Model>& model,
                    const std::shared_ptr<Trajectories>& traj,
@@ -65,8 +109,9 @@ int collision_rows(const std::shared_ptr<const Model>& model,
                               obstacles[o].name + ") needs a finite centre and a radius >= 0");
         }
     }
-    const size_t per_instance = spheres.size() * (boxes.size() + obstacles.size()) +
-                                (self_collision ? self_pairs(*model, spheres).size() : 0);
+    const size_t per_instance =
+        CollisionAvoidance::reachable_pairs(*model, spheres, boxes, obstacles, margin).size() +
+        (self_collision ? self_pairs(*model, spheres).size() : 0);
     return static_cast<int>(per_instance) * traj->N;
 }
 
@@ -101,15 +146,13 @@ CollisionAvoidance::CollisionAvoidance(std::shared_ptr<const Model> model_in,
             columns[s].insert(columns[s].end(), deps.begin(), deps.end());
         }
     }
-    const int obstacles = static_cast<int>(boxes.size() + sphere_obstacles.size());
+    const auto reachable = reachable_pairs(*model, spheres, boxes, sphere_obstacles, safety_margin);
     const auto pairs =
         self_collision ? self_pairs(*model, spheres) : std::vector<std::pair<int, int>>();
     for (int i = 0; i < traj->N; i++) {
-        for (int s = 0; s < static_cast<int>(spheres.size()); s++) {
-            for (int o = 0; o < obstacles; o++) {
-                declare_row(static_cast<int>(rows.size()), columns[s]);
-                rows.push_back(Row{i, s, o, -1});
-            }
+        for (const auto& [s, o] : reachable) {
+            declare_row(static_cast<int>(rows.size()), columns[s]);
+            rows.push_back(Row{i, s, o, -1});
         }
         for (const auto& [a, b] : pairs) {
             declare_row(static_cast<int>(rows.size()), columns[a]);
@@ -118,8 +161,24 @@ CollisionAvoidance::CollisionAvoidance(std::shared_ptr<const Model> model_in,
         }
     }
     finish_pattern();
+    sphere_has_rows_.assign(spheres.size(), false);
+    for (const Row& row : rows) {
+        sphere_has_rows_[row.a] = true;
+        if (row.b >= 0) {
+            sphere_has_rows_[row.b] = true;
+        }
+    }
     D_ = MatX::Zero(3, varLength);
     WD_ = MatX::Zero(3, varLength);
+}
+
+void CollisionAvoidance::compute_centers(const VecX& z, bool compute_derivatives,
+                                         bool compute_hessian) {
+    for (size_t s = 0; s < centers.size(); s++) {
+        if (sphere_has_rows_[s]) {
+            centers[s]->compute(z, compute_derivatives, compute_hessian);
+        }
+    }
 }
 
 double CollisionAvoidance::row_distance(const Row& row, Eigen::Vector3d& gradient,
@@ -139,9 +198,7 @@ double CollisionAvoidance::row_distance(const Row& row, Eigen::Vector3d& gradien
 }
 
 void CollisionAvoidance::evaluate(const VecX& z, bool compute_derivatives, bool compute_hessian) {
-    for (auto& center : centers) {
-        center->compute(z, compute_derivatives, compute_hessian);
-    }
+    compute_centers(z, compute_derivatives, compute_hessian);
     Eigen::Vector3d n;
     Eigen::Matrix3d Hd;
     for (int k = 0; k < m; k++) {
@@ -176,9 +233,7 @@ void CollisionAvoidance::weighted_hessian(const VecX& z, const VecX& lambda, Mat
     if (lambda.size() != m) {
         check_size(name + "::weighted_hessian", "lambda", lambda.size(), m);
     }
-    for (auto& center : centers) {
-        center->compute(z, true, true);
-    }
+    compute_centers(z, true, true);
     Eigen::Vector3d n;
     Eigen::Matrix3d Hd;
     // Rows of one (instance, sphere) against obstacles share the centre: sum their weights first.

@@ -22,8 +22,9 @@ struct CollisionSphere {
 ///   for each robot sphere s and obstacle o:   dist(c_s(t_i), o) - r_s              >= margin
 ///   (self_collision) for each pair of spheres on non-adjacent bodies (neither the same body
 ///   nor parent and child):                   |c_a(t_i) - c_b(t_i)| - r_a - r_b    >= margin
-/// with the signed distances of SignedDistance.h (negative inside a box). Gradients and
-/// Hessians are exact: the distance's own (gradient n, Hessian nonzero along edges, at corners
+/// with the signed distances of SignedDistance.h (negative inside a box). Sphere-obstacle pairs
+/// that no configuration can bring within the margin (obstacle out of reach) get no rows. Gradients
+/// and Hessians are exact: the distance's own (gradient n, Hessian nonzero along edges, at corners
 /// and for spheres) chained through each sphere centre's position Jacobian and Hessian.
 class CollisionAvoidance : public Constraints {
   public:
@@ -33,6 +34,15 @@ class CollisionAvoidance : public Constraints {
                        double safety_margin = 0.0, bool self_collision = false);
 
     std::string row_description(int k) const override;
+
+    /// The (sphere, obstacle) pairs that get rows: a pair whose obstacle lies farther from the
+    /// base than the sphere can ever reach (sum of the rigid offsets on its chain, plus radius and
+    /// margin) can never be active and is left out. Obstacles are indexed boxes first.
+    static std::vector<std::pair<int, int>> reachable_pairs(
+        const Model& model, const std::vector<CollisionSphere>& spheres,
+        const std::vector<BoxObstacle>& boxes, const std::vector<SphereObstacle>& obstacles,
+        double margin);
+
     void weighted_hessian(const VecX& z, const VecX& lambda, MatX& H) override;
 
     /// What a row measures: robot sphere a against obstacle `obstacle` (boxes first, then
@@ -62,6 +72,10 @@ class CollisionAvoidance : public Constraints {
     /// Distance of row k at the current centres, with gradient and Hessian w.r.t. the centre of a
     /// (for self rows: w.r.t. c_a, and minus for c_b).
     double row_distance(const Row& row, Eigen::Vector3d& gradient, Eigen::Matrix3d& hessian) const;
+    /// Sphere centres are computed only for the spheres that have rows.
+    void compute_centers(const VecX& z, bool compute_derivatives, bool compute_hessian);
+
+    std::vector<bool> sphere_has_rows_;
     MatX D_, WD_;  // 3 x L scratch
 };
 

@@ -4,6 +4,7 @@
 #include "ConstraintChecks.h"
 #include "DynamicsFixtures.h"
 #include "FourierCurves.h"
+#include "KinovaCollisionSpheres.h"
 #include "Polynomial.h"
 
 using namespace RAPTOR;
@@ -100,6 +101,39 @@ BOOST_AUTO_TEST_CASE(derivatives_for_polynomial_and_fourier) {
         z(fourier->varLength - 1) = 2.0;
         CollisionAvoidance on_fourier(model, fourier, spheres, {box}, balls, 0.0, true);
         test::check_constraint(on_fourier, z, 1e-6, seed);
+    }
+}
+
+BOOST_AUTO_TEST_CASE(obstacles_out_of_reach_get_no_rows) {
+    const auto model = test::kinova();
+    auto traj = std::make_shared<Polynomial>(1.0, 3, 7, Chebyshev, 3);
+    BoxObstacle near_box, far_box;
+    near_box.center = Eigen::Vector3d(0.5, 0.0, 0.3);
+    far_box.center = Eigen::Vector3d(10.0, 0.0, 0.3);
+    const SphereObstacle far_ball{Eigen::Vector3d(0, -3, 0), 0.5, "far_ball"};
+    const auto spheres = Kinova::collision_spheres();
+    CollisionAvoidance c(model, traj, spheres, {near_box, far_box}, {far_ball}, 0.02);
+    // Only the near box keeps rows (and only for the spheres that can reach it).
+    const auto kept =
+        CollisionAvoidance::reachable_pairs(*model, spheres, {near_box, far_box}, {far_ball}, 0.02);
+    BOOST_TEST(c.m == 3 * static_cast<int>(kept.size()));
+    BOOST_TEST(kept.size() > spheres.size() / 2);
+    // The bound is conservative: over random configurations, every left-out pair stays clear.
+    std::mt19937 rng(5);
+    double closest = 1e9;
+    for (int trial = 0; trial < 200; trial++) {
+        const VecX q = test::random_state(7, rng, 3.2);
+        for (size_t s = 0; s < spheres.size(); s++) {
+            FrameKinematics fk(model, spheres[s].frame,
+                               Transform(Eigen::Matrix3d::Identity(), spheres[s].center));
+            fk.compute(q, false);
+            closest = std::min({closest, signed_distance(fk.position, far_box) - spheres[s].radius,
+                                signed_distance(fk.position, far_ball) - spheres[s].radius});
+        }
+    }
+    BOOST_TEST(closest > 0.02);
+    for (const auto& [s, o] : kept) {
+        BOOST_TEST(o == 0);
     }
 }
 
