@@ -17,9 +17,12 @@ RneaSecondDerivatives::RneaSecondDerivatives(std::shared_ptr<const Model> model_
     ea_.assign(n_, Vec6::Zero());
     eF_.assign(n_, Vec6::Zero());
     pair_ = VecX::Zero(n_);
+    lambda_ = VecX::Zero(n_);
+    Lambda_.assign(n_, Vec6::Zero());
 }
 
-void RneaSecondDerivatives::second_order_pair(int d1, int d2, const VecX& v, VecX& out) {
+double RneaSecondDerivatives::second_order_pair(int d1, int d2, const VecX& v, VecX& out,
+                                                bool weighted) {
     const std::vector<int>& parents = model->parents();
     const int kind1 = d1 / n_, k1 = d1 % n_;
     const int kind2 = d2 / n_, k2 = d2 % n_;
@@ -66,6 +69,26 @@ void RneaSecondDerivatives::second_order_pair(int d1, int d2, const VecX& v, Vec
         eF_[i] = I * ea + cross_force(ev, Iv_[i]) + cross_force(v_[i], I * ev) +
                  cross_force(dv1, I * dv2) + cross_force(dv2, I * dv1);
     }
+    if (weighted) {
+        // lambda^T d2tau = sum_j Lambda_j . d2f_j plus, at the pair's own q joints, the parent's
+        // Lambda seen in that body against the extra force terms of the way back (the backward
+        // pass folded into Lambda, the velocity of each body for joint rates lambda).
+        double sum = 0.0;
+        for (int i = first; i < n_; i++) {
+            sum += Lambda_[i].dot(eF_[i]);
+        }
+        const auto parent_lambda = [&](int i) { return Vec6(Lambda_[i] - S_[i] * lambda_(i)); };
+        if (kind1 == 0) {
+            sum += parent_lambda(k1).dot(cross_force(S_[k1], dF_[at(d2, k1)]));
+        }
+        if (kind2 == 0) {
+            sum += parent_lambda(k2).dot(cross_force(S_[k2], dF_[at(d1, k2)]));
+        }
+        if (kind1 == 0 && kind2 == 0 && k1 == k2) {
+            sum += parent_lambda(k1).dot(cross_force(S_[k1], cross_force(S_[k1], F_[k1])));
+        }
+        return sum;
+    }
     for (int i = n_ - 1; i >= 0; i--) {
         out(i) = S_[i].dot(eF_[i]);
         const int p = parents[i];
@@ -85,6 +108,7 @@ void RneaSecondDerivatives::second_order_pair(int d1, int d2, const VecX& v, Vec
         }
         eF_[p] += X_[i].act_force(G);
     }
+    return 0.0;
 }
 
 void RneaSecondDerivatives::compute(const VecX& q, const VecX& v, const VecX& a) {
@@ -96,20 +120,20 @@ void RneaSecondDerivatives::compute(const VecX& q, const VecX& v, const VecX& a)
     for (int k = 0; k < n; k++) {
         for (int m = 0; m < n; m++) {
             if (m >= k) {
-                second_order_pair(k, m, v, pair_);  // (q_k, q_m)
+                second_order_pair(k, m, v, pair_, false);  // (q_k, q_m)
                 for (int j = 0; j < n; j++) {
                     d2tau_dq2[j](k, m) = d2tau_dq2[j](m, k) = pair_(j);
                 }
-                second_order_pair(n + k, n + m, v, pair_);  // (v_k, v_m)
+                second_order_pair(n + k, n + m, v, pair_, false);  // (v_k, v_m)
                 for (int j = 0; j < n; j++) {
                     d2tau_dv2[j](k, m) = d2tau_dv2[j](m, k) = pair_(j);
                 }
             }
-            second_order_pair(k, n + m, v, pair_);  // (q_k, v_m)
+            second_order_pair(k, n + m, v, pair_, false);  // (q_k, v_m)
             for (int j = 0; j < n; j++) {
                 d2tau_dqdv[j](k, m) = pair_(j);
             }
-            second_order_pair(k, 2 * n + m, v, pair_);  // (q_k, a_m)
+            second_order_pair(k, 2 * n + m, v, pair_, false);  // (q_k, a_m)
             for (int j = 0; j < n; j++) {
                 d2tau_dqda[j](k, m) = pair_(j);
             }
@@ -124,19 +148,23 @@ void RneaSecondDerivatives::compute_weighted(const VecX& q, const VecX& v, const
     rigid_body_pass(q, v, a);
     add_joint_terms(v, a);
     first_order_pass(v);
+    lambda_ = lambda;
+    for (int i = 0; i < n_; i++) {
+        const int p = model->parents()[i];
+        Lambda_[i] = S_[i] * lambda(i);
+        if (p >= 0) {
+            Lambda_[i] += X_[i].inverse_act_motion(Lambda_[p]);
+        }
+    }
     const int n = n_;
     for (int k = 0; k < n; k++) {
         for (int m = 0; m < n; m++) {
             if (m >= k) {
-                second_order_pair(k, m, v, pair_);
-                H_qq(k, m) = H_qq(m, k) = lambda.dot(pair_);
-                second_order_pair(n + k, n + m, v, pair_);
-                H_vv(k, m) = H_vv(m, k) = lambda.dot(pair_);
+                H_qq(k, m) = H_qq(m, k) = second_order_pair(k, m, v, pair_, true);
+                H_vv(k, m) = H_vv(m, k) = second_order_pair(n + k, n + m, v, pair_, true);
             }
-            second_order_pair(k, n + m, v, pair_);
-            H_qv(k, m) = lambda.dot(pair_);
-            second_order_pair(k, 2 * n + m, v, pair_);
-            H_qa(k, m) = lambda.dot(pair_);
+            H_qv(k, m) = second_order_pair(k, n + m, v, pair_, true);
+            H_qa(k, m) = second_order_pair(k, 2 * n + m, v, pair_, true);
         }
     }
 }

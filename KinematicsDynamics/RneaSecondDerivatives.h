@@ -37,10 +37,13 @@ class RneaSecondDerivatives : public RneaDerivatives {
     MatX H_qq, H_qv, H_vv, H_qa;
 
   protected:
-    /// Second derivative of tau along directions d1, d2 (see RneaDerivatives::at), into out.
-    void second_order_pair(int d1, int d2, const VecX& v, VecX& out);
+    /// Second derivative of tau along directions d1, d2 (see RneaDerivatives::at): into out, or,
+    /// when weighted, returned as lambda^T d2tau using Lambda_ (no backward pass).
+    double second_order_pair(int d1, int d2, const VecX& v, VecX& out, bool weighted);
 
     std::vector<Vec6> ev_, ea_, eF_;  // per body, for one pair
+    VecX lambda_;
+    std::vector<Vec6> Lambda_;  // body velocities for joint rates lambda (body frames)
     VecX pair_;
 };
 
