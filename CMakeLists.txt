@@ -21,6 +21,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(urdfdom REQUIRED)
 find_package(console_bridge REQUIRED)
 find_package(PkgConfig REQUIRED)
+find_package(Threads REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 
 # One folder per component; headers are installed flat into include/RAPTOR/.
@@ -46,7 +47,7 @@ target_include_directories(raptor PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/RAPTOR>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(raptor
-  PUBLIC Eigen3::Eigen PkgConfig::IPOPT
+  PUBLIC Eigen3::Eigen PkgConfig::IPOPT Threads::Threads
   PRIVATE urdfdom::urdfdom_model console_bridge::console_bridge)
 set_target_properties(raptor PROPERTIES EXPORT_NAME raptor)
 

@@ -2,9 +2,22 @@
 
 namespace RAPTOR {
 
+InverseDynamics::Workspace::Workspace(std::shared_ptr<const Model> model, int L)
+    : rnea(model),
+      P(MatX::Zero(3 * model->nv(), L)),
+      T(MatX::Zero(3 * model->nv(), 3 * model->nv())),
+      TP(MatX::Zero(3 * model->nv(), L)),
+      Hx(MatX::Zero(3 * model->nv(), 3 * model->nv())),
+      gq(VecX::Zero(model->nv())),
+      gv(VecX::Zero(model->nv())),
+      ga(VecX::Zero(model->nv())) {}
+
 InverseDynamics::InverseDynamics(std::shared_ptr<const Model> model_in,
                                  std::shared_ptr<Trajectories> traj_in)
-    : model(std::move(model_in)), traj(std::move(traj_in)), rnea(model) {
+    : model(std::move(model_in)), traj(std::move(traj_in)) {
+    if (!model) {
+        throw RaptorError("InverseDynamics: model is null");
+    }
     if (!traj) {
         throw RaptorError("InverseDynamics: trajectory is null");
     }
@@ -20,49 +33,60 @@ InverseDynamics::InverseDynamics(std::shared_ptr<const Model> model_in,
         tau(i) = VecX::Zero(n);
         ptau_pz(i) = MatX::Zero(n, L);
     }
-    P_ = MatX::Zero(3 * n, L);
-    T_ = MatX::Zero(3 * n, 3 * n);
-    TP_ = MatX::Zero(3 * n, L);
-    Hx_ = MatX::Zero(3 * n, 3 * n);
-    gq_ = gv_ = ga_ = VecX::Zero(n);
+    active_.assign(N, false);
+    set_num_threads(1);
 }
 
-void InverseDynamics::weighted_hessian(const VecX& z,
-                                       const Eigen::Array<VecX, 1, Eigen::Dynamic>& lambda,
-                                       MatX& H) {
-    const int N = traj->N, L = traj->varLength, n = model->nv();
-    check_size("InverseDynamics::weighted_hessian", "lambda", lambda.size(), N);
-    check_size("InverseDynamics::weighted_hessian", "H rows", H.rows(), L);
-    check_size("InverseDynamics::weighted_hessian", "H cols", H.cols(), L);
-    const bool traj_linear = traj->hessian_is_zero();
-    traj->compute(z, true, !traj_linear);
-    for (int i = 0; i < N; i++) {
-        check_size("InverseDynamics::weighted_hessian", "lambda(" + std::to_string(i) + ")",
-                   lambda(i).size(), n);
-        if (lambda(i).cwiseAbs().maxCoeff() == 0.0) {
-            continue;
-        }
-        rnea.compute_weighted(traj->q(i), traj->q_d(i), traj->q_dd(i), lambda(i));
-        Hx_.setZero();
-        Hx_.block(0, 0, n, n) = rnea.H_qq;
-        Hx_.block(0, n, n, n) = rnea.H_qv;
-        Hx_.block(n, 0, n, n) = rnea.H_qv.transpose();
-        Hx_.block(n, n, n, n) = rnea.H_vv;
-        Hx_.block(0, 2 * n, n, n) = rnea.H_qa;
-        Hx_.block(2 * n, 0, n, n) = rnea.H_qa.transpose();
-        P_.topRows(n) = traj->pq_pz(i);
-        P_.middleRows(n, n) = traj->pq_d_pz(i);
-        P_.bottomRows(n) = traj->pq_dd_pz(i);
-        TP_.noalias() = Hx_ * P_;
-        H.noalias() += P_.transpose() * TP_;
-        if (!traj_linear) {
-            // The trajectory's own curvature, weighted by the gradient of lambda^T tau.
-            gq_.noalias() = rnea.dtau_dq.transpose() * lambda(i);
-            gv_.noalias() = rnea.dtau_dv.transpose() * lambda(i);
-            ga_.noalias() = rnea.dtau_da.transpose() * lambda(i);
+void InverseDynamics::set_num_threads(int threads) {
+    pool_ = std::make_unique<ParallelFor>(threads);
+    workspaces_.clear();
+    for (int t = 0; t < threads; t++) {
+        workspaces_.push_back(std::make_unique<Workspace>(model, traj->varLength));
+    }
+}
+
+void InverseDynamics::compute_instance(int i, Workspace& ws, bool compute_derivatives,
+                                       bool compute_hessian) {
+    const int n = model->nv();
+    RneaSecondDerivatives& rnea = ws.rnea;
+    const VecX &q = traj->q(i), &v = traj->q_d(i), &a = traj->q_dd(i);
+    if (compute_hessian) {
+        rnea.RneaSecondDerivatives::compute(q, v, a);
+    } else if (compute_derivatives) {
+        rnea.RneaDerivatives::compute(q, v, a);
+    } else {
+        rnea.Rnea::compute(q, v, a);
+    }
+    tau(i) = rnea.tau;
+    if (!compute_derivatives) {
+        return;
+    }
+    ptau_pz(i).noalias() = rnea.dtau_dq * traj->pq_pz(i);
+    ptau_pz(i).noalias() += rnea.dtau_dv * traj->pq_d_pz(i);
+    ptau_pz(i).noalias() += rnea.dtau_da * traj->pq_dd_pz(i);
+    if (!compute_hessian) {
+        return;
+    }
+    ws.P.topRows(n) = traj->pq_pz(i);
+    ws.P.middleRows(n, n) = traj->pq_d_pz(i);
+    ws.P.bottomRows(n) = traj->pq_dd_pz(i);
+    for (int j = 0; j < n; j++) {
+        // T_j = [qq, qv, qa; vq, vv, 0; aq, 0, 0]
+        ws.T.setZero();
+        ws.T.block(0, 0, n, n) = rnea.d2tau_dq2[j];
+        ws.T.block(0, n, n, n) = rnea.d2tau_dqdv[j];
+        ws.T.block(n, 0, n, n) = rnea.d2tau_dqdv[j].transpose();
+        ws.T.block(n, n, n, n) = rnea.d2tau_dv2[j];
+        ws.T.block(0, 2 * n, n, n) = rnea.d2tau_dqda[j];
+        ws.T.block(2 * n, 0, n, n) = rnea.d2tau_dqda[j].transpose();
+        ws.TP.noalias() = ws.T * ws.P;
+        MatX& H = ptau_pz_pz(j, i);
+        H.noalias() = ws.P.transpose() * ws.TP;
+        if (!traj->hessian_is_zero()) {
             for (int m = 0; m < n; m++) {
-                H += gq_(m) * traj->pq_pz_pz(m, i) + gv_(m) * traj->pq_d_pz_pz(m, i) +
-                     ga_(m) * traj->pq_dd_pz_pz(m, i);
+                H += rnea.dtau_dq(j, m) * traj->pq_pz_pz(m, i) +
+                     rnea.dtau_dv(j, m) * traj->pq_d_pz_pz(m, i) +
+                     rnea.dtau_da(j, m) * traj->pq_dd_pz_pz(m, i);
             }
         }
     }
@@ -85,50 +109,67 @@ void InverseDynamics::compute(const VecX& z, bool compute_derivatives, bool comp
             }
         }
     }
-    for (int i = 0; i < N; i++) {
-        const VecX &q = traj->q(i), &v = traj->q_d(i), &a = traj->q_dd(i);
-        if (compute_hessian) {
-            rnea.RneaSecondDerivatives::compute(q, v, a);
-        } else if (compute_derivatives) {
-            rnea.RneaDerivatives::compute(q, v, a);
-        } else {
-            rnea.Rnea::compute(q, v, a);
-        }
-        tau(i) = rnea.tau;
-        if (!compute_derivatives) {
-            continue;
-        }
-        ptau_pz(i).noalias() = rnea.dtau_dq * traj->pq_pz(i);
-        ptau_pz(i).noalias() += rnea.dtau_dv * traj->pq_d_pz(i);
-        ptau_pz(i).noalias() += rnea.dtau_da * traj->pq_dd_pz(i);
-        if (!compute_hessian) {
-            continue;
-        }
-        P_.topRows(n) = traj->pq_pz(i);
-        P_.middleRows(n, n) = traj->pq_d_pz(i);
-        P_.bottomRows(n) = traj->pq_dd_pz(i);
-        for (int j = 0; j < n; j++) {
-            // T_j = [qq, qv, qa; vq, vv, 0; aq, 0, 0]
-            T_.setZero();
-            T_.block(0, 0, n, n) = rnea.d2tau_dq2[j];
-            T_.block(0, n, n, n) = rnea.d2tau_dqdv[j];
-            T_.block(n, 0, n, n) = rnea.d2tau_dqdv[j].transpose();
-            T_.block(n, n, n, n) = rnea.d2tau_dv2[j];
-            T_.block(0, 2 * n, n, n) = rnea.d2tau_dqda[j];
-            T_.block(2 * n, 0, n, n) = rnea.d2tau_dqda[j].transpose();
-            TP_.noalias() = T_ * P_;
-            MatX& H = ptau_pz_pz(j, i);
-            H.noalias() = P_.transpose() * TP_;
-            if (!traj->hessian_is_zero()) {
-                for (int m = 0; m < n; m++) {
-                    H += rnea.dtau_dq(j, m) * traj->pq_pz_pz(m, i) +
-                         rnea.dtau_dv(j, m) * traj->pq_d_pz_pz(m, i) +
-                         rnea.dtau_da(j, m) * traj->pq_dd_pz_pz(m, i);
-                }
-            }
+    pool_->run(N, [&](int i, int worker) {
+        compute_instance(i, *workspaces_[worker], compute_derivatives, compute_hessian);
+    });
+    cache_.store(z, level);
+}
+
+void InverseDynamics::weighted_instance(int i, Workspace& ws, const VecX& lambda_i) {
+    const int n = model->nv();
+    RneaSecondDerivatives& rnea = ws.rnea;
+    rnea.compute_weighted(traj->q(i), traj->q_d(i), traj->q_dd(i), lambda_i);
+    ws.Hx.setZero();
+    ws.Hx.block(0, 0, n, n) = rnea.H_qq;
+    ws.Hx.block(0, n, n, n) = rnea.H_qv;
+    ws.Hx.block(n, 0, n, n) = rnea.H_qv.transpose();
+    ws.Hx.block(n, n, n, n) = rnea.H_vv;
+    ws.Hx.block(0, 2 * n, n, n) = rnea.H_qa;
+    ws.Hx.block(2 * n, 0, n, n) = rnea.H_qa.transpose();
+    ws.P.topRows(n) = traj->pq_pz(i);
+    ws.P.middleRows(n, n) = traj->pq_d_pz(i);
+    ws.P.bottomRows(n) = traj->pq_dd_pz(i);
+    ws.TP.noalias() = ws.Hx * ws.P;
+    MatX& C = contributions_[i];
+    C.noalias() = ws.P.transpose() * ws.TP;
+    if (!traj->hessian_is_zero()) {
+        // The trajectory's own curvature, weighted by the gradient of lambda^T tau.
+        ws.gq.noalias() = rnea.dtau_dq.transpose() * lambda_i;
+        ws.gv.noalias() = rnea.dtau_dv.transpose() * lambda_i;
+        ws.ga.noalias() = rnea.dtau_da.transpose() * lambda_i;
+        for (int m = 0; m < n; m++) {
+            C += ws.gq(m) * traj->pq_pz_pz(m, i) + ws.gv(m) * traj->pq_d_pz_pz(m, i) +
+                 ws.ga(m) * traj->pq_dd_pz_pz(m, i);
         }
     }
-    cache_.store(z, level);
+}
+
+void InverseDynamics::weighted_hessian(const VecX& z,
+                                       const Eigen::Array<VecX, 1, Eigen::Dynamic>& lambda,
+                                       MatX& H) {
+    const int N = traj->N, L = traj->varLength, n = model->nv();
+    check_size("InverseDynamics::weighted_hessian", "lambda", lambda.size(), N);
+    check_size("InverseDynamics::weighted_hessian", "H rows", H.rows(), L);
+    check_size("InverseDynamics::weighted_hessian", "H cols", H.cols(), L);
+    for (int i = 0; i < N; i++) {
+        check_size("InverseDynamics::weighted_hessian", "lambda(i)", lambda(i).size(), n);
+        active_[i] = lambda(i).cwiseAbs().maxCoeff() != 0.0;
+    }
+    if (static_cast<int>(contributions_.size()) != N) {
+        contributions_.assign(N, MatX::Zero(L, L));
+    }
+    traj->compute(z, true, !traj->hessian_is_zero());
+    pool_->run(N, [&](int i, int worker) {
+        if (active_[i]) {
+            weighted_instance(i, *workspaces_[worker], lambda(i));
+        }
+    });
+    // Summed in instance order whatever the number of threads: identical results.
+    for (int i = 0; i < N; i++) {
+        if (active_[i]) {
+            H += contributions_[i];
+        }
+    }
 }
 
 }  // namespace RAPTOR

@@ -5,6 +5,7 @@
 
 #include "EvaluationCache.h"
 
+#include "ParallelFor.h"
 #include "RneaSecondDerivatives.h"
 #include "Trajectories.h"
 
@@ -32,21 +33,39 @@ class InverseDynamics {
     void weighted_hessian(const VecX& z, const Eigen::Array<VecX, 1, Eigen::Dynamic>& lambda,
                           MatX& H);
 
+    /// Spreads the per-instance work of compute() and weighted_hessian() over this many
+    /// threads (1, the default, runs serially; the pool is created here, once). The results
+    /// are identical to the serial ones: each instance is computed alone and contributions are
+    /// summed in instance order.
+    void set_num_threads(int threads);
+
     std::shared_ptr<const Model> model;
     std::shared_ptr<Trajectories> traj;
-    RneaSecondDerivatives rnea;
 
     Eigen::Array<VecX, 1, Eigen::Dynamic> tau;
     Eigen::Array<MatX, 1, Eigen::Dynamic> ptau_pz;
     Eigen::Array<MatX, Eigen::Dynamic, Eigen::Dynamic> ptau_pz_pz;
 
   private:
+    /// What one thread needs for one instance.
+    struct Workspace {
+        explicit Workspace(std::shared_ptr<const Model> model, int L);
+        RneaSecondDerivatives rnea;
+        MatX P;           // 3 nv x L: stacked trajectory Jacobians at one instance
+        MatX T;           // 3 nv x 3 nv: tensor slice of one joint
+        MatX TP;          // 3 nv x L
+        MatX Hx;          // 3 nv x 3 nv: weighted Hessian in (q, v, a)
+        VecX gq, gv, ga;  // gradient of lambda^T tau in q, v, a
+    };
+    void compute_instance(int i, Workspace& ws, bool compute_derivatives, bool compute_hessian);
+    /// The weighted Hessian contribution of instance i, into contributions_[i].
+    void weighted_instance(int i, Workspace& ws, const VecX& lambda_i);
+
     EvaluationCache cache_;
-    MatX P_;             // 3 nv x L: stacked trajectory Jacobians at one instance
-    MatX T_;             // 3 nv x 3 nv: tensor slice of one joint
-    MatX TP_;            // 3 nv x L
-    MatX Hx_;            // 3 nv x 3 nv: weighted Hessian in (q, v, a) at one instance
-    VecX gq_, gv_, ga_;  // gradient of lambda^T tau in q, v, a at one instance
+    std::vector<std::unique_ptr<Workspace>> workspaces_;  // one per thread
+    std::unique_ptr<ParallelFor> pool_;
+    std::vector<MatX> contributions_;  // N matrices L x L, allocated on the first weighted_hessian
+    std::vector<bool> active_;         // instances with nonzero lambda
 };
 
 }  // namespace RAPTOR

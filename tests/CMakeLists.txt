@@ -128,3 +128,4 @@ if(TARGET raptor_benchmarks)
   add_test(NAME benchmark_smoke_google_benchmark COMMAND raptor_benchmarks
     --benchmark_filter=BM_Rnea$|BM_FrameJacobian|BM_ConstraintBlock/3 --benchmark_min_time=0.001)
 endif()
+raptor_add_test(ParallelFor)

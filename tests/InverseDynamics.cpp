@@ -73,3 +73,44 @@ BOOST_AUTO_TEST_CASE(joint_counts_must_agree) {
     auto traj = std::make_shared<Polynomial>(1.0, 4, 6, Chebyshev, 3);
     BOOST_CHECK_THROW(InverseDynamics(test::kinova(), traj), RaptorError);
 }
+
+BOOST_AUTO_TEST_CASE(threads_give_identical_results) {
+    const auto model = test::kinova();
+    std::mt19937 rng(11);
+    for (bool fourier : {false, true}) {
+        const auto make = [&]() -> std::shared_ptr<Trajectories> {
+            if (fourier) {
+                return std::make_shared<FourierCurves>(1.0, 9, 7, Chebyshev, 2);
+            }
+            return std::make_shared<Polynomial>(1.0, 9, 7, Chebyshev, 4);
+        };
+        auto serial_traj = make(), parallel_traj = make();
+        InverseDynamics serial(model, serial_traj), parallel(model, parallel_traj);
+        parallel.set_num_threads(2);
+        VecX z = test::random_state(serial_traj->varLength, rng, 0.5);
+        if (fourier) {
+            z(z.size() - 1) = 2.0;
+        }
+        serial.compute(z, true, true);
+        parallel.compute(z, true, true);
+        Eigen::Array<VecX, 1, Eigen::Dynamic> lambda(serial_traj->N);
+        for (int i = 0; i < serial_traj->N; i++) {
+            lambda(i) = test::random_state(7, rng, 1.0);
+        }
+        lambda(3).setZero();  // an inactive instance
+        MatX H_serial = MatX::Zero(z.size(), z.size()), H_parallel = H_serial;
+        serial.weighted_hessian(z, lambda, H_serial);
+        parallel.weighted_hessian(z, lambda, H_parallel);
+        BOOST_TEST((H_serial - H_parallel).cwiseAbs().maxCoeff() == 0.0);
+        BOOST_TEST(H_serial.cwiseAbs().maxCoeff() > 0.0);
+        for (int i = 0; i < serial_traj->N; i++) {
+            BOOST_TEST((serial.tau(i) - parallel.tau(i)).cwiseAbs().maxCoeff() == 0.0);
+            BOOST_TEST((serial.ptau_pz(i) - parallel.ptau_pz(i)).cwiseAbs().maxCoeff() == 0.0);
+            for (int j = 0; j < 7; j++) {
+                BOOST_TEST(
+                    (serial.ptau_pz_pz(j, i) - parallel.ptau_pz_pz(j, i)).cwiseAbs().maxCoeff() ==
+                    0.0);
+            }
+        }
+    }
+}

@@ -63,6 +63,7 @@ void TrajectoryOptimizer::set_parameters(std::shared_ptr<const Model> model_in,
     }
     traj = make_trajectory(task, task.N, Chebyshev);
     dynamics = std::make_shared<InverseDynamics>(model, traj);
+    dynamics->set_num_threads(task.threads);
     const VecX velocity = from_array(VELOCITY_LIMITS);
     add_constraint(std::make_shared<JointLimits>(traj, from_array(JOINT_LIMITS_LOWER),
                                                  from_array(JOINT_LIMITS_UPPER),

@@ -24,7 +24,7 @@ int main(int argc, char** argv) {
     std::string urdf = std::string(RAPTOR_ROBOTS_DIR) + "/kinova-gen3/gen3.urdf";
     std::string output = ".";
     bool polynomial = false, derivative_test = false, timing = false, quiet = false;
-    int N = 16;
+    int N = 16, threads = 1;
     for (int k = 1; k < argc; k++) {
         const std::string arg = argv[k];
         if (arg == "--polynomial") {
@@ -39,6 +39,8 @@ int main(int argc, char** argv) {
             (arg == "--urdf" ? urdf : output) = argv[++k];
         } else if (arg == "--N" && k + 1 < argc) {
             N = std::atoi(argv[++k]);
+        } else if (arg == "--threads" && k + 1 < argc) {
+            threads = std::atoi(argv[++k]);
         } else {
             std::cerr << "unknown argument '" << arg << "'\n"
                       << "usage: " << argv[0]
@@ -52,6 +54,7 @@ int main(int argc, char** argv) {
         Kinova::TrajectoryTask task = Kinova::TrajectoryTask::default_scene();
         task.polynomial = polynomial;
         task.N = N;
+        task.threads = threads;
         Ipopt::SmartPtr<Kinova::TrajectoryOptimizer> problem = new Kinova::TrajectoryOptimizer();
         problem->set_parameters(model, task);
         std::cout << "Kinova Gen3, "

@@ -1,0 +1,41 @@
+#ifndef RAPTOR_PARALLEL_FOR_H
+#define RAPTOR_PARALLEL_FOR_H
+
+#include <condition_variable>
+#include <functional>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+namespace RAPTOR {
+
+/// A fixed pool of worker threads for loops over time instances. run(count, body) calls
+/// body(index, worker) once for every index in [0, count), spread over the pool and the calling
+/// thread (worker 0), and returns when all are done. The threads are created once, in the
+/// constructor; a pool of 1 runs everything on the calling thread.
+class ParallelFor {
+  public:
+    explicit ParallelFor(int threads);
+    ~ParallelFor();
+    ParallelFor(const ParallelFor&) = delete;
+    ParallelFor& operator=(const ParallelFor&) = delete;
+
+    int threads() const { return threads_; }
+    void run(int count, const std::function<void(int, int)>& body);
+
+  private:
+    void work(int worker);
+    void take_indices(int worker);
+
+    int threads_;
+    std::vector<std::thread> pool_;
+    std::mutex mutex_;
+    std::condition_variable start_, done_;
+    const std::function<void(int, int)>* body_ = nullptr;
+    int count_ = 0, next_ = 0, finished_ = 0, generation_ = 0, busy_ = 0;
+    bool stop_ = false;
+};
+
+}  // namespace RAPTOR
+
+#endif
