@@ -238,3 +238,21 @@ BOOST_AUTO_TEST_CASE(infeasible_task_ends_with_a_clear_status) {
                table.str());
     BOOST_TEST(table.str().find(nlp->max_violation_where) != std::string::npos, table.str());
 }
+
+BOOST_AUTO_TEST_CASE(limited_memory_hessian_still_works) {
+    // With hessian_approximation = limited-memory Ipopt never calls eval_h; the same problem
+    // still solves.
+    const auto model = test::kinova();
+    Ipopt::SmartPtr<Kinova::TrajectoryOptimizer> nlp = new Kinova::TrajectoryOptimizer();
+    nlp->set_parameters(model, small_task(false));
+    Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+    app->Options()->SetIntegerValue("print_level", 0);
+    app->Options()->SetStringValue("linear_solver", "mumps");
+    app->Options()->SetStringValue("hessian_approximation", "limited-memory");
+    app->Options()->SetIntegerValue("max_iter", 300);
+    BOOST_REQUIRE(app->Initialize() == Ipopt::Solve_Succeeded);
+    const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(nlp);
+    BOOST_TEST(status == Ipopt::Solve_Succeeded);
+    BOOST_TEST(nlp->ifFeasible);
+    BOOST_TEST(nlp->timing[4].calls == 0);  // eval_h never ran
+}
