@@ -20,10 +20,7 @@ Constraints::Constraints(std::string name_in, int m_in, int varLength_in)
 }
 
 void Constraints::compute(const VecX& z, bool compute_derivatives, bool compute_hessian) {
-    if (z.size() != varLength || !z.allFinite()) {
-        check_size(name + "::compute", "z", z.size(), varLength);
-        check_finite(name + "::compute", "z", z);
-    }
+    check_decision_vector(name, "compute", z, varLength);
     compute_derivatives = compute_derivatives || compute_hessian;
     const int level = EvaluationCache::order(compute_derivatives, compute_hessian);
     if (cache_.up_to_date(z, level)) {

@@ -10,14 +10,7 @@ ForwardKinematics::ForwardKinematics(std::shared_ptr<const Model> model_in,
       traj(std::move(traj_in)),
       frame(model, frame_name, offset),
       position_only(position_only_in) {
-    if (!traj) {
-        throw RaptorError("ForwardKinematics: trajectory is null");
-    }
-    if (traj->Nact != model->nv()) {
-        throw RaptorError(
-            "ForwardKinematics: the trajectory has Nact = " + std::to_string(traj->Nact) +
-            " joints, model '" + model->name() + "' has nv = " + std::to_string(model->nv()));
-    }
+    check_trajectory_joints("ForwardKinematics", traj.get(), model->nv(), model->name());
     const int N = traj->N, L = traj->varLength, n = model->nv();
     position.resize(N);
     rotation.resize(N);

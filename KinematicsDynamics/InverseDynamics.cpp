@@ -18,14 +18,7 @@ InverseDynamics::InverseDynamics(std::shared_ptr<const Model> model_in,
     if (!model) {
         throw RaptorError("InverseDynamics: model is null");
     }
-    if (!traj) {
-        throw RaptorError("InverseDynamics: trajectory is null");
-    }
-    if (traj->Nact != model->nv()) {
-        throw RaptorError(
-            "InverseDynamics: the trajectory has Nact = " + std::to_string(traj->Nact) +
-            " joints, model '" + model->name() + "' has nv = " + std::to_string(model->nv()));
-    }
+    check_trajectory_joints("InverseDynamics", traj.get(), model->nv(), model->name());
     const int N = traj->N, L = traj->varLength, n = model->nv();
     tau.resize(N);
     ptau_pz.resize(N);

@@ -4,6 +4,17 @@
 
 namespace RAPTOR {
 
+void check_trajectory_joints(const std::string& who, const Trajectories* traj, int nv,
+                             const std::string& model_name) {
+    if (traj == nullptr) {
+        throw RaptorError(who + ": trajectory is null");
+    }
+    if (traj->Nact != nv) {
+        throw RaptorError(who + ": the trajectory has Nact = " + std::to_string(traj->Nact) +
+                          " joints, model '" + model_name + "' has nv = " + std::to_string(nv));
+    }
+}
+
 void check_degree(const std::string& who, int degree) {
     if (degree < 0 || degree >= kMaxBasisSize) {
         throw RaptorError(who + ": degree = " + std::to_string(degree) +
@@ -130,11 +141,9 @@ std::vector<int> z_range(int first, int count) {
 }
 
 void Trajectories::check_decision_vector(const VecX& z, const char* caller) const {
-    // Messages are built only on failure: this runs on every compute.
+    // name() is virtual and builds a string: only on failure, this runs on every compute.
     if (z.size() != varLength || !z.allFinite()) {
-        const std::string where = name() + "::" + caller;
-        check_size(where, "z", z.size(), varLength);
-        check_finite(where, "z", z);
+        RAPTOR::check_decision_vector(name(), caller, z, varLength);
     }
 }
 

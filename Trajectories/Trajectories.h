@@ -106,6 +106,11 @@ class Trajectories {
     bool hessians_allocated_ = false;
 };
 
+/// Throws RaptorError "<who>: ..." unless traj is non-null and moves nv joints (a kinematics or
+/// dynamics class built on a trajectory of model `model_name`).
+void check_trajectory_joints(const std::string& who, const Trajectories* traj, int nv,
+                             const std::string& model_name);
+
 }  // namespace RAPTOR
 
 #endif

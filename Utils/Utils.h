@@ -30,6 +30,16 @@ inline void check_size(const char* where, const char* what, Eigen::Index actual,
 /// Throws RaptorError naming the first non-finite entry of v.
 void check_finite(const std::string& where, const std::string& what, const Eigen::VectorXd& v);
 
+/// Throws RaptorError "<owner>::<caller>: z has size ..., expected varLength" or "... z(k) is nan"
+/// unless z has varLength finite entries; builds no string when z is fine (a hot path).
+inline void check_decision_vector(const std::string& owner, const char* caller,
+                                  const Eigen::VectorXd& z, Eigen::Index varLength) {
+    if (z.size() != varLength || !z.allFinite()) {
+        check_size(owner + "::" + caller, "z", z.size(), varLength);
+        check_finite(owner + "::" + caller, "z", z);
+    }
+}
+
 /// Formats a number compactly for messages ("1.5", "-inf", "nan").
 std::string to_string(double value);
 
