@@ -34,7 +34,7 @@ void ParallelFor::take_indices(int worker) {
             }
             index = next_++;
         }
-        (*body_)(index, worker);
+        invoke_(context_, index, worker);
         std::lock_guard<std::mutex> lock(mutex_);
         finished_++;
         if (finished_ == count_) {
@@ -62,16 +62,17 @@ void ParallelFor::work(int worker) {
     }
 }
 
-void ParallelFor::run(int count, const std::function<void(int, int)>& body) {
+void ParallelFor::run_erased(int count, Invoke invoke, void* context) {
     if (threads_ == 1 || count <= 1) {
         for (int i = 0; i < count; i++) {
-            body(i, 0);
+            invoke(context, i, 0);
         }
         return;
     }
     {
         std::lock_guard<std::mutex> lock(mutex_);
-        body_ = &body;
+        invoke_ = invoke;
+        context_ = context;
         count_ = count;
         next_ = 0;
         finished_ = 0;
@@ -82,7 +83,8 @@ void ParallelFor::run(int count, const std::function<void(int, int)>& body) {
     std::unique_lock<std::mutex> lock(mutex_);
     // Wait until every index is done and no worker still holds a reference to body.
     done_.wait(lock, [&] { return finished_ == count_ && busy_ == 0; });
-    body_ = nullptr;
+    invoke_ = nullptr;
+    context_ = nullptr;
 }
 
 }  // namespace RAPTOR

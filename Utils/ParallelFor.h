@@ -2,7 +2,6 @@
 #define RAPTOR_PARALLEL_FOR_H
 
 #include <condition_variable>
-#include <functional>
 #include <mutex>
 #include <thread>
 #include <vector>
@@ -21,9 +20,25 @@ class ParallelFor {
     ParallelFor& operator=(const ParallelFor&) = delete;
 
     int threads() const { return threads_; }
-    void run(int count, const std::function<void(int, int)>& body);
+
+    /// Any callable body(index, worker); no std::function, so a call allocates nothing.
+    template <class Body>
+    void run(int count, Body& body) {
+        run_erased(
+            count,
+            [](void* context, int index, int worker) {
+                (*static_cast<Body*>(context))(index, worker);
+            },
+            &body);
+    }
+    template <class Body>
+    void run(int count, Body&& body) {
+        run(count, body);
+    }
 
   private:
+    using Invoke = void (*)(void*, int, int);
+    void run_erased(int count, Invoke invoke, void* context);
     void work(int worker);
     void take_indices(int worker);
 
@@ -31,7 +46,8 @@ class ParallelFor {
     std::vector<std::thread> pool_;
     std::mutex mutex_;
     std::condition_variable start_, done_;
-    const std::function<void(int, int)>* body_ = nullptr;
+    Invoke invoke_ = nullptr;
+    void* context_ = nullptr;
     int count_ = 0, next_ = 0, finished_ = 0, generation_ = 0, busy_ = 0;
     bool stop_ = false;
 };
