@@ -7,10 +7,7 @@ InverseDynamics::Workspace::Workspace(std::shared_ptr<const Model> model, int L)
       P(MatX::Zero(3 * model->nv(), L)),
       T(MatX::Zero(3 * model->nv(), 3 * model->nv())),
       TP(MatX::Zero(3 * model->nv(), L)),
-      Hx(MatX::Zero(3 * model->nv(), 3 * model->nv())),
-      gq(VecX::Zero(model->nv())),
-      gv(VecX::Zero(model->nv())),
-      ga(VecX::Zero(model->nv())) {}
+      Hx(MatX::Zero(3 * model->nv(), 3 * model->nv())) {}
 
 InverseDynamics::InverseDynamics(std::shared_ptr<const Model> model_in,
                                  std::shared_ptr<Trajectories> traj_in)
@@ -127,12 +124,9 @@ void InverseDynamics::weighted_instance(int i, Workspace& ws, const VecX& lambda
     C.noalias() = ws.P.transpose() * ws.TP;
     if (!traj->hessian_is_zero()) {
         // The trajectory's own curvature, weighted by the gradient of lambda^T tau.
-        ws.gq.noalias() = rnea.dtau_dq.transpose() * lambda_i;
-        ws.gv.noalias() = rnea.dtau_dv.transpose() * lambda_i;
-        ws.ga.noalias() = rnea.dtau_da.transpose() * lambda_i;
         for (int m = 0; m < n; m++) {
-            C += ws.gq(m) * traj->pq_pz_pz(m, i) + ws.gv(m) * traj->pq_d_pz_pz(m, i) +
-                 ws.ga(m) * traj->pq_dd_pz_pz(m, i);
+            C += rnea.grad_q(m) * traj->pq_pz_pz(m, i) + rnea.grad_v(m) * traj->pq_d_pz_pz(m, i) +
+                 rnea.grad_a(m) * traj->pq_dd_pz_pz(m, i);
         }
     }
 }

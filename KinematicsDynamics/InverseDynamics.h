@@ -51,11 +51,10 @@ class InverseDynamics {
     struct Workspace {
         explicit Workspace(std::shared_ptr<const Model> model, int L);
         RneaSecondDerivatives rnea;
-        MatX P;           // 3 nv x L: stacked trajectory Jacobians at one instance
-        MatX T;           // 3 nv x 3 nv: tensor slice of one joint
-        MatX TP;          // 3 nv x L
-        MatX Hx;          // 3 nv x 3 nv: weighted Hessian in (q, v, a)
-        VecX gq, gv, ga;  // gradient of lambda^T tau in q, v, a
+        MatX P;   // 3 nv x L: stacked trajectory Jacobians at one instance
+        MatX T;   // 3 nv x 3 nv: tensor slice of one joint
+        MatX TP;  // 3 nv x L
+        MatX Hx;  // 3 nv x 3 nv: weighted Hessian in (q, v, a)
     };
     void compute_instance(int i, Workspace& ws, bool compute_derivatives, bool compute_hessian);
     /// The weighted Hessian contribution of instance i, into contributions_[i].

@@ -1,102 +1,109 @@
 #include "RneaDerivatives.h"
 
+#include "JointTransforms.h"
+
 namespace RAPTOR {
 
 RneaDerivatives::RneaDerivatives(std::shared_ptr<const Model> model_in)
     : Rnea(std::move(model_in)) {
+    // Entries of joints on different branches are structurally zero: set once, never written.
     dtau_dq = MatX::Zero(n_, n_);
     dtau_dv = MatX::Zero(n_, n_);
     dtau_da = MatX::Zero(n_, n_);
-    const size_t size = static_cast<size_t>(3 * n_ * n_);
-    dv_.assign(size, Vec6::Zero());
-    da_.assign(size, Vec6::Zero());
-    dF_.assign(size, Vec6::Zero());
-    Udv_.assign(size, Vec6::Zero());
-    Uda_.assign(size, Vec6::Zero());
+    subtree_end_.assign(n_, 0);
+    for (int i = n_ - 1; i >= 0; i--) {
+        subtree_end_[i] = std::max(subtree_end_[i], i + 1);
+        const int p = model->parents()[i];
+        if (p >= 0) {
+            subtree_end_[p] = std::max(subtree_end_[p], subtree_end_[i]);
+        }
+    }
+    Xw_.resize(n_);
+    for (auto* vectors : {&Sw_, &vw_, &aw_, &psi_, &c_, &momentum_c_, &Fc_, &y_, &b_}) {
+        vectors->assign(n_, Vec6::Zero());
+    }
+    Yc_.resize(n_);
+    rate_c_.resize(n_);
+}
+
+void RneaDerivatives::world_forward_pass(const VecX& q, const VecX& v, const VecX& a) {
+    const std::vector<int>& parents = model->parents();
+    for (int i = 0; i < n_; i++) {
+        const int p = parents[i];
+        const Transform X = joint_transform(*model, i, q(i));
+        Xw_[i] = p < 0 ? X : Xw_[p] * X;
+        Vec6& S = Sw_[i];
+        const Eigen::Vector3d axis = Xw_[i].R * model->joint_axes()[i];
+        if (model->joint_types()[i] == JointType::Prismatic) {
+            S << Eigen::Vector3d::Zero(), axis;
+        } else {
+            S << axis, Xw_[i].p.cross(axis);
+        }
+        const Vec6 v_parent = p < 0 ? Vec6::Zero() : vw_[p];
+        const Vec6& a_parent = p < 0 ? a_base_ : aw_[p];
+        psi_[i] = cross_motion(v_parent, S);
+        c_[i] = cross_motion(a_parent, S) + cross_motion(v_parent, psi_[i]);
+        vw_[i] = v_parent + S * v(i);
+        aw_[i] = a_parent + S * a(i) + psi_[i] * v(i);
+        Yc_[i] = inertia_[i].expressed_in_parent(Xw_[i]);
+        momentum_c_[i] = Yc_[i] * vw_[i];
+        Fc_[i] = Yc_[i] * aw_[i] + cross_force(vw_[i], momentum_c_[i]);
+        rate_c_[i] = Yc_[i].rate(vw_[i]);
+    }
+}
+
+void RneaDerivatives::accumulate_into_parent(int i) {
+    const int p = model->parents()[i];
+    if (p < 0) {
+        return;
+    }
+    Yc_[p] += Yc_[i];
+    rate_c_[p] += rate_c_[i];
+    momentum_c_[p] += momentum_c_[i];
+    Fc_[p] += Fc_[i];
+}
+
+Vec6 RneaDerivatives::apply_B(int i, const Vec6& x) const {
+    return rate_c_[i] * x + cross_force(x, momentum_c_[i]);
+}
+
+Vec6 RneaDerivatives::apply_B_transpose(int i, const Vec6& y) const {
+    // (x x* h) . y = x . H^T y with H^T y = (h_n x y_n + h_f x y_f, h_f x y_n).
+    const Vec6& h = momentum_c_[i];
+    Vec6 out = rate_c_[i] * y;
+    out.head<3>() += h.head<3>().cross(y.head<3>()) + h.tail<3>().cross(y.tail<3>());
+    out.tail<3>() += h.tail<3>().cross(y.head<3>());
+    return out;
 }
 
 void RneaDerivatives::compute(const VecX& q, const VecX& v, const VecX& a) {
     check_inputs("RneaDerivatives::compute", q, v, a);
-    rigid_body_pass(q, v, a);
-    add_joint_terms(v, a);
-    first_order_pass(v);
-}
-
-void RneaDerivatives::first_order_pass(const VecX& v) {
+    world_forward_pass(q, v, a);
     const std::vector<int>& parents = model->parents();
-    for (int d = 0; d < 3 * n_; d++) {
-        const int kind = d / n_;  // 0: q, 1: v, 2: a
-        const int k = d % n_;
-        // Bodies before k in tree order are not in k's subtree: nothing moves there.
-        for (int i = 0; i < k; i++) {
-            dv_[at(d, i)].setZero();
-            da_[at(d, i)].setZero();
-            dF_[at(d, i)].setZero();
-            Udv_[at(d, i)].setZero();
-            Uda_[at(d, i)].setZero();
+    for (int i = n_ - 1; i >= 0; i--) {
+        // The composites of i are complete here: its whole subtree has been added.
+        const Vec6& S = Sw_[i];
+        tau(i) = S.dot(Fc_[i]);
+        y_[i] = Yc_[i] * S;
+        b_[i] = apply_B_transpose(i, S);
+        const Vec6 two_psi = 2.0 * psi_[i];
+        for (int k = i; k < subtree_end_[i]; k++) {
+            dtau_dq(k, i) = y_[k].dot(c_[i]) + b_[k].dot(psi_[i]);
+            dtau_dv(k, i) = y_[k].dot(two_psi) + b_[k].dot(S);
         }
-        for (int i = k; i < n_; i++) {
-            const int p = parents[i];
-            const Vec6& S = S_[i];
-            const SpatialInertia& I = inertia_[i];
-            Vec6& Udv = Udv_[at(d, i)];
-            Vec6& Uda = Uda_[at(d, i)];
-            const bool inside = p >= k;  // the parent is in k's subtree
-            if (kind == 2) {
-                // An acceleration direction moves nothing: dv = 0, df = I da (a column of M).
-                Udv.setZero();
-                Uda = inside ? X_[i].inverse_act_motion(da_[at(d, p)]) : Vec6::Zero();
-                Vec6 da = Uda;
-                if (i == k) {
-                    da += S;
-                }
-                dv_[at(d, i)].setZero();
-                da_[at(d, i)] = da;
-                dF_[at(d, i)] = I * da;
-                continue;
-            }
-            if (inside) {
-                Udv = X_[i].inverse_act_motion(dv_[at(d, p)]);
-                Uda = X_[i].inverse_act_motion(da_[at(d, p)]);
-            } else {
-                Udv.setZero();
-                Uda.setZero();
-            }
-            Vec6 dv = Udv, da = Uda;
-            if (i == k) {
-                if (kind == 0) {
-                    dv -= cross_motion(S, Uv_[i]);
-                    da -= cross_motion(S, Ua_[i]);
-                } else {
-                    dv += S;
-                    da += cross_motion(v_[i], S);
-                }
-            }
-            da += cross_motion(dv, S * v(i));
-            dv_[at(d, i)] = dv;
-            da_[at(d, i)] = da;
-            dF_[at(d, i)] = I * da + cross_force(dv, Iv_[i]) + cross_force(v_[i], I * dv);
-        }
-        for (int i = n_ - 1; i >= 0; i--) {
-            const Vec6& dF = dF_[at(d, i)];
-            const double dtau = S_[i].dot(dF);
-            if (kind == 0) {
-                dtau_dq(i, k) = dtau;
-            } else if (kind == 1) {
-                dtau_dv(i, k) = dtau;
-            } else {
-                dtau_da(i, k) = dtau;
-            }
-            const int p = parents[i];
-            if (p >= 0) {
-                Vec6 G = dF;
-                if (kind == 0 && i == k) {
-                    G += cross_force(S_[i], F_[i]);
-                }
-                dF_[at(d, p)] += X_[i].act_force(G);
+        dtau_da(i, i) = S.dot(y_[i]);
+        if (parents[i] >= 0) {
+            const Vec6 dF_dq = cross_force(S, Fc_[i]) + Yc_[i] * c_[i] + apply_B(i, psi_[i]);
+            const Vec6 dF_dv = apply_B(i, S) + Yc_[i] * two_psi;
+            for (int j = parents[i]; j >= 0; j = parents[j]) {
+                dtau_dq(j, i) = Sw_[j].dot(dF_dq);
+                dtau_dv(j, i) = Sw_[j].dot(dF_dv);
+                dtau_da(j, i) = dtau_da(i, j) = Sw_[j].dot(y_[i]);
             }
         }
+        accumulate_into_parent(i);
     }
+    add_joint_terms(v, a);
     for (int i = 0; i < n_; i++) {
         dtau_dv(i, i) += model->damping()(i);
         dtau_da(i, i) += model->armature()(i);

@@ -119,6 +119,45 @@ struct SpatialInertia {
         out.tail<3>() = mass * v.tail<3>() - h.cross(v.head<3>());
         return out;
     }
+    SpatialInertia& operator+=(const SpatialInertia& other) {
+        mass += other.mass;
+        h += other.h;
+        I_origin += other.I_origin;
+        return *this;
+    }
+
+    /// The same body expressed in a parent frame, where X is the pose of the body's frame:
+    /// h' = R h + m p, I' = R I R^T - (p u^T + u p^T) + 2 (p . u) 1 with u = R h + m p / 2
+    /// (the parallel-axis theorem written for the origin-referred inertia).
+    SpatialInertia expressed_in_parent(const Transform& X) const {
+        SpatialInertia out;
+        out.mass = mass;
+        const Eigen::Vector3d hr = X.R * h;
+        out.h = hr + mass * X.p;
+        const Eigen::Vector3d u = hr + 0.5 * mass * X.p;
+        out.I_origin.noalias() = X.R * I_origin * X.R.transpose();
+        out.I_origin -= X.p * u.transpose() + u * X.p.transpose();
+        out.I_origin.diagonal().array() += 2.0 * X.p.dot(u);
+        return out;
+    }
+
+    /// The rate of change of this inertia (expressed in a fixed frame) when the body moves with
+    /// velocity v = (omega, v0): dI/dt = v x* I - I v x, an inertia-shaped matrix with zero mass,
+    /// first moment omega x h + m v0 and rotational part
+    /// [omega x] I - I [omega x] + 2 (v0 . h) 1 - v0 h^T - h v0^T. Symmetric.
+    SpatialInertia rate(const Vec6& v) const {
+        SpatialInertia out;
+        const Eigen::Vector3d w = v.head<3>(), v0 = v.tail<3>();
+        out.h = w.cross(h) + mass * v0;
+        Eigen::Matrix3d A;  // [omega x] I; the commutator with a symmetric I is A + A^T
+        A.col(0) = w.cross(I_origin.col(0));
+        A.col(1) = w.cross(I_origin.col(1));
+        A.col(2) = w.cross(I_origin.col(2));
+        out.I_origin = A + A.transpose() - v0 * h.transpose() - h * v0.transpose();
+        out.I_origin.diagonal().array() += 2.0 * v0.dot(h);
+        return out;
+    }
+
     Eigen::Matrix<double, 6, 6> matrix() const {
         Eigen::Matrix<double, 6, 6> M;
         M << I_origin, skew(h), skew(h).transpose(), mass * Eigen::Matrix3d::Identity();

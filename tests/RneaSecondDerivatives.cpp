@@ -84,6 +84,12 @@ void check_second_derivatives(std::shared_ptr<const Model> model, unsigned seed)
     BOOST_TEST(relative_max_error(solver.H_vv, vv) < 1e-12);
     BOOST_TEST(relative_max_error(solver.H_qa, qa) < 1e-12);
     BOOST_TEST((solver.H_qq - solver.H_qq.transpose()).cwiseAbs().maxCoeff() < 1e-12);
+    // compute_weighted's own torque and gradient of lambda^T tau.
+    first.compute(q, v, a);
+    BOOST_TEST(relative_max_error(solver.tau, first.tau) < 1e-13);
+    BOOST_TEST(relative_max_error(solver.grad_q, VecX(first.dtau_dq.transpose() * lambda)) < 1e-12);
+    BOOST_TEST(relative_max_error(solver.grad_v, VecX(first.dtau_dv.transpose() * lambda)) < 1e-12);
+    BOOST_TEST(relative_max_error(solver.grad_a, VecX(first.dtau_da.transpose() * lambda)) < 1e-12);
 }
 
 }  // namespace
@@ -92,6 +98,9 @@ BOOST_AUTO_TEST_CASE(second_derivatives_match_finite_differences) {
     for (unsigned seed : {1u, 2u, 3u}) {
         check_second_derivatives(test::kinova(), seed);
         check_second_derivatives(test::tree_robot(), seed);
+        check_second_derivatives(std::make_shared<const Model>(
+                                     test::kinova()->with_armature(VecX::LinSpaced(7, 0.1, 0.7))),
+                                 seed);
         check_second_derivatives(test::load(test::write_urdf(
                                      "rnea_second_chain", test::random_chain_urdf(seed, 5, true))),
                                  seed);

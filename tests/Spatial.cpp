@@ -51,3 +51,64 @@ BOOST_AUTO_TEST_CASE(inertia_of_two_point_masses) {
     BOOST_TEST((same.inertia_com - sum.inertia_com).norm() == 0.0);
     BOOST_TEST((sum.inertia_origin() - sum.inertia_com).norm() == 0.0);
 }
+
+namespace {
+
+/// 6x6 matrices of the motion and force cross products: crm(v) m = v x m, crf(v) f = v x* f.
+Eigen::Matrix<double, 6, 6> crm(const Vec6& v) {
+    Eigen::Matrix<double, 6, 6> X = Eigen::Matrix<double, 6, 6>::Zero();
+    X.topLeftCorner<3, 3>() = skew(v.head<3>());
+    X.bottomRightCorner<3, 3>() = skew(v.head<3>());
+    X.bottomLeftCorner<3, 3>() = skew(v.tail<3>());
+    return X;
+}
+
+SpatialInertia random_inertia(std::mt19937& rng) {
+    std::uniform_real_distribution<double> u(-1, 1), pos(0.1, 1.0);
+    RigidBodyInertia body;
+    body.mass = 0.5 + 2 * pos(rng);
+    body.com = Eigen::Vector3d(u(rng), u(rng), u(rng)) * 0.3;
+    const Eigen::Matrix3d R = rpy_to_rotation(3 * u(rng), 1.5 * u(rng), 3 * u(rng));
+    const double a = pos(rng), b = pos(rng), c = pos(rng);
+    body.inertia_com = R * Eigen::Vector3d(b + c, a + c, a + b).asDiagonal() * R.transpose();
+    return SpatialInertia(body);
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(inertia_in_parent_frame_and_its_rate) {
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> u(-1, 1);
+    for (int trial = 0; trial < 20; trial++) {
+        const SpatialInertia I = random_inertia(rng);
+        const Transform X(rpy_to_rotation(3 * u(rng), 1.5 * u(rng), 3 * u(rng)),
+                          Eigen::Vector3d(u(rng), u(rng), u(rng)));
+        // In the parent frame, the momentum of any motion is the momentum in the body frame
+        // carried over: I' (X m) = X* (I m).
+        const SpatialInertia parent = I.expressed_in_parent(X);
+        Vec6 m;
+        m << u(rng), u(rng), u(rng), u(rng), u(rng), u(rng);
+        BOOST_TEST((parent * X.act_motion(m) - X.act_force(I * m)).norm() < 1e-13);
+        // dI/dt = v x* I - I v x, as 6x6 matrices (crf(v) = -crm(v)^T).
+        Vec6 v;
+        v << u(rng), u(rng), u(rng), u(rng), u(rng), u(rng);
+        const Eigen::Matrix<double, 6, 6> expected =
+            -crm(v).transpose() * I.matrix() - I.matrix() * crm(v);
+        BOOST_TEST((I.rate(v).matrix() - expected).norm() < 1e-13);
+        // And it is the derivative of the inertia of a body that moves with velocity v.
+        const double h = 1e-6;
+        const Eigen::Matrix<double, 6, 6> fd =
+            (I.expressed_in_parent(
+                  Transform(Eigen::AngleAxisd(h * v.head<3>().norm(), v.head<3>().normalized())
+                                .toRotationMatrix(),
+                            h * v.tail<3>()))
+                 .matrix() -
+             I.expressed_in_parent(
+                  Transform(Eigen::AngleAxisd(-h * v.head<3>().norm(), v.head<3>().normalized())
+                                .toRotationMatrix(),
+                            -h * v.tail<3>()))
+                 .matrix()) /
+            (2 * h);
+        BOOST_TEST((I.rate(v).matrix() - fd).norm() < 1e-8);
+    }
+}

@@ -1,6 +1,7 @@
 // A trajectory planner for any URDF arm, driven by a YAML task file.
 //
-//   urdf_planner TASK.yaml [--output DIR] [--N instances] [--derivative-test] [--quiet]
+//   urdf_planner TASK.yaml [--output DIR] [--N instances] [--duration T] [--derivative-test]
+//                [--derivative-test-perturbation H] [--quiet]
 //
 // Reads the task (robot, end-effector frame, start state, goal configuration or pose,
 // obstacles, T, N, trajectory type, limits; see README.md), solves it with Ipopt, prints the
@@ -20,7 +21,9 @@ using namespace RAPTOR;
 int main(int argc, char** argv) {
     std::string task_path, output;
     bool derivative_test = false, quiet = false;
-    int instances = 0;  // 0: the task file's
+    int instances = 0;           // 0: the task file's
+    double duration = 0.0;       // 0: the task file's
+    double perturbation = 1e-8;  // Ipopt's default step for the derivative checker
     for (int k = 1; k < argc; k++) {
         const std::string arg = argv[k];
         if (arg == "--derivative-test") {
@@ -29,6 +32,10 @@ int main(int argc, char** argv) {
             quiet = true;
         } else if (arg == "--output" && k + 1 < argc) {
             output = argv[++k];
+        } else if (arg == "--derivative-test-perturbation" && k + 1 < argc) {
+            perturbation = std::atof(argv[++k]);
+        } else if (arg == "--duration" && k + 1 < argc) {
+            duration = std::atof(argv[++k]);
         } else if (arg == "--N" && k + 1 < argc) {
             instances = std::atoi(argv[++k]);
         } else if (task_path.empty() && arg.rfind("--", 0) != 0) {
@@ -40,13 +47,17 @@ int main(int argc, char** argv) {
     }
     if (task_path.empty()) {
         std::cerr << "usage: " << argv[0]
-                  << " TASK.yaml [--output DIR] [--N instances] [--derivative-test] [--quiet]\n";
+                  << " TASK.yaml [--output DIR] [--N instances] [--duration T] [--derivative-test]"
+                     " [--derivative-test-perturbation H] [--quiet]\n";
         return 2;
     }
     try {
         planner::PlannerTask task = planner::load_task(task_path);
         if (instances >= 2) {
             task.instances = instances;
+        }
+        if (duration > 0.0) {
+            task.duration = duration;
         }
         Ipopt::SmartPtr<planner::Planner> problem = new planner::Planner();
         problem->set_parameters(task);
@@ -66,6 +77,7 @@ int main(int argc, char** argv) {
         examples::SolverSettings settings;
         settings.quiet = quiet;
         settings.derivative_test = derivative_test;
+        settings.derivative_test_perturbation = perturbation;
         Ipopt::SmartPtr<Ipopt::IpoptApplication> app = examples::make_ipopt(settings);
         const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(problem);
         if (derivative_test) {
