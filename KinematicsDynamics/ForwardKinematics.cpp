@@ -23,7 +23,7 @@ ForwardKinematics::ForwardKinematics(std::shared_ptr<const Model> model_in,
         pR_pz(i) = MatX::Zero(9, L);
     }
     jacobian_entries_ = MatX::Zero(9, n);
-    scratch_ = MatX::Zero(n, L);
+    scratch_ = MatX::Zero(L, n);
 }
 
 void ForwardKinematics::compute(const VecX& z, bool compute_derivatives, bool compute_hessian) {
@@ -54,22 +54,21 @@ void ForwardKinematics::compute(const VecX& z, bool compute_derivatives, bool co
         if (!compute_derivatives) {
             continue;
         }
-        const MatX& pq = traj->pq_pz(i);
-        pp_pz(i).noalias() = frame.jacobian_position * pq;
+        traj->chain_rule(i, frame.jacobian_position, nullptr, nullptr, pp_pz(i));
         if (position_only) {
             if (compute_hessian) {
                 chain_hessians(i, 3);
             }
             continue;
         }
-        pw_pz(i).noalias() = frame.jacobian_rotation * pq;
+        traj->chain_rule(i, frame.jacobian_rotation, nullptr, nullptr, pw_pz(i));
         // dR/dq_k = skew(w_k) R, column by column of R.
         for (int k = 0; k < n; k++) {
             const Eigen::Matrix3d dR =
                 skew(Eigen::Vector3d(frame.jacobian_rotation.col(k))) * frame.rotation;
             jacobian_entries_.col(k) = Eigen::Map<const Eigen::Matrix<double, 9, 1>>(dR.data());
         }
-        pR_pz(i).noalias() = jacobian_entries_ * pq;
+        traj->chain_rule(i, jacobian_entries_, nullptr, nullptr, pR_pz(i));
         if (!compute_hessian) {
             continue;
         }
@@ -80,13 +79,11 @@ void ForwardKinematics::compute(const VecX& z, bool compute_derivatives, bool co
 
 void ForwardKinematics::chain_hessians(int i, int count) {
     // d2x/dz2 = pq^T (d2x/dq2) pq + sum_j dx/dq_j d2q_j/dz2, for x = p_r (r < 3), then R entries.
-    const MatX& pq = traj->pq_pz(i);
     const bool traj_linear = traj->hessian_is_zero();
     for (int r = 0; r < count; r++) {
         const MatX& H = r < 3 ? frame.hessian_position[r] : frame.hessian_rotation[r - 3];
         MatX& out = r < 3 ? pp_pz_pz(r, i) : pR_pz_pz(r - 3, i);
-        scratch_.noalias() = H * pq;
-        out.noalias() = pq.transpose() * scratch_;
+        traj->hessian_chain_rule(i, H, out, scratch_);
         if (!traj_linear) {
             for (int j = 0; j < model->nv(); j++) {
                 const double g =

@@ -4,9 +4,8 @@ namespace RAPTOR {
 
 InverseDynamics::Workspace::Workspace(std::shared_ptr<const Model> model, int L)
     : rnea(model),
-      P(MatX::Zero(3 * model->nv(), L)),
       T(MatX::Zero(3 * model->nv(), 3 * model->nv())),
-      TP(MatX::Zero(3 * model->nv(), L)),
+      scratch(MatX::Zero(L, 3 * model->nv())),
       Hx(MatX::Zero(3 * model->nv(), 3 * model->nv())) {}
 
 InverseDynamics::InverseDynamics(std::shared_ptr<const Model> model_in,
@@ -51,15 +50,10 @@ void InverseDynamics::compute_instance(int i, Workspace& ws, bool compute_deriva
     if (!compute_derivatives) {
         return;
     }
-    ptau_pz(i).noalias() = rnea.dtau_dq * traj->pq_pz(i);
-    ptau_pz(i).noalias() += rnea.dtau_dv * traj->pq_d_pz(i);
-    ptau_pz(i).noalias() += rnea.dtau_da * traj->pq_dd_pz(i);
+    traj->chain_rule(i, rnea.dtau_dq, &rnea.dtau_dv, &rnea.dtau_da, ptau_pz(i));
     if (!compute_hessian) {
         return;
     }
-    ws.P.topRows(n) = traj->pq_pz(i);
-    ws.P.middleRows(n, n) = traj->pq_d_pz(i);
-    ws.P.bottomRows(n) = traj->pq_dd_pz(i);
     for (int j = 0; j < n; j++) {
         // T_j = [qq, qv, qa; vq, vv, 0; aq, 0, 0]
         ws.T.setZero();
@@ -69,9 +63,8 @@ void InverseDynamics::compute_instance(int i, Workspace& ws, bool compute_deriva
         ws.T.block(n, n, n, n) = rnea.d2tau_dv2[j];
         ws.T.block(0, 2 * n, n, n) = rnea.d2tau_dqda[j];
         ws.T.block(2 * n, 0, n, n) = rnea.d2tau_dqda[j].transpose();
-        ws.TP.noalias() = ws.T * ws.P;
         MatX& H = ptau_pz_pz(j, i);
-        H.noalias() = ws.P.transpose() * ws.TP;
+        traj->hessian_chain_rule(i, ws.T, H, ws.scratch);
         if (!traj->hessian_is_zero()) {
             for (int m = 0; m < n; m++) {
                 H += rnea.dtau_dq(j, m) * traj->pq_pz_pz(m, i) +
@@ -116,12 +109,8 @@ void InverseDynamics::weighted_instance(int i, Workspace& ws, const VecX& lambda
     ws.Hx.block(n, n, n, n) = rnea.H_vv;
     ws.Hx.block(0, 2 * n, n, n) = rnea.H_qa;
     ws.Hx.block(2 * n, 0, n, n) = rnea.H_qa.transpose();
-    ws.P.topRows(n) = traj->pq_pz(i);
-    ws.P.middleRows(n, n) = traj->pq_d_pz(i);
-    ws.P.bottomRows(n) = traj->pq_dd_pz(i);
-    ws.TP.noalias() = ws.Hx * ws.P;
     MatX& C = contributions_[i];
-    C.noalias() = ws.P.transpose() * ws.TP;
+    traj->hessian_chain_rule(i, ws.Hx, C, ws.scratch);
     if (!traj->hessian_is_zero()) {
         // The trajectory's own curvature, weighted by the gradient of lambda^T tau.
         for (int m = 0; m < n; m++) {

@@ -19,6 +19,8 @@ namespace RAPTOR {
 ///                             trajectory Jacobians, T_j is the second-order tensor of tau_j in
 ///                             x = (q, v, a), and the last sum (the trajectory's own Hessians)
 ///                             is skipped for trajectories that are linear in z.
+/// Both products go through Trajectories::chain_rule / hessian_chain_rule, which touch only
+/// each joint's own entries of z.
 /// L = traj->varLength; ptau_pz_pz is an nv x N array, allocated on the first Hessian request.
 class InverseDynamics {
   public:
@@ -51,10 +53,9 @@ class InverseDynamics {
     struct Workspace {
         explicit Workspace(std::shared_ptr<const Model> model, int L);
         RneaSecondDerivatives rnea;
-        MatX P;   // 3 nv x L: stacked trajectory Jacobians at one instance
-        MatX T;   // 3 nv x 3 nv: tensor slice of one joint
-        MatX TP;  // 3 nv x L
-        MatX Hx;  // 3 nv x 3 nv: weighted Hessian in (q, v, a)
+        MatX T;        // 3 nv x 3 nv: tensor slice of one joint
+        MatX scratch;  // L x 3 nv: for the block-structured chain rule
+        MatX Hx;       // 3 nv x 3 nv: weighted Hessian in (q, v, a)
     };
     void compute_instance(int i, Workspace& ws, bool compute_derivatives, bool compute_hessian);
     /// The weighted Hessian contribution of instance i, into contributions_[i].

@@ -157,8 +157,67 @@ void Trajectories::compute(const VecX& z, bool compute_derivatives, bool compute
     if (compute_hessian && !hessians_allocated_) {
         allocate_hessians();
     }
+    if (dependencies_.empty()) {
+        for (int j = 0; j < Nact; j++) {
+            dependencies_.push_back(joint_dependencies(j));
+        }
+    }
     compute_grid(z, compute_derivatives, compute_hessian);
     cache_.store(z, level);
+}
+
+void Trajectories::chain_rule(int i, const MatX& dy_dq, const MatX* dy_dv, const MatX* dy_da,
+                              MatX& out) const {
+    if (dependencies_.empty()) {
+        throw RaptorError(name() + "::chain_rule: call compute() with derivatives first");
+    }
+    out.setZero();
+    const MatX &Jq = pq_pz(i), &Jv = pq_d_pz(i), &Ja = pq_dd_pz(i);
+    for (int m = 0; m < Nact; m++) {
+        for (const int c : dependencies_[m]) {
+            out.col(c) += Jq(m, c) * dy_dq.col(m);
+            if (dy_dv != nullptr) {
+                out.col(c) += Jv(m, c) * dy_dv->col(m);
+            }
+            if (dy_da != nullptr) {
+                out.col(c) += Ja(m, c) * dy_da->col(m);
+            }
+        }
+    }
+}
+
+void Trajectories::hessian_chain_rule(int i, const MatX& Hx, MatX& out, MatX& scratch) const {
+    if (dependencies_.empty()) {
+        throw RaptorError(name() + "::hessian_chain_rule: call compute() with derivatives first");
+    }
+    const int rows = static_cast<int>(Hx.rows());
+    const int kinds = rows / Nact;  // 1: q only; 3: q, q_d, q_dd
+    const MatX* P[3] = {&pq_pz(i), &pq_d_pz(i), &pq_dd_pz(i)};
+    // scratch = P^T Hx, column by column of Hx, each row of P only on its joint's entries.
+    scratch.resize(varLength, rows);
+    scratch.setZero();
+    for (int r = 0; r < rows; r++) {
+        for (int kind = 0; kind < kinds; kind++) {
+            for (int m = 0; m < Nact; m++) {
+                const double h = Hx(kind * Nact + m, r);
+                if (h == 0.0) {
+                    continue;
+                }
+                for (const int c : dependencies_[m]) {
+                    scratch(c, r) += (*P[kind])(m, c) * h;
+                }
+            }
+        }
+    }
+    // out = (P^T Hx) P, again only on each joint's entries.
+    out.setZero();
+    for (int kind = 0; kind < kinds; kind++) {
+        for (int m = 0; m < Nact; m++) {
+            for (const int c : dependencies_[m]) {
+                out.col(c) += (*P[kind])(m, c) * scratch.col(kind * Nact + m);
+            }
+        }
+    }
 }
 
 void Trajectories::compute_grid(const VecX& z, bool compute_derivatives, bool compute_hessian) {

@@ -70,6 +70,19 @@ class Trajectories {
     /// layout, never from values; constraints build their sparsity patterns from it.
     virtual std::vector<int> joint_dependencies(int j) const;
 
+    /// Chain rule through instance i with the block structure of the Jacobians:
+    ///   out = dy_dq pq_pz(i) + dy_dv pq_d_pz(i) + dy_da pq_dd_pz(i)   (rows x varLength),
+    /// where column m of each dy_* (rows x Nact) meets only joint_dependencies(m): rows x nnz
+    /// work instead of the dense rows x Nact x varLength. dy_dv and dy_da may be null (zero).
+    /// out must have the right size; compute() with derivatives must have run.
+    void chain_rule(int i, const MatX& dy_dq, const MatX* dy_dv, const MatX* dy_da,
+                    MatX& out) const;
+    /// out = P^T Hx P (varLength x varLength) for Hx in x = q (Nact x Nact) or
+    /// x = (q, q_d, q_dd) (3 Nact x 3 Nact), P the matching stack of instance i's Jacobians,
+    /// with the same block structure. scratch: any matrix (resized to varLength x rows of Hx;
+    /// no allocation once it has that size).
+    void hessian_chain_rule(int i, const MatX& Hx, MatX& out, MatX& scratch) const;
+
     double T = 0;
     int N = 0;
     int Nact = 0;
@@ -104,6 +117,9 @@ class Trajectories {
 
     EvaluationCache cache_;
     bool hessians_allocated_ = false;
+    /// joint_dependencies(j) for every joint, filled on the first compute() (the virtual call
+    /// cannot run in the constructor).
+    std::vector<std::vector<int>> dependencies_;
 };
 
 /// Throws RaptorError "<who>: ..." unless traj is non-null and moves nv joints (a kinematics or

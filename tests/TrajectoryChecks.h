@@ -121,6 +121,37 @@ inline void check_trajectory(Trajectories& traj, const Eigen::VectorXd& z, doubl
         }
     }
 
+    // The block-structured chain rules agree with the dense products.
+    traj.compute(z, true, false);
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    const auto random_matrix = [&](int rows, int cols) {
+        return Eigen::MatrixXd(Eigen::MatrixXd::NullaryExpr(rows, cols, [&]() { return u(rng); }));
+    };
+    for (int i = 0; i < N; i++) {
+        const Eigen::MatrixXd dq = random_matrix(4, Nact), dv = random_matrix(4, Nact),
+                              da = random_matrix(4, Nact);
+        Eigen::MatrixXd out(4, n), out_q(4, n), scratch;
+        traj.chain_rule(i, dq, &dv, &da, out);
+        traj.chain_rule(i, dq, nullptr, nullptr, out_q);
+        const Eigen::MatrixXd dense =
+            dq * traj.pq_pz(i) + dv * traj.pq_d_pz(i) + da * traj.pq_dd_pz(i);
+        BOOST_CHECK_SMALL((out - dense).cwiseAbs().maxCoeff(), 1e-12 * (1 + dense.norm()));
+        BOOST_CHECK_SMALL((out_q - dq * traj.pq_pz(i)).cwiseAbs().maxCoeff(),
+                          1e-12 * (1 + dense.norm()));
+        Eigen::MatrixXd P(3 * Nact, n);
+        P << traj.pq_pz(i), traj.pq_d_pz(i), traj.pq_dd_pz(i);
+        const Eigen::MatrixXd Hx = random_matrix(3 * Nact, 3 * Nact),
+                              Hq = random_matrix(Nact, Nact);
+        Eigen::MatrixXd Hz(n, n), Hz_q(n, n);
+        traj.hessian_chain_rule(i, Hx, Hz, scratch);
+        traj.hessian_chain_rule(i, Hq, Hz_q, scratch);
+        const Eigen::MatrixXd dense_h = P.transpose() * Hx * P;
+        const Eigen::MatrixXd dense_hq = traj.pq_pz(i).transpose() * Hq * traj.pq_pz(i);
+        BOOST_CHECK_SMALL((Hz - dense_h).cwiseAbs().maxCoeff(), 1e-12 * (1 + dense_h.norm()));
+        BOOST_CHECK_SMALL((Hz_q - dense_hq).cwiseAbs().maxCoeff(), 1e-12 * (1 + dense_hq.norm()));
+    }
+
     // Consistency in time, and single-time evaluation against the grid.
     Eigen::VectorXd qt, q_dt, q_ddt, qp, q_dp, q_ddp, qm, q_dm, q_ddm;
     const double h = 1e-5;
