@@ -7,9 +7,11 @@
 
 #include <random>
 
+#include "InverseKinematicsProblem.h"
 #include "KinovaCollisionSpheres.h"
 #include "KinovaConstants.h"
 #include "KinovaTrajectoryOptimizer.h"
+#include "MinimumTorqueProblem.h"
 #include "RAPTOR.h"
 
 using namespace RAPTOR;
@@ -110,6 +112,27 @@ void BM_InverseDynamicsHessianN16(benchmark::State& state) {
 }
 BENCHMARK(BM_InverseDynamicsHessianN16)->Unit(benchmark::kMillisecond);
 
+/// What eval_h asks of the torque block: sum_i lambda(i)^T d2 tau(t_i) / dz2, N = 16.
+void BM_InverseDynamicsWeightedHessianN16(benchmark::State& state) {
+    auto traj = std::make_shared<Polynomial>(1.0, 16, 7, Chebyshev, 5);
+    InverseDynamics id(kinova(), traj);
+    States s(traj->varLength);
+    States multipliers(7);
+    Eigen::Array<VecX, 1, Eigen::Dynamic> lambda(16);
+    for (int i = 0; i < 16; i++) {
+        lambda(i) = multipliers.lambda[i];
+    }
+    MatX H = MatX::Zero(traj->varLength, traj->varLength);
+    int k = 0;
+    for (auto _ : state) {
+        H.setZero();
+        id.weighted_hessian(s.q[k % 16] * 0.3, lambda, H);
+        benchmark::DoNotOptimize(H.data());
+        k++;
+    }
+}
+BENCHMARK(BM_InverseDynamicsWeightedHessianN16)->Unit(benchmark::kMicrosecond);
+
 /// Each constraint block of the Kinova trajectory problem: values and Jacobian, then the
 /// weighted Hessian, at a fresh z each call.
 void BM_ConstraintBlock(benchmark::State& state) {
@@ -160,6 +183,29 @@ void BM_SolveKinovaTrajectory(benchmark::State& state) {
     state.SetLabel(state.range(0) == 1 ? "polynomial" : "armour");
 }
 BENCHMARK(BM_SolveKinovaTrajectory)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+void BM_SolveKinovaInverseKinematics(benchmark::State& state) {
+    for (auto _ : state) {
+        Ipopt::SmartPtr<Kinova::InverseKinematicsProblem> problem =
+            new Kinova::InverseKinematicsProblem();
+        problem->set_parameters(kinova(), Kinova::TrajectoryTask::default_scene().q0,
+                                Kinova::inverse_kinematics_target_position(),
+                                Kinova::inverse_kinematics_target_rotation(),
+                                Kinova::TrajectoryTask::default_scene().boxes);
+        solve(state, Ipopt::SmartPtr<Optimizer>(GetRawPtr(problem)), 1e-8);
+    }
+}
+BENCHMARK(BM_SolveKinovaInverseKinematics)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+void BM_SolveKinovaMinimumTorque(benchmark::State& state) {
+    for (auto _ : state) {
+        Ipopt::SmartPtr<Kinova::MinimumTorqueProblem> problem = new Kinova::MinimumTorqueProblem();
+        problem->set_parameters(kinova(), Kinova::minimum_torque_start(),
+                                Kinova::minimum_torque_end(), 24);
+        solve(state, Ipopt::SmartPtr<Optimizer>(GetRawPtr(problem)), 1e-7);
+    }
+}
+BENCHMARK(BM_SolveKinovaMinimumTorque)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 }  // namespace
 

@@ -15,6 +15,9 @@ find_package(benchmark QUIET)
 if(benchmark_FOUND AND RAPTOR_BUILD_EXAMPLES)
   add_executable(raptor_benchmarks Benchmarks.cpp)
   target_link_libraries(raptor_benchmarks PRIVATE kinova_trajectory_problem benchmark::benchmark)
+  target_include_directories(raptor_benchmarks PRIVATE
+    ${PROJECT_SOURCE_DIR}/Examples/Kinova/CollisionAvoidanceInverseKinematics
+    ${PROJECT_SOURCE_DIR}/Examples/Kinova/MinimumTorqueTrajectory)
   target_compile_definitions(raptor_benchmarks PRIVATE RAPTOR_ROBOTS_DIR="${RAPTOR_ROBOTS_DIR}")
   target_compile_options(raptor_benchmarks PRIVATE -Wall -Wextra)
 else()

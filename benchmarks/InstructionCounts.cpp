@@ -69,6 +69,29 @@ int main(int argc, char** argv) {
             fk.compute(q[it % pool], true, true);
             sink += fk.hessian_position[0](0, 0);
         }
+    } else if (algorithm == "inverse_dynamics_hessian_n16" ||
+               algorithm == "inverse_dynamics_weighted_hessian_n16") {
+        // Trajectory level, Polynomial degree 5 (42 variables), N = 16 Chebyshev instances:
+        // the per-joint Hessians (full tensors), or what eval_h asks (lambda-weighted).
+        auto traj = std::make_shared<Polynomial>(1.0, 16, n, Chebyshev, 5);
+        InverseDynamics id(model, traj);
+        Eigen::Array<VecX, 1, Eigen::Dynamic> multipliers(16);
+        for (int i = 0; i < 16; i++) {
+            multipliers(i) = lambda[i];
+        }
+        MatX H = MatX::Zero(traj->varLength, traj->varLength);
+        const bool weighted = algorithm == "inverse_dynamics_weighted_hessian_n16";
+        for (int it = 0; it < iterations; it++) {
+            const VecX z = 0.3 * VecX::NullaryExpr(traj->varLength, [&]() { return u(rng); });
+            if (weighted) {
+                H.setZero();
+                id.weighted_hessian(z, multipliers, H);
+                sink += H(0, 0);
+            } else {
+                id.compute(z, true, true);
+                sink += id.ptau_pz_pz(0, 0)(0, 0);
+            }
+        }
     } else {
         std::cerr << "unknown algorithm '" << algorithm << "'\n";
         return 2;

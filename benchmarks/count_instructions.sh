@@ -18,9 +18,17 @@ count() {
   out=$(valgrind --tool=callgrind --callgrind-out-file=/dev/null "$exe" "$1" "$2" 2>&1 | grep -E "Collected" | awk '{print $4}' | tr -d ,)
   echo "$out"
 }
-printf "%-28s %14s\n" "algorithm" "instructions/call"
+printf "%-40s %14s\n" "algorithm" "instructions/call"
 for algorithm in rnea rnea_derivatives rnea_weighted_hessian rnea_second_order_tensors frame_jacobian frame_hessian; do
   i1=$(count "$algorithm" "$ITER1")
   i2=$(count "$algorithm" "$ITER2")
-  printf "%-28s %14d\n" "$algorithm" $(( (i2 - i1) / (ITER2 - ITER1) ))
+  printf "%-40s %14d\n" "$algorithm" $(( (i2 - i1) / (ITER2 - ITER1) ))
+done
+# Trajectory level (N = 16): each call costs about a thousand single-state calls, so fewer runs.
+T1=${TRAJ_ITER1:-4}
+T2=${TRAJ_ITER2:-24}
+for algorithm in inverse_dynamics_weighted_hessian_n16 inverse_dynamics_hessian_n16; do
+  i1=$(count "$algorithm" "$T1")
+  i2=$(count "$algorithm" "$T2")
+  printf "%-40s %14d\n" "$algorithm" $(( (i2 - i1) / (T2 - T1) ))
 done

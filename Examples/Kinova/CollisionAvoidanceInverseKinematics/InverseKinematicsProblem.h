@@ -13,6 +13,17 @@
 namespace RAPTOR {
 namespace Kinova {
 
+/// The example's target: the tool flange just beyond the wall, 0.45 m out and 0.42 m up,
+/// pointing down (tool z axis along -z of the base) and turned 0.3 rad about it.
+inline Eigen::Vector3d inverse_kinematics_target_position() {
+    return Eigen::Vector3d(0.35, -0.35, 0.42);
+}
+inline Eigen::Matrix3d inverse_kinematics_target_rotation() {
+    return (Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()) *
+            Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()))
+        .toRotationMatrix();
+}
+
 class InverseKinematicsProblem : public Optimizer {
   public:
     void set_parameters(std::shared_ptr<const Model> model, const VecX& q_start,

@@ -40,12 +40,8 @@ int main(int argc, char** argv) {
     try {
         const auto model = std::make_shared<const Model>(Model::from_urdf(urdf));
         const Kinova::TrajectoryTask scene = Kinova::TrajectoryTask::default_scene();
-        // The target: the tool flange just beyond the wall, 0.45 m out and 0.42 m up,
-        // pointing down (tool z axis along -z of the base) and turned 0.3 rad about it.
-        const Eigen::Vector3d p_target(0.35, -0.35, 0.42);
-        const Eigen::Matrix3d R_target = (Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()) *
-                                          Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()))
-                                             .toRotationMatrix();
+        const Eigen::Vector3d p_target = Kinova::inverse_kinematics_target_position();
+        const Eigen::Matrix3d R_target = Kinova::inverse_kinematics_target_rotation();
         Ipopt::SmartPtr<InverseKinematicsProblem> problem = new InverseKinematicsProblem();
         problem->set_parameters(model, scene.q0, p_target, R_target, scene.boxes);
         std::cout << "Kinova Gen3 inverse kinematics: end_effector_link to ("

@@ -18,6 +18,14 @@ constexpr double MINIMUM_TORQUE_DURATION = 1.0;
 constexpr double POSITION_MARGIN = 0.02;  // rad
 constexpr double VELOCITY_MARGIN = 0.05;  // rad/s
 
+/// The example's rest-to-rest motion.
+inline VecX minimum_torque_start() {
+    return (VecX(7) << 0.0, 0.3, 0.0, 1.2, 0.0, 1.0, 0.0).finished();
+}
+inline VecX minimum_torque_end() {
+    return (VecX(7) << 0.9, -0.4, 0.5, 0.6, -0.4, 0.8, 0.7).finished();
+}
+
 class MinimumTorqueProblem : public Optimizer {
   public:
     void set_parameters(std::shared_ptr<const Model> model, const VecX& q_start, const VecX& q_end,

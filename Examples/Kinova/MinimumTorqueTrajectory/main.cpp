@@ -45,8 +45,7 @@ int main(int argc, char** argv) {
     }
     try {
         const auto model = std::make_shared<const Model>(Model::from_urdf(urdf));
-        const VecX q_start = (VecX(7) << 0.0, 0.3, 0.0, 1.2, 0.0, 1.0, 0.0).finished();
-        const VecX q_end = (VecX(7) << 0.9, -0.4, 0.5, 0.6, -0.4, 0.8, 0.7).finished();
+        const VecX q_start = Kinova::minimum_torque_start(), q_end = Kinova::minimum_torque_end();
         Ipopt::SmartPtr<MinimumTorqueProblem> problem = new MinimumTorqueProblem();
         problem->set_parameters(model, q_start, q_end, derivative_test ? 6 : 24);
         problem->torque->compute(problem->initial_guess, false);
