@@ -170,6 +170,13 @@ CollisionAvoidance::CollisionAvoidance(std::shared_ptr<const Model> model_in,
     }
     D_ = MatX::Zero(3, varLength);
     WD_ = MatX::Zero(3, varLength);
+    const int n = model->nv();
+    D_q_ = MatX::Zero(3, n);
+    WJ_ = MatX::Zero(3, n);
+    Hq_ = MatX::Zero(n, n);
+    gq_ = VecX::Zero(n);
+    Hz_ = MatX::Zero(varLength, varLength);
+    scratch_ = MatX::Zero(varLength, n);
 }
 
 void CollisionAvoidance::compute_centers(const VecX& z, bool compute_derivatives,
@@ -229,57 +236,87 @@ void CollisionAvoidance::evaluate(const VecX& z, bool compute_derivatives, bool 
     }
 }
 
+void CollisionAvoidance::add_sphere_terms(int sphere, int i, const Eigen::Matrix3d& W,
+                                          const Eigen::Vector3d& gamma) {
+    // d2/dq2 of sum_k lambda_k d_k(c(q)) = J^T W J + sum_r gamma_r d2c_r/dq2, with W and gamma the
+    // lambda-weighted distance Hessians and gradients of the rows on this centre.
+    const ForwardKinematics& A = *centers[sphere];
+    const MatX& J = A.pp_pq(i);
+    WJ_.noalias() = W * J;
+    Hq_.noalias() += J.transpose() * WJ_;
+    add_weighted_position_hessian(*model, A.frame.chain, J, A.pw_pq(i), gamma, Hq_);
+    gq_.noalias() += J.transpose() * gamma;
+}
+
 void CollisionAvoidance::weighted_hessian(const VecX& z, const VecX& lambda, MatX& H) {
     if (lambda.size() != m) {
         check_size(name + "::weighted_hessian", "lambda", lambda.size(), m);
     }
-    compute_centers(z, true, true);
+    // Joint space first: per instance, the rows' weighted Hessian in q (nv x nv), then one
+    // chain rule through the trajectory. The centres' z-space Hessians are never formed.
+    traj->compute(z, true, !traj->hessian_is_zero());
+    compute_centers(z, true, false);
     Eigen::Vector3d n;
     Eigen::Matrix3d Hd;
-    // Rows of one (instance, sphere) against obstacles share the centre: sum their weights first.
     int k = 0;
     while (k < m) {
-        const Row& first = rows[k];
-        if (first.obstacle < 0) {
-            const double w = lambda(k);
-            if (w != 0.0) {
-                row_distance(first, n, Hd);
-                const int i = first.instance;
-                D_ = centers[first.a]->pp_pz(i) - centers[first.b]->pp_pz(i);
-                WD_.noalias() = (w * Hd) * D_;
-                H.noalias() += D_.transpose() * WD_;
-                for (int r = 0; r < 3; r++) {
-                    H += (w * n(r)) *
-                         (centers[first.a]->pp_pz_pz(r, i) - centers[first.b]->pp_pz_pz(r, i));
+        const int i = rows[k].instance;
+        Hq_.setZero();
+        gq_.setZero();
+        bool active = false;
+        while (k < m && rows[k].instance == i) {
+            const Row& first = rows[k];
+            if (first.obstacle < 0) {
+                // Self collision: the distance depends on c_a - c_b.
+                const double w = lambda(k);
+                if (w != 0.0) {
+                    row_distance(first, n, Hd);
+                    const MatX& Ja = centers[first.a]->pp_pq(i);
+                    const MatX& Jb = centers[first.b]->pp_pq(i);
+                    D_q_ = Ja - Jb;
+                    WJ_.noalias() = (w * Hd) * D_q_;
+                    Hq_.noalias() += D_q_.transpose() * WJ_;
+                    add_weighted_position_hessian(*model, centers[first.a]->frame.chain, Ja,
+                                                  centers[first.a]->pw_pq(i), w * n, Hq_);
+                    add_weighted_position_hessian(*model, centers[first.b]->frame.chain, Jb,
+                                                  centers[first.b]->pw_pq(i), -w * n, Hq_);
+                    gq_.noalias() += D_q_.transpose() * (w * n);
+                    active = true;
                 }
+                k++;
+                continue;
             }
-            k++;
+            // Rows of one (instance, sphere) against obstacles share the centre: sum first.
+            Eigen::Matrix3d W = Eigen::Matrix3d::Zero();
+            Eigen::Vector3d gamma = Eigen::Vector3d::Zero();
+            bool any = false;
+            while (k < m && rows[k].obstacle >= 0 && rows[k].a == first.a &&
+                   rows[k].instance == i) {
+                if (lambda(k) != 0.0) {
+                    row_distance(rows[k], n, Hd);
+                    W += lambda(k) * Hd;
+                    gamma += lambda(k) * n;
+                    any = true;
+                }
+                k++;
+            }
+            if (any) {
+                add_sphere_terms(first.a, i, W, gamma);
+                active = true;
+            }
+        }
+        if (!active) {
             continue;
         }
-        Eigen::Matrix3d W = Eigen::Matrix3d::Zero();
-        Eigen::Vector3d gamma = Eigen::Vector3d::Zero();
-        int end = k;
-        while (end < m && rows[end].obstacle >= 0 && rows[end].a == first.a &&
-               rows[end].instance == first.instance) {
-            if (lambda(end) != 0.0) {
-                row_distance(rows[end], n, Hd);
-                W += lambda(end) * Hd;
-                gamma += lambda(end) * n;
-            }
-            end++;
-        }
-        if (gamma.squaredNorm() > 0.0 || W.squaredNorm() > 0.0) {
-            const ForwardKinematics& A = *centers[first.a];
-            const int i = first.instance;
-            WD_.noalias() = W * A.pp_pz(i);
-            H.noalias() += A.pp_pz(i).transpose() * WD_;
-            for (int r = 0; r < 3; r++) {
-                if (gamma(r) != 0.0) {
-                    H += gamma(r) * A.pp_pz_pz(r, i);
+        traj->hessian_chain_rule(i, Hq_, Hz_, scratch_);
+        H += Hz_;
+        if (!traj->hessian_is_zero()) {
+            for (int j = 0; j < model->nv(); j++) {
+                if (gq_(j) != 0.0) {
+                    H += gq_(j) * traj->pq_pz_pz(j, i);
                 }
             }
         }
-        k = end;
     }
 }
 

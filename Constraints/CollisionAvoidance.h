@@ -75,8 +75,17 @@ class CollisionAvoidance : public Constraints {
     /// Sphere centres are computed only for the spheres that have rows.
     void compute_centers(const VecX& z, bool compute_derivatives, bool compute_hessian);
 
+    /// Adds to Hq_, gq_ the joint-space terms of the rows on sphere's centre at instance i.
+    void add_sphere_terms(int sphere, int i, const Eigen::Matrix3d& W,
+                          const Eigen::Vector3d& gamma);
+
     std::vector<bool> sphere_has_rows_;
-    MatX D_, WD_;  // 3 x L scratch
+    MatX D_, WD_;    // 3 x L scratch
+    MatX D_q_, WJ_;  // 3 x nv scratch
+    MatX Hq_;        // nv x nv: one instance's weighted Hessian in q
+    VecX gq_;        // nv: its weighted gradient in q (for curved trajectories)
+    MatX Hz_;        // L x L
+    MatX scratch_;   // L x nv, for the block-structured chain rule
 };
 
 }  // namespace RAPTOR

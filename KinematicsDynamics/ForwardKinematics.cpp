@@ -17,7 +17,11 @@ ForwardKinematics::ForwardKinematics(std::shared_ptr<const Model> model_in,
     pp_pz.resize(N);
     pw_pz.resize(N);
     pR_pz.resize(N);
+    pp_pq.resize(N);
+    pw_pq.resize(N);
     for (int i = 0; i < N; i++) {
+        pp_pq(i) = MatX::Zero(3, n);
+        pw_pq(i) = MatX::Zero(3, n);
         pp_pz(i) = MatX::Zero(3, L);
         pw_pz(i) = MatX::Zero(3, L);
         pR_pz(i) = MatX::Zero(9, L);
@@ -54,6 +58,8 @@ void ForwardKinematics::compute(const VecX& z, bool compute_derivatives, bool co
         if (!compute_derivatives) {
             continue;
         }
+        pp_pq(i) = frame.jacobian_position;
+        pw_pq(i) = frame.jacobian_rotation;
         traj->chain_rule(i, frame.jacobian_position, nullptr, nullptr, pp_pz(i));
         if (position_only) {
             if (compute_hessian) {

@@ -21,6 +21,9 @@ namespace RAPTOR {
 ///   pw_pz(i)             3 x L: Jacobian of the rotation in angular-velocity form
 ///                        (dR = skew(pw_pz(i) dz) R)
 ///   pR_pz(i)             9 x L: Jacobian of the entries of R, index r + 3 c
+///   pp_pq(i), pw_pq(i)   3 x nv: the frame's joint-space Jacobians at q(i) (position;
+///                        angular velocity, i.e. the world joint axes), for chain rules done
+///                        in joint space (see add_weighted_position_hessian)
 ///   pp_pz_pz(r, i)       L x L: Hessian of position coordinate r (3 x N array)
 ///   pR_pz_pz(e, i)       L x L: Hessian of rotation entry e = r + 3 c (9 x N array)
 /// Hessian arrays are allocated on the first call that asks for them. With position_only, the
@@ -45,6 +48,7 @@ class ForwardKinematics {
     Eigen::Array<Eigen::Vector3d, 1, Eigen::Dynamic> position;
     Eigen::Array<Eigen::Matrix3d, 1, Eigen::Dynamic> rotation;
     Eigen::Array<MatX, 1, Eigen::Dynamic> pp_pz, pw_pz, pR_pz;
+    Eigen::Array<MatX, 1, Eigen::Dynamic> pp_pq, pw_pq;
     Eigen::Array<MatX, Eigen::Dynamic, Eigen::Dynamic> pp_pz_pz, pR_pz_pz;
 
   private:

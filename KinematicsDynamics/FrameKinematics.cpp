@@ -102,4 +102,25 @@ void FrameKinematics::compute_rpy() {
     jacobian_rpy = E.inverse() * jacobian_rotation;
 }
 
+void add_weighted_position_hessian(const Model& model, const std::vector<int>& chain,
+                                   const MatX& jacobian_position, const MatX& jacobian_rotation,
+                                   const Eigen::Vector3d& gamma, MatX& H) {
+    for (size_t a = 0; a < chain.size(); a++) {
+        const int k = chain[a];
+        if (model.joint_types()[k] == JointType::Prismatic) {
+            continue;
+        }
+        // gamma . (w_k x J_m) = (gamma x w_k) . J_m
+        const Eigen::Vector3d gw = gamma.cross(Eigen::Vector3d(jacobian_rotation.col(k)));
+        const double diagonal = gw.dot(jacobian_position.col(k));
+        H(k, k) += diagonal;
+        for (size_t b = a + 1; b < chain.size(); b++) {
+            const int m = chain[b];
+            const double value = gw.dot(jacobian_position.col(m));
+            H(k, m) += value;
+            H(m, k) += value;
+        }
+    }
+}
+
 }  // namespace RAPTOR

@@ -57,6 +57,14 @@ class FrameKinematics {
     std::vector<Eigen::Vector3d> axis_world_;
 };
 
+/// H += sum_r gamma_r d2 p_r / dq dq (nv x nv) for a frame on `chain`, from its joint-space
+/// Jacobians (jacobian_position, jacobian_rotation: 3 x nv each, as FrameKinematics fills them),
+/// without forming the three Hessians: entry (k, m), k before m on the chain or k = m, is
+/// gamma . (w_k x dp/dq_m) for revolute k and 0 for prismatic k.
+void add_weighted_position_hessian(const Model& model, const std::vector<int>& chain,
+                                   const MatX& jacobian_position, const MatX& jacobian_rotation,
+                                   const Eigen::Vector3d& gamma, MatX& H);
+
 }  // namespace RAPTOR
 
 #endif

@@ -121,3 +121,29 @@ BOOST_AUTO_TEST_CASE(bad_input_raises) {
     FrameKinematics fk(model, "end_effector_link");
     BOOST_CHECK_THROW(fk.compute(VecX::Zero(6)), RaptorError);
 }
+
+BOOST_AUTO_TEST_CASE(weighted_position_hessian_without_forming_the_hessians) {
+    for (unsigned seed : {1u, 2u, 3u}) {
+        // Random chains have prismatic joints too; the tree robot has branches.
+        for (const auto& model :
+             {test::load(test::write_urdf("fk_weighted", test::random_chain_urdf(seed, 6))),
+              test::tree_robot(), test::kinova()}) {
+            std::mt19937 rng(seed);
+            const int n = model->nv();
+            const std::string frame = model->frames().back().name;
+            FrameKinematics fk(
+                model, frame,
+                Transform(Eigen::Matrix3d::Identity(), Eigen::Vector3d(0.1, -0.2, 0.05)));
+            fk.compute(test::random_state(n, rng, 2.0), true, true);
+            const Eigen::Vector3d gamma = test::random_state(3, rng, 1.0);
+            MatX expected = MatX::Identity(n, n), H = MatX::Identity(n, n);
+            for (int r = 0; r < 3; r++) {
+                expected += gamma(r) * fk.hessian_position[r];
+            }
+            add_weighted_position_hessian(*model, fk.chain, fk.jacobian_position,
+                                          fk.jacobian_rotation, gamma, H);
+            BOOST_TEST((H - expected).cwiseAbs().maxCoeff() < 1e-13, model->name()
+                                                                         << " frame " << frame);
+        }
+    }
+}
