@@ -170,22 +170,38 @@ CollisionAvoidance::CollisionAvoidance(std::shared_ptr<const Model> model_in,
     }
     D_ = MatX::Zero(3, varLength);
     WD_ = MatX::Zero(3, varLength);
-    const int n = model->nv();
-    D_q_ = MatX::Zero(3, n);
-    WJ_ = MatX::Zero(3, n);
-    Hq_ = MatX::Zero(n, n);
-    gq_ = VecX::Zero(n);
-    Hz_ = MatX::Zero(varLength, varLength);
-    scratch_ = MatX::Zero(varLength, n);
+    // Rows are ordered by instance: the first row of each, and one past the last.
+    instance_rows_.assign(traj->N + 1, m);
+    for (int k = m - 1; k >= 0; k--) {
+        instance_rows_[rows[k].instance] = k;
+    }
+    for (int i = traj->N - 1; i >= 0; i--) {
+        instance_rows_[i] = std::min(instance_rows_[i], instance_rows_[i + 1]);
+    }
+    instance_active_.assign(traj->N, false);
+    for (size_t s = 0; s < spheres.size(); s++) {
+        if (sphere_has_rows_[s]) {
+            spheres_with_rows_.push_back(static_cast<int>(s));
+        }
+    }
+    set_num_threads(1);
 }
+
+CollisionAvoidance::Workspace::Workspace(int nv, int L)
+    : D_q(MatX::Zero(3, nv)),
+      WJ(MatX::Zero(3, nv)),
+      Hq(MatX::Zero(nv, nv)),
+      gq(VecX::Zero(nv)),
+      scratch(MatX::Zero(L, nv)) {}
 
 void CollisionAvoidance::compute_centers(const VecX& z, bool compute_derivatives,
                                          bool compute_hessian) {
-    for (size_t s = 0; s < centers.size(); s++) {
-        if (sphere_has_rows_[s]) {
-            centers[s]->compute(z, compute_derivatives, compute_hessian);
-        }
-    }
+    // The trajectory first, on this thread: the centres then only read its cached results.
+    traj->compute(z, compute_derivatives || compute_hessian,
+                  compute_hessian && !traj->hessian_is_zero());
+    pool_->run(static_cast<int>(spheres_with_rows_.size()), [&](int index, int) {
+        centers[spheres_with_rows_[index]]->compute(z, compute_derivatives, compute_hessian);
+    });
 }
 
 double CollisionAvoidance::row_distance(const Row& row, Eigen::Vector3d& gradient,
@@ -237,15 +253,77 @@ void CollisionAvoidance::evaluate(const VecX& z, bool compute_derivatives, bool 
 }
 
 void CollisionAvoidance::add_sphere_terms(int sphere, int i, const Eigen::Matrix3d& W,
-                                          const Eigen::Vector3d& gamma) {
+                                          const Eigen::Vector3d& gamma, Workspace& ws) const {
     // d2/dq2 of sum_k lambda_k d_k(c(q)) = J^T W J + sum_r gamma_r d2c_r/dq2, with W and gamma the
     // lambda-weighted distance Hessians and gradients of the rows on this centre.
     const ForwardKinematics& A = *centers[sphere];
     const MatX& J = A.pp_pq(i);
-    WJ_.noalias() = W * J;
-    Hq_.noalias() += J.transpose() * WJ_;
-    add_weighted_position_hessian(*model, A.frame.chain, J, A.pw_pq(i), gamma, Hq_);
-    gq_.noalias() += J.transpose() * gamma;
+    ws.WJ.noalias() = W * J;
+    ws.Hq.noalias() += J.transpose() * ws.WJ;
+    add_weighted_position_hessian(*model, A.frame.chain, J, A.pw_pq(i), gamma, ws.Hq);
+    ws.gq.noalias() += J.transpose() * gamma;
+}
+
+void CollisionAvoidance::weighted_instance(int i, const VecX& lambda, Workspace& ws) {
+    ws.Hq.setZero();
+    ws.gq.setZero();
+    bool active = false;
+    Eigen::Vector3d n;
+    Eigen::Matrix3d Hd;
+    int k = instance_rows_[i];
+    const int end = instance_rows_[i + 1];
+    while (k < end) {
+        const Row& first = rows[k];
+        if (first.obstacle < 0) {
+            // Self collision: the distance depends on c_a - c_b.
+            const double w = lambda(k);
+            if (w != 0.0) {
+                row_distance(first, n, Hd);
+                const ForwardKinematics &A = *centers[first.a], &B = *centers[first.b];
+                ws.D_q = A.pp_pq(i) - B.pp_pq(i);
+                ws.WJ.noalias() = (w * Hd) * ws.D_q;
+                ws.Hq.noalias() += ws.D_q.transpose() * ws.WJ;
+                add_weighted_position_hessian(*model, A.frame.chain, A.pp_pq(i), A.pw_pq(i), w * n,
+                                              ws.Hq);
+                add_weighted_position_hessian(*model, B.frame.chain, B.pp_pq(i), B.pw_pq(i), -w * n,
+                                              ws.Hq);
+                ws.gq.noalias() += ws.D_q.transpose() * (w * n);
+                active = true;
+            }
+            k++;
+            continue;
+        }
+        // Rows of one (instance, sphere) against obstacles share the centre: sum first.
+        Eigen::Matrix3d W = Eigen::Matrix3d::Zero();
+        Eigen::Vector3d gamma = Eigen::Vector3d::Zero();
+        bool any = false;
+        while (k < end && rows[k].obstacle >= 0 && rows[k].a == first.a) {
+            if (lambda(k) != 0.0) {
+                row_distance(rows[k], n, Hd);
+                W += lambda(k) * Hd;
+                gamma += lambda(k) * n;
+                any = true;
+            }
+            k++;
+        }
+        if (any) {
+            add_sphere_terms(first.a, i, W, gamma, ws);
+            active = true;
+        }
+    }
+    instance_active_[i] = active;
+    if (!active) {
+        return;
+    }
+    MatX& C = contributions_[i];
+    traj->hessian_chain_rule(i, ws.Hq, C, ws.scratch);
+    if (!traj->hessian_is_zero()) {
+        for (int j = 0; j < model->nv(); j++) {
+            if (ws.gq(j) != 0.0) {
+                C += ws.gq(j) * traj->pq_pz_pz(j, i);
+            }
+        }
+    }
 }
 
 void CollisionAvoidance::weighted_hessian(const VecX& z, const VecX& lambda, MatX& H) {
@@ -256,67 +334,24 @@ void CollisionAvoidance::weighted_hessian(const VecX& z, const VecX& lambda, Mat
     // chain rule through the trajectory. The centres' z-space Hessians are never formed.
     traj->compute(z, true, !traj->hessian_is_zero());
     compute_centers(z, true, false);
-    Eigen::Vector3d n;
-    Eigen::Matrix3d Hd;
-    int k = 0;
-    while (k < m) {
-        const int i = rows[k].instance;
-        Hq_.setZero();
-        gq_.setZero();
-        bool active = false;
-        while (k < m && rows[k].instance == i) {
-            const Row& first = rows[k];
-            if (first.obstacle < 0) {
-                // Self collision: the distance depends on c_a - c_b.
-                const double w = lambda(k);
-                if (w != 0.0) {
-                    row_distance(first, n, Hd);
-                    const MatX& Ja = centers[first.a]->pp_pq(i);
-                    const MatX& Jb = centers[first.b]->pp_pq(i);
-                    D_q_ = Ja - Jb;
-                    WJ_.noalias() = (w * Hd) * D_q_;
-                    Hq_.noalias() += D_q_.transpose() * WJ_;
-                    add_weighted_position_hessian(*model, centers[first.a]->frame.chain, Ja,
-                                                  centers[first.a]->pw_pq(i), w * n, Hq_);
-                    add_weighted_position_hessian(*model, centers[first.b]->frame.chain, Jb,
-                                                  centers[first.b]->pw_pq(i), -w * n, Hq_);
-                    gq_.noalias() += D_q_.transpose() * (w * n);
-                    active = true;
-                }
-                k++;
-                continue;
-            }
-            // Rows of one (instance, sphere) against obstacles share the centre: sum first.
-            Eigen::Matrix3d W = Eigen::Matrix3d::Zero();
-            Eigen::Vector3d gamma = Eigen::Vector3d::Zero();
-            bool any = false;
-            while (k < m && rows[k].obstacle >= 0 && rows[k].a == first.a &&
-                   rows[k].instance == i) {
-                if (lambda(k) != 0.0) {
-                    row_distance(rows[k], n, Hd);
-                    W += lambda(k) * Hd;
-                    gamma += lambda(k) * n;
-                    any = true;
-                }
-                k++;
-            }
-            if (any) {
-                add_sphere_terms(first.a, i, W, gamma);
-                active = true;
-            }
+    const int N = traj->N;
+    if (static_cast<int>(contributions_.size()) != N) {
+        contributions_.assign(N, MatX::Zero(varLength, varLength));
+    }
+    pool_->run(N, [&](int i, int worker) { weighted_instance(i, lambda, workspaces_[worker]); });
+    // Summed in instance order whatever the number of threads: identical results.
+    for (int i = 0; i < N; i++) {
+        if (instance_active_[i]) {
+            H += contributions_[i];
         }
-        if (!active) {
-            continue;
-        }
-        traj->hessian_chain_rule(i, Hq_, Hz_, scratch_);
-        H += Hz_;
-        if (!traj->hessian_is_zero()) {
-            for (int j = 0; j < model->nv(); j++) {
-                if (gq_(j) != 0.0) {
-                    H += gq_(j) * traj->pq_pz_pz(j, i);
-                }
-            }
-        }
+    }
+}
+
+void CollisionAvoidance::set_num_threads(int threads) {
+    pool_ = std::make_unique<ParallelFor>(threads);
+    workspaces_.clear();
+    for (int t = 0; t < threads; t++) {
+        workspaces_.emplace_back(model->nv(), varLength);
     }
 }
 

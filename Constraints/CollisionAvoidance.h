@@ -5,6 +5,7 @@
 
 #include "Constraints.h"
 #include "ForwardKinematics.h"
+#include "ParallelFor.h"
 #include "SignedDistance.h"
 
 namespace RAPTOR {
@@ -45,6 +46,12 @@ class CollisionAvoidance : public Constraints {
 
     void weighted_hessian(const VecX& z, const VecX& lambda, MatX& H) override;
 
+    /// Spreads the sphere-centre kinematics (over spheres) and weighted_hessian (over time
+    /// instances) over this many threads (1, the default, runs serially; the pool is created
+    /// here, once). Results are identical to the serial ones: every piece is computed alone and
+    /// the instances' contributions are summed in instance order.
+    void set_num_threads(int threads);
+
     /// What a row measures: robot sphere a against obstacle `obstacle` (boxes first, then
     /// sphere obstacles), or against robot sphere b (self collision, obstacle = -1).
     struct Row {
@@ -75,17 +82,28 @@ class CollisionAvoidance : public Constraints {
     /// Sphere centres are computed only for the spheres that have rows.
     void compute_centers(const VecX& z, bool compute_derivatives, bool compute_hessian);
 
-    /// Adds to Hq_, gq_ the joint-space terms of the rows on sphere's centre at instance i.
-    void add_sphere_terms(int sphere, int i, const Eigen::Matrix3d& W,
-                          const Eigen::Vector3d& gamma);
+    /// What one thread needs for one instance of weighted_hessian.
+    struct Workspace {
+        Workspace(int nv, int L);
+        MatX D_q, WJ;  // 3 x nv
+        MatX Hq;       // nv x nv: the instance's weighted Hessian in q
+        VecX gq;       // nv: its weighted gradient in q (for curved trajectories)
+        MatX scratch;  // L x nv, for the block-structured chain rule
+    };
+    /// Adds to ws.Hq, ws.gq the joint-space terms of the rows on a sphere's centre.
+    void add_sphere_terms(int sphere, int i, const Eigen::Matrix3d& W, const Eigen::Vector3d& gamma,
+                          Workspace& ws) const;
+    /// Instance i's contribution to the weighted Hessian, into contributions_[i].
+    void weighted_instance(int i, const VecX& lambda, Workspace& ws);
 
     std::vector<bool> sphere_has_rows_;
-    MatX D_, WD_;    // 3 x L scratch
-    MatX D_q_, WJ_;  // 3 x nv scratch
-    MatX Hq_;        // nv x nv: one instance's weighted Hessian in q
-    VecX gq_;        // nv: its weighted gradient in q (for curved trajectories)
-    MatX Hz_;        // L x L
-    MatX scratch_;   // L x nv, for the block-structured chain rule
+    std::vector<int> spheres_with_rows_;
+    std::vector<int> instance_rows_;  // first row of each instance; N + 1 entries
+    MatX D_, WD_;                     // 3 x L scratch
+    std::unique_ptr<ParallelFor> pool_;
+    std::vector<Workspace> workspaces_;  // one per thread
+    std::vector<MatX> contributions_;    // N matrices L x L, allocated on the first call
+    std::vector<char> instance_active_;  // char, not bool: written by several threads
 };
 
 }  // namespace RAPTOR

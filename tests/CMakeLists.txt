@@ -88,6 +88,11 @@ foreach(variant armour polynomial)
   add_test(NAME example_collision_avoidance_trajectory_${variant}
     COMMAND kinova_collision_avoidance_trajectory ${flag} --quiet --output ${CMAKE_CURRENT_BINARY_DIR}/out_${variant})
 endforeach()
+# Two threads give the same trajectory, to the last digit of the CSV, as the serial run.
+set_tests_properties(example_collision_avoidance_trajectory_armour PROPERTIES FIXTURES_SETUP armour_serial)
+add_test(NAME example_collision_avoidance_trajectory_armour_threads
+  COMMAND sh -c "$<TARGET_FILE:kinova_collision_avoidance_trajectory> --quiet --threads 2 --output ${CMAKE_CURRENT_BINARY_DIR}/out_armour_threads && cmp ${CMAKE_CURRENT_BINARY_DIR}/out_armour_threads/trajectory.csv ${CMAKE_CURRENT_BINARY_DIR}/out_armour/trajectory.csv")
+set_tests_properties(example_collision_avoidance_trajectory_armour_threads PROPERTIES FIXTURES_REQUIRED armour_serial)
 
 foreach(example kinova_collision_avoidance_inverse_kinematics kinova_minimum_torque_trajectory)
   add_test(NAME example_${example}_derivatives COMMAND ${example} --derivative-test)

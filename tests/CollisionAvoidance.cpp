@@ -157,3 +157,40 @@ BOOST_AUTO_TEST_CASE(rows_self_pairs_and_messages) {
     flat.half_sizes = Eigen::Vector3d(0.1, 0.0, 0.1);
     BOOST_CHECK_THROW(CollisionAvoidance(model, traj, spheres, {flat}), RaptorError);
 }
+
+BOOST_AUTO_TEST_CASE(parallel_evaluation_is_identical_to_serial) {
+    const auto model = test::kinova();
+    const std::vector<CollisionSphere> spheres = Kinova::collision_spheres();
+    BoxObstacle box;
+    box.center = Eigen::Vector3d(0.4, 0.1, 0.5);
+    box.half_sizes = Eigen::Vector3d(0.05, 0.3, 0.3);
+    const std::vector<SphereObstacle> balls = {{Eigen::Vector3d(-0.3, 0.2, 0.8), 0.1, "ball"}};
+    for (bool fourier : {false, true}) {
+        std::mt19937 rng(fourier ? 8 : 7);
+        const auto make = [&]() -> std::shared_ptr<Trajectories> {
+            if (fourier) {
+                return std::make_shared<FourierCurves>(1.0, 6, 7, Uniform, 1);
+            }
+            return std::make_shared<Polynomial>(1.0, 6, 7, Chebyshev, 4);
+        };
+        auto serial_traj = make(), parallel_traj = make();
+        CollisionAvoidance serial(model, serial_traj, spheres, {box}, balls, 0.01, true);
+        CollisionAvoidance parallel(model, parallel_traj, spheres, {box}, balls, 0.01, true);
+        parallel.set_num_threads(2);
+        VecX z = test::random_state(serial_traj->varLength, rng, 0.5);
+        if (fourier) {
+            z(z.size() - 1) = 2.0;
+        }
+        serial.compute(z, true, false);
+        parallel.compute(z, true, false);
+        BOOST_TEST((serial.g - parallel.g).cwiseAbs().maxCoeff() == 0.0);
+        BOOST_TEST((serial.pg_pz - parallel.pg_pz).cwiseAbs().maxCoeff() == 0.0);
+        VecX lambda = test::random_state(serial.m, rng, 1.0);
+        lambda.head(serial.m / 6).setZero();  // the first instance inactive
+        MatX H_serial = MatX::Zero(z.size(), z.size()), H_parallel = H_serial;
+        serial.weighted_hessian(z, lambda, H_serial);
+        parallel.weighted_hessian(z, lambda, H_parallel);
+        BOOST_TEST((H_serial - H_parallel).cwiseAbs().maxCoeff() == 0.0);
+        BOOST_TEST(H_serial.cwiseAbs().maxCoeff() > 0.0);
+    }
+}

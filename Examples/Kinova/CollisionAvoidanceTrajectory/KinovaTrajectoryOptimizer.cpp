@@ -74,6 +74,7 @@ void TrajectoryOptimizer::set_parameters(std::shared_ptr<const Model> model_in,
     collision =
         std::make_shared<CollisionAvoidance>(model, traj, collision_spheres(), task.boxes,
                                              std::vector<SphereObstacle>{}, task.safety_margin);
+    collision->set_num_threads(task.threads);
     add_constraint(collision);
     if (task.polynomial) {
         add_constraint(

@@ -27,7 +27,8 @@ struct TrajectoryTask {
     int degree = 7;  // Polynomial variant only
     std::vector<BoxObstacle> boxes;
     double safety_margin = 0.03;
-    int threads = 1;  // threads for the inverse dynamics over the instances (1: serial)
+    int threads =
+        1;  // threads for the dynamics and collision blocks over the instances (1: serial)
 
     /// The default scene: the arm swings 0.9 rad about its base, low over a table, past a wall
     /// that the straight joint-space motion runs into; a floor slab and a ceiling beam bound
