@@ -1,5 +1,6 @@
 #include "Trajectories.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace RAPTOR {
@@ -158,8 +159,12 @@ void Trajectories::compute(const VecX& z, bool compute_derivatives, bool compute
         allocate_hessians();
     }
     if (dependencies_.empty()) {
+        dependency_offsets_.assign(1, 0);
         for (int j = 0; j < Nact; j++) {
             dependencies_.push_back(joint_dependencies(j));
+            const int count = static_cast<int>(dependencies_.back().size());
+            dependency_offsets_.push_back(dependency_offsets_.back() + count);
+            max_dependencies_ = std::max(max_dependencies_, count);
         }
     }
     compute_grid(z, compute_derivatives, compute_hessian);
@@ -190,31 +195,56 @@ void Trajectories::hessian_chain_rule(int i, const MatX& Hx, MatX& out, MatX& sc
     if (dependencies_.empty()) {
         throw RaptorError(name() + "::hessian_chain_rule: call compute() with derivatives first");
     }
-    const int rows = static_cast<int>(Hx.rows());
-    const int kinds = rows / Nact;  // 1: q only; 3: q, q_d, q_dd
+    const int kinds = static_cast<int>(Hx.rows()) / Nact;  // 1: q only; 3: q, q_d, q_dd
     const MatX* P[3] = {&pq_pz(i), &pq_d_pz(i), &pq_dd_pz(i)};
-    // scratch = P^T Hx, column by column of Hx, each row of P only on its joint's entries.
-    scratch.resize(varLength, rows);
-    scratch.setZero();
-    for (int r = 0; r < rows; r++) {
-        for (int kind = 0; kind < kinds; kind++) {
-            for (int m = 0; m < Nact; m++) {
-                const double h = Hx(kind * Nact + m, r);
-                if (h == 0.0) {
-                    continue;
-                }
-                for (const int c : dependencies_[m]) {
-                    scratch(c, r) += (*P[kind])(m, c) * h;
-                }
+    // Gather each joint's Jacobian entries: G(kind, offset_m + t) = P_kind(m, deps_m[t]), and
+    // keep room for one 3 x max_m |deps_m| product after them.
+    scratch.resize(3, dependency_offsets_[Nact] + max_dependencies_);
+    for (int m = 0; m < Nact; m++) {
+        const std::vector<int>& deps = dependencies_[m];
+        for (size_t t = 0; t < deps.size(); t++) {
+            for (int kind = 0; kind < 3; kind++) {
+                // Rows past `kinds` are zeros: the products below always read three.
+                scratch(kind, dependency_offsets_[m] + t) =
+                    kind < kinds ? (*P[kind])(m, deps[t]) : 0.0;
             }
         }
     }
-    // out = (P^T Hx) P, again only on each joint's entries.
+    const double* G = scratch.data();
+    double* u = scratch.data() + 3 * dependency_offsets_[Nact];
     out.setZero();
-    for (int kind = 0; kind < kinds; kind++) {
-        for (int m = 0; m < Nact; m++) {
-            for (const int c : dependencies_[m]) {
-                out.col(c) += (*P[kind])(m, c) * scratch.col(kind * Nact + m);
+    // Block (m1, m2) of P^T Hx P lives on deps_m1 x deps_m2:
+    //   sum_k1 G_k1,m1^T u_k1 with u_k1 = sum_k2 Hx(k1 nq + m1, k2 nq + m2) G_k2,m2.
+    for (int m2 = 0; m2 < Nact; m2++) {
+        const std::vector<int>& deps2 = dependencies_[m2];
+        const int d2 = static_cast<int>(deps2.size()), o2 = dependency_offsets_[m2];
+        for (int m1 = 0; m1 < Nact; m1++) {
+            double h[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
+            bool any = false;
+            for (int k1 = 0; k1 < kinds; k1++) {
+                for (int k2 = 0; k2 < kinds; k2++) {
+                    h[k1][k2] = Hx(k1 * Nact + m1, k2 * Nact + m2);
+                    any = any || h[k1][k2] != 0.0;
+                }
+            }
+            if (!any) {
+                continue;
+            }
+            for (int t = 0; t < d2; t++) {
+                const double* g = G + 3 * (o2 + t);
+                for (int k1 = 0; k1 < 3; k1++) {
+                    u[3 * t + k1] = h[k1][0] * g[0] + h[k1][1] * g[1] + h[k1][2] * g[2];
+                }
+            }
+            const std::vector<int>& deps1 = dependencies_[m1];
+            const int d1 = static_cast<int>(deps1.size()), o1 = dependency_offsets_[m1];
+            for (int t = 0; t < d2; t++) {
+                double* column = out.col(deps2[t]).data();
+                const double* ut = u + 3 * t;
+                for (int s = 0; s < d1; s++) {
+                    const double* g = G + 3 * (o1 + s);
+                    column[deps1[s]] += g[0] * ut[0] + g[1] * ut[1] + g[2] * ut[2];
+                }
             }
         }
     }

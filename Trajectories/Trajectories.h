@@ -120,6 +120,8 @@ class Trajectories {
     /// joint_dependencies(j) for every joint, filled on the first compute() (the virtual call
     /// cannot run in the constructor).
     std::vector<std::vector<int>> dependencies_;
+    std::vector<int> dependency_offsets_;  // running sums of their sizes (Nact + 1 entries)
+    int max_dependencies_ = 0;
 };
 
 /// Throws RaptorError "<who>: ..." unless traj is non-null and moves nv joints (a kinematics or
