@@ -131,9 +131,11 @@ endforeach()
 
 # Benchmarks are not pass/fail; these smoke tests only keep them building and running.
 add_test(NAME benchmark_smoke_instruction_counts COMMAND raptor_instruction_counts rnea_weighted_hessian 3)
+add_test(NAME benchmark_smoke_instruction_counts_trajectory COMMAND raptor_instruction_counts
+  inverse_dynamics_weighted_hessian_n16 1)
 add_test(NAME benchmark_smoke_reference_scene COMMAND raptor_reference_scene 1)
 if(TARGET raptor_benchmarks)
   add_test(NAME benchmark_smoke_google_benchmark COMMAND raptor_benchmarks
-    --benchmark_filter=BM_Rnea$|BM_FrameJacobian|BM_ConstraintBlock/3 --benchmark_min_time=0.001)
+    --benchmark_filter=BM_Rnea$|BM_FrameJacobian|BM_ConstraintBlock/3|WeightedHessianN16 --benchmark_min_time=0.001)
 endif()
 raptor_add_test(ParallelFor)
