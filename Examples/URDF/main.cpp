@@ -1,7 +1,7 @@
 // A trajectory planner for any URDF arm, driven by a YAML task file.
 //
-//   urdf_planner TASK.yaml [--output DIR] [--N instances] [--duration T] [--derivative-test]
-//                [--derivative-test-perturbation H] [--quiet]
+//   urdf_planner TASK.yaml [--output DIR] [--N instances] [--duration T] [--threads T]
+//                [--derivative-test] [--derivative-test-perturbation H] [--quiet]
 //
 // Reads the task (robot, end-effector frame, start state, goal configuration or pose,
 // obstacles, T, N, trajectory type, limits; see README.md), solves it with Ipopt, prints the
@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
     int instances = 0;           // 0: the task file's
     double duration = 0.0;       // 0: the task file's
     double perturbation = 1e-8;  // Ipopt's default step for the derivative checker
+    int threads = 1;
     for (int k = 1; k < argc; k++) {
         const std::string arg = argv[k];
         if (arg == "--derivative-test") {
@@ -34,6 +35,8 @@ int main(int argc, char** argv) {
             output = argv[++k];
         } else if (arg == "--derivative-test-perturbation" && k + 1 < argc) {
             perturbation = std::atof(argv[++k]);
+        } else if (arg == "--threads" && k + 1 < argc) {
+            threads = std::atoi(argv[++k]);
         } else if (arg == "--duration" && k + 1 < argc) {
             duration = std::atof(argv[++k]);
         } else if (arg == "--N" && k + 1 < argc) {
@@ -47,8 +50,8 @@ int main(int argc, char** argv) {
     }
     if (task_path.empty()) {
         std::cerr << "usage: " << argv[0]
-                  << " TASK.yaml [--output DIR] [--N instances] [--duration T] [--derivative-test]"
-                     " [--derivative-test-perturbation H] [--quiet]\n";
+                  << " TASK.yaml [--output DIR] [--N instances] [--duration T] [--threads T]"
+                     " [--derivative-test] [--derivative-test-perturbation H] [--quiet]\n";
         return 2;
     }
     try {
@@ -61,6 +64,13 @@ int main(int argc, char** argv) {
         }
         Ipopt::SmartPtr<planner::Planner> problem = new planner::Planner();
         problem->set_parameters(task);
+        if (threads < 1) {
+            throw RaptorError("--threads: " + std::to_string(threads) + ", expected >= 1");
+        }
+        problem->dynamics->set_num_threads(threads);
+        if (problem->collision) {
+            problem->collision->set_num_threads(threads);
+        }
         const Model& model = *task.model;
         std::cout << "robot " << model.name() << " (" << task.urdf << "): " << model.nv()
                   << " joints, end effector " << task.end_effector << "\n"
