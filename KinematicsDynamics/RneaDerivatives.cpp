@@ -28,10 +28,20 @@ RneaDerivatives::RneaDerivatives(std::shared_ptr<const Model> model_in)
 
 void RneaDerivatives::world_forward_pass(const VecX& q, const VecX& v, const VecX& a) {
     const std::vector<int>& parents = model->parents();
+    // The "world" frame is the base frame moved to the centroid of the joint origins: any
+    // fixed frame gives the same results, and short lever arms round less (the moments about a
+    // far origin are large and cancel; this halves to thirds the rounding of M and dtau/dv).
+    Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
     for (int i = 0; i < n_; i++) {
         const int p = parents[i];
         const Transform X = joint_transform(*model, i, q(i));
         Xw_[i] = p < 0 ? X : Xw_[p] * X;
+        centroid += Xw_[i].p;
+    }
+    centroid /= n_;
+    for (int i = 0; i < n_; i++) {
+        Xw_[i].p -= centroid;
+        const int p = parents[i];
         Vec6& S = Sw_[i];
         const Eigen::Vector3d axis = Xw_[i].R * model->joint_axes()[i];
         if (model->joint_types()[i] == JointType::Prismatic) {

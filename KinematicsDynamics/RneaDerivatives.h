@@ -9,7 +9,8 @@ namespace RAPTOR {
 ///
 /// Method (world frame, after Carpentier and Mansard, "Analytical derivatives of rigid body
 /// dynamics algorithms", RSS 2018; derived for this file, see KinematicsDynamics/README.md):
-/// every quantity is expressed in the base frame, where moving joint i rotates the whole
+/// every quantity is expressed in one fixed frame (base axes, origin at the centroid of the
+/// joint origins, which rounds less than the base origin), where moving joint i rotates the whole
 /// subtree of i about S_i. With the subtree composites Y_k (inertia), B_k (the Coriolis
 /// operator x -> dI/dt x + x x* I v, summed) and F_k (force), and per joint
 ///   psi_i = v_i x S_i,  c_i = a_parent(i) x S_i + v_parent(i) x psi_i,
@@ -47,11 +48,11 @@ class RneaDerivatives : public Rnea {
 
     // World-frame quantities per body; after the backward pass the composites (Yc_, rate_c_,
     // momentum_c_, Fc_) hold the sums over each body's subtree.
-    std::vector<Transform> Xw_;           // pose of body i in the base frame
-    std::vector<Vec6> Sw_;                // S_i
-    std::vector<Vec6> vw_, aw_;           // v_i, a_i (a includes the base's -gravity)
-    std::vector<Vec6> psi_, c_;           // psi_i, c_i (see the class comment)
-    std::vector<SpatialInertia> Yc_;      // inertia, then composite inertia
+    std::vector<Transform> Xw_;       // pose of body i, base axes, origin at the joints' centroid
+    std::vector<Vec6> Sw_;            // S_i
+    std::vector<Vec6> vw_, aw_;       // v_i, a_i (a includes the base's -gravity)
+    std::vector<Vec6> psi_, c_;       // psi_i, c_i (see the class comment)
+    std::vector<SpatialInertia> Yc_;  // inertia, then composite inertia
     std::vector<SpatialInertia> rate_c_;  // dI/dt, then summed over the subtree
     std::vector<Vec6> momentum_c_;        // I v, then summed over the subtree
     std::vector<Vec6> Fc_;                // body force, then subtree force F_i

@@ -111,15 +111,12 @@ add_test(NAME example_urdf_planner_kinova COMMAND urdf_planner ${TASKS}/kinova_g
   --output ${CMAKE_CURRENT_BINARY_DIR}/out_urdf_kinova)
 add_test(NAME example_urdf_planner_panda COMMAND urdf_planner ${TASKS}/franka_panda.yaml --quiet
   --output ${CMAKE_CURRENT_BINARY_DIR}/out_urdf_panda)
-# The checker's one-sided differences (step 1e-8) see rounding noise of about eps |J| / 1e-8;
-# the t^7 coefficients' Jacobian columns grow like 42 T^5 (319 at the task's T = 1.5 s, where
-# that noise reaches the checker's 1e-4 tolerance), so the check runs the same task at T = 1 s.
 set_tests_properties(example_urdf_planner_panda PROPERTIES FIXTURES_SETUP panda_serial)
 add_test(NAME example_urdf_planner_panda_threads
   COMMAND sh -c "$<TARGET_FILE:urdf_planner> ${TASKS}/franka_panda.yaml --quiet --threads 2 --output ${CMAKE_CURRENT_BINARY_DIR}/out_urdf_panda_threads && cmp ${CMAKE_CURRENT_BINARY_DIR}/out_urdf_panda_threads/trajectory.csv ${CMAKE_CURRENT_BINARY_DIR}/out_urdf_panda/trajectory.csv")
 set_tests_properties(example_urdf_planner_panda_threads PROPERTIES FIXTURES_REQUIRED panda_serial)
 add_test(NAME example_urdf_planner_panda_derivatives COMMAND urdf_planner ${TASKS}/franka_panda.yaml
-  --derivative-test --N 4 --duration 1)
+  --derivative-test --N 4)
 set_tests_properties(example_urdf_planner_panda_derivatives PROPERTIES
   PASS_REGULAR_EXPRESSION "No errors detected by derivative checker")
 foreach(case "missing_goal:missing_goal.yaml: goal: missing" "unknown_frame:robot.end_effector: unknown frame 'gripper_tip'"
