@@ -187,12 +187,12 @@ CollisionAvoidance::CollisionAvoidance(std::shared_ptr<const Model> model_in,
     set_num_threads(1);
 }
 
-CollisionAvoidance::Workspace::Workspace(int nv, int L)
+CollisionAvoidance::Workspace::Workspace(int nv, const Trajectories& traj)
     : D_q(MatX::Zero(3, nv)),
       WJ(MatX::Zero(3, nv)),
       Hq(MatX::Zero(nv, nv)),
       gq(VecX::Zero(nv)),
-      scratch(MatX::Zero(L, nv)) {}
+      scratch(traj.hessian_chain_rule_scratch()) {}
 
 void CollisionAvoidance::compute_centers(const VecX& z, bool compute_derivatives,
                                          bool compute_hessian) {
@@ -351,7 +351,7 @@ void CollisionAvoidance::set_num_threads(int threads) {
     pool_ = std::make_unique<ParallelFor>(threads);
     workspaces_.clear();
     for (int t = 0; t < threads; t++) {
-        workspaces_.emplace_back(model->nv(), varLength);
+        workspaces_.emplace_back(model->nv(), *traj);
     }
 }
 

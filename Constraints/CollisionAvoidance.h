@@ -84,11 +84,11 @@ class CollisionAvoidance : public Constraints {
 
     /// What one thread needs for one instance of weighted_hessian.
     struct Workspace {
-        Workspace(int nv, int L);
+        Workspace(int nv, const Trajectories& traj);
         MatX D_q, WJ;  // 3 x nv
         MatX Hq;       // nv x nv: the instance's weighted Hessian in q
         VecX gq;       // nv: its weighted gradient in q (for curved trajectories)
-        MatX scratch;  // L x nv, for the block-structured chain rule
+        MatX scratch;  // for the block-structured chain rule
     };
     /// Adds to ws.Hq, ws.gq the joint-space terms of the rows on a sphere's centre.
     void add_sphere_terms(int sphere, int i, const Eigen::Matrix3d& W, const Eigen::Vector3d& gamma,

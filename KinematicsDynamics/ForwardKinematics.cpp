@@ -27,7 +27,7 @@ ForwardKinematics::ForwardKinematics(std::shared_ptr<const Model> model_in,
         pR_pz(i) = MatX::Zero(9, L);
     }
     jacobian_entries_ = MatX::Zero(9, n);
-    scratch_ = MatX::Zero(L, n);
+    scratch_ = traj->hessian_chain_rule_scratch();
 }
 
 void ForwardKinematics::compute(const VecX& z, bool compute_derivatives, bool compute_hessian) {

@@ -57,7 +57,7 @@ class ForwardKinematics {
 
     EvaluationCache cache_;
     MatX jacobian_entries_;  // 9 x nv
-    MatX scratch_;           // L x nv, for the block-structured chain rule
+    MatX scratch_;           // for the block-structured chain rule
 };
 
 }  // namespace RAPTOR

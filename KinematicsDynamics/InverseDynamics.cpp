@@ -2,10 +2,10 @@
 
 namespace RAPTOR {
 
-InverseDynamics::Workspace::Workspace(std::shared_ptr<const Model> model, int L)
+InverseDynamics::Workspace::Workspace(std::shared_ptr<const Model> model, const Trajectories& traj)
     : rnea(model),
       T(MatX::Zero(3 * model->nv(), 3 * model->nv())),
-      scratch(MatX::Zero(L, 3 * model->nv())),
+      scratch(traj.hessian_chain_rule_scratch()),
       Hx(MatX::Zero(3 * model->nv(), 3 * model->nv())) {}
 
 InverseDynamics::InverseDynamics(std::shared_ptr<const Model> model_in,
@@ -30,7 +30,7 @@ void InverseDynamics::set_num_threads(int threads) {
     pool_ = std::make_unique<ParallelFor>(threads);
     workspaces_.clear();
     for (int t = 0; t < threads; t++) {
-        workspaces_.push_back(std::make_unique<Workspace>(model, traj->varLength));
+        workspaces_.push_back(std::make_unique<Workspace>(model, *traj));
     }
 }
 

@@ -51,10 +51,10 @@ class InverseDynamics {
   private:
     /// What one thread needs for one instance.
     struct Workspace {
-        explicit Workspace(std::shared_ptr<const Model> model, int L);
+        Workspace(std::shared_ptr<const Model> model, const Trajectories& traj);
         RneaSecondDerivatives rnea;
         MatX T;        // 3 nv x 3 nv: tensor slice of one joint
-        MatX scratch;  // L x 3 nv: for the block-structured chain rule
+        MatX scratch;  // for the block-structured chain rule
         MatX Hx;       // 3 nv x 3 nv: weighted Hessian in (q, v, a)
     };
     void compute_instance(int i, Workspace& ws, bool compute_derivatives, bool compute_hessian);

@@ -191,6 +191,16 @@ void Trajectories::chain_rule(int i, const MatX& dy_dq, const MatX* dy_dv, const
     }
 }
 
+Trajectories::MatX Trajectories::hessian_chain_rule_scratch() const {
+    int total = 0, largest = 0;
+    for (int j = 0; j < Nact; j++) {
+        const int count = static_cast<int>(joint_dependencies(j).size());
+        total += count;
+        largest = std::max(largest, count);
+    }
+    return MatX::Zero(3, total + largest);
+}
+
 void Trajectories::hessian_chain_rule(int i, const MatX& Hx, MatX& out, MatX& scratch) const {
     if (dependencies_.empty()) {
         throw RaptorError(name() + "::hessian_chain_rule: call compute() with derivatives first");
@@ -215,10 +225,13 @@ void Trajectories::hessian_chain_rule(int i, const MatX& Hx, MatX& out, MatX& sc
     out.setZero();
     // Block (m1, m2) of P^T Hx P lives on deps_m1 x deps_m2:
     //   sum_k1 G_k1,m1^T u_k1 with u_k1 = sum_k2 Hx(k1 nq + m1, k2 nq + m2) G_k2,m2.
+    // Hx is symmetric, so block (m2, m1) is the transpose of block (m1, m2): m1 <= m2 only.
+    double* data = out.data();
+    const Eigen::Index ld = out.rows();
     for (int m2 = 0; m2 < Nact; m2++) {
         const std::vector<int>& deps2 = dependencies_[m2];
         const int d2 = static_cast<int>(deps2.size()), o2 = dependency_offsets_[m2];
-        for (int m1 = 0; m1 < Nact; m1++) {
+        for (int m1 = 0; m1 <= m2; m1++) {
             double h[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
             bool any = false;
             for (int k1 = 0; k1 < kinds; k1++) {
@@ -239,11 +252,16 @@ void Trajectories::hessian_chain_rule(int i, const MatX& Hx, MatX& out, MatX& sc
             const std::vector<int>& deps1 = dependencies_[m1];
             const int d1 = static_cast<int>(deps1.size()), o1 = dependency_offsets_[m1];
             for (int t = 0; t < d2; t++) {
-                double* column = out.col(deps2[t]).data();
+                const int c2 = deps2[t];
                 const double* ut = u + 3 * t;
                 for (int s = 0; s < d1; s++) {
                     const double* g = G + 3 * (o1 + s);
-                    column[deps1[s]] += g[0] * ut[0] + g[1] * ut[1] + g[2] * ut[2];
+                    const double value = g[0] * ut[0] + g[1] * ut[1] + g[2] * ut[2];
+                    const int c1 = deps1[s];
+                    data[c1 + ld * c2] += value;
+                    if (m1 != m2) {
+                        data[c2 + ld * c1] += value;
+                    }
                 }
             }
         }

@@ -77,11 +77,14 @@ class Trajectories {
     /// out must have the right size; compute() with derivatives must have run.
     void chain_rule(int i, const MatX& dy_dq, const MatX* dy_dv, const MatX* dy_da,
                     MatX& out) const;
-    /// out = P^T Hx P (varLength x varLength) for Hx in x = q (Nact x Nact) or
+    /// out = P^T Hx P (varLength x varLength) for a symmetric Hx (a Hessian: only the
+    /// blocks of joint pairs m1 <= m2 are read) in x = q (Nact x Nact) or
     /// x = (q, q_d, q_dd) (3 Nact x 3 Nact), P the matching stack of instance i's Jacobians,
-    /// with the same block structure. scratch: any matrix (resized to varLength x rows of Hx;
-    /// no allocation once it has that size).
+    /// with the same block structure. scratch: any matrix, a per-thread workspace (resized to
+    /// 3 x (sum of the joints' dependency counts + the largest); no allocation once sized).
     void hessian_chain_rule(int i, const MatX& Hx, MatX& out, MatX& scratch) const;
+    /// A scratch matrix of the size hessian_chain_rule needs, for constructors to allocate.
+    MatX hessian_chain_rule_scratch() const;
 
     double T = 0;
     int N = 0;

@@ -69,6 +69,11 @@ raptor_add_test(Costs)
 
 raptor_add_test(Optimizer)
 target_link_libraries(test_Optimizer PRIVATE kinova_trajectory_problem urdf_planner_problem)
+raptor_add_test(NoAllocation)
+target_link_libraries(test_NoAllocation PRIVATE kinova_trajectory_problem)
+target_include_directories(test_NoAllocation PRIVATE
+  ${PROJECT_SOURCE_DIR}/Examples/Kinova/CollisionAvoidanceInverseKinematics
+  ${PROJECT_SOURCE_DIR}/Examples/Kinova/MinimumTorqueTrajectory)
 target_include_directories(test_Optimizer PRIVATE
   ${PROJECT_SOURCE_DIR}/Examples/Kinova/CollisionAvoidanceInverseKinematics
   ${PROJECT_SOURCE_DIR}/Examples/Kinova/MinimumTorqueTrajectory)

@@ -141,8 +141,9 @@ inline void check_trajectory(Trajectories& traj, const Eigen::VectorXd& z, doubl
                           1e-12 * (1 + dense.norm()));
         Eigen::MatrixXd P(3 * Nact, n);
         P << traj.pq_pz(i), traj.pq_d_pz(i), traj.pq_dd_pz(i);
-        const Eigen::MatrixXd Hx = random_matrix(3 * Nact, 3 * Nact),
-                              Hq = random_matrix(Nact, Nact);
+        const Eigen::MatrixXd Ax = random_matrix(3 * Nact, 3 * Nact),
+                              Aq = random_matrix(Nact, Nact);
+        const Eigen::MatrixXd Hx = Ax + Ax.transpose(), Hq = Aq + Aq.transpose();  // symmetric
         Eigen::MatrixXd Hz(n, n), Hz_q(n, n);
         traj.hessian_chain_rule(i, Hx, Hz, scratch);
         traj.hessian_chain_rule(i, Hq, Hz_q, scratch);
