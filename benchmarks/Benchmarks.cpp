@@ -7,11 +7,9 @@
 
 #include <random>
 
-#include "InverseKinematicsProblem.h"
 #include "KinovaCollisionSpheres.h"
 #include "KinovaConstants.h"
-#include "KinovaTrajectoryOptimizer.h"
-#include "MinimumTorqueProblem.h"
+#include "KinovaProblems.h"
 #include "RAPTOR.h"
 
 using namespace RAPTOR;
@@ -155,57 +153,34 @@ void BM_ConstraintBlock(benchmark::State& state) {
 }
 BENCHMARK(BM_ConstraintBlock)->DenseRange(0, 3)->Unit(benchmark::kMicrosecond);
 
-void solve(benchmark::State& state, Ipopt::SmartPtr<Optimizer> problem, double tol) {
-    Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
-    app->Options()->SetNumericValue("tol", tol);
-    app->Options()->SetNumericValue("constr_viol_tol", tol);
-    app->Options()->SetStringValue("linear_solver", "mumps");
-    app->Options()->SetStringValue("mu_strategy", "adaptive");
-    app->Options()->SetIntegerValue("print_level", 0);
-    app->Initialize();
-    app->OptimizeTNLP(problem);
-    double callbacks = 0.0;
-    for (const auto& entry : problem->timing) {
-        callbacks += entry.seconds;
-    }
-    state.counters["iterations"] = problem->iterations;
-    state.counters["callbacks_share"] = callbacks / problem->solve_time;
-}
-
-void BM_SolveKinovaTrajectory(benchmark::State& state) {
+/// A full solve of each Kinova example, with iterations and the share of the solve time spent in
+/// RAPTOR's callbacks.
+void BM_SolveKinova(benchmark::State& state, const std::string& which) {
     for (auto _ : state) {
-        Kinova::TrajectoryTask task = Kinova::TrajectoryTask::default_scene();
-        task.polynomial = state.range(0) == 1;
-        Ipopt::SmartPtr<Kinova::TrajectoryOptimizer> problem = new Kinova::TrajectoryOptimizer();
-        problem->set_parameters(kinova(), task);
-        solve(state, Ipopt::SmartPtr<Optimizer>(GetRawPtr(problem)), 1e-6);
+        double tol = 0.0;
+        Ipopt::SmartPtr<Optimizer> problem = bench::kinova_problem(which, kinova(), tol);
+        bench::solve(problem, tol);
+        double callbacks = 0.0;
+        for (const auto& entry : problem->timing) {
+            callbacks += entry.seconds;
+        }
+        state.counters["iterations"] = problem->iterations;
+        state.counters["callbacks_share"] = callbacks / problem->solve_time;
     }
-    state.SetLabel(state.range(0) == 1 ? "polynomial" : "armour");
+    state.SetLabel(which);
 }
-BENCHMARK(BM_SolveKinovaTrajectory)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(3);
-
-void BM_SolveKinovaInverseKinematics(benchmark::State& state) {
-    for (auto _ : state) {
-        Ipopt::SmartPtr<Kinova::InverseKinematicsProblem> problem =
-            new Kinova::InverseKinematicsProblem();
-        problem->set_parameters(kinova(), Kinova::TrajectoryTask::default_scene().q0,
-                                Kinova::inverse_kinematics_target_position(),
-                                Kinova::inverse_kinematics_target_rotation(),
-                                Kinova::TrajectoryTask::default_scene().boxes);
-        solve(state, Ipopt::SmartPtr<Optimizer>(GetRawPtr(problem)), 1e-8);
-    }
-}
-BENCHMARK(BM_SolveKinovaInverseKinematics)->Unit(benchmark::kMillisecond)->Iterations(3);
-
-void BM_SolveKinovaMinimumTorque(benchmark::State& state) {
-    for (auto _ : state) {
-        Ipopt::SmartPtr<Kinova::MinimumTorqueProblem> problem = new Kinova::MinimumTorqueProblem();
-        problem->set_parameters(kinova(), Kinova::minimum_torque_start(),
-                                Kinova::minimum_torque_end(), 24);
-        solve(state, Ipopt::SmartPtr<Optimizer>(GetRawPtr(problem)), 1e-7);
-    }
-}
-BENCHMARK(BM_SolveKinovaMinimumTorque)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK_CAPTURE(BM_SolveKinova, Trajectory, std::string("armour"))
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(3);
+BENCHMARK_CAPTURE(BM_SolveKinova, TrajectoryPolynomial, std::string("polynomial"))
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(3);
+BENCHMARK_CAPTURE(BM_SolveKinova, InverseKinematics, std::string("inverse_kinematics"))
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(3);
+BENCHMARK_CAPTURE(BM_SolveKinova, MinimumTorque, std::string("minimum_torque"))
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(3);
 
 }  // namespace
 

@@ -4,6 +4,14 @@ add_executable(raptor_instruction_counts InstructionCounts.cpp)
 target_link_libraries(raptor_instruction_counts PRIVATE RAPTOR::raptor)
 target_compile_definitions(raptor_instruction_counts PRIVATE RAPTOR_ROBOTS_DIR="${RAPTOR_ROBOTS_DIR}")
 target_compile_options(raptor_instruction_counts PRIVATE -Wall -Wextra)
+if(RAPTOR_BUILD_EXAMPLES)
+  # The constraint blocks and full solves of the Kinova examples.
+  target_link_libraries(raptor_instruction_counts PRIVATE kinova_trajectory_problem)
+  target_include_directories(raptor_instruction_counts PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+    ${PROJECT_SOURCE_DIR}/Examples/Kinova/CollisionAvoidanceInverseKinematics
+    ${PROJECT_SOURCE_DIR}/Examples/Kinova/MinimumTorqueTrajectory)
+  target_compile_definitions(raptor_instruction_counts PRIVATE RAPTOR_WITH_EXAMPLE_PROBLEMS)
+endif()
 
 add_executable(raptor_reference_scene ReferenceScene.cpp)
 target_link_libraries(raptor_reference_scene PRIVATE RAPTOR::raptor)

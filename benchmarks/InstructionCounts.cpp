@@ -8,6 +8,9 @@
 #include <string>
 
 #include "RAPTOR.h"
+#ifdef RAPTOR_WITH_EXAMPLE_PROBLEMS
+#include "KinovaProblems.h"
+#endif
 
 using namespace RAPTOR;
 
@@ -92,6 +95,38 @@ int main(int argc, char** argv) {
                 sink += id.ptau_pz_pz(0, 0)(0, 0);
             }
         }
+#ifdef RAPTOR_WITH_EXAMPLE_PROBLEMS
+    } else if (algorithm.rfind("block_", 0) == 0) {
+        // A constraint block of the Kinova trajectory problem (Armour, N = 16): values,
+        // Jacobian and weighted Hessian at a fresh z each call. block_0 .. block_3.
+        Kinova::TrajectoryOptimizer problem;
+        problem.set_parameters(model, Kinova::TrajectoryTask::default_scene());
+        const int index = std::atoi(algorithm.c_str() + 6);
+        if (index < 0 || index >= static_cast<int>(problem.constraints.size())) {
+            std::cerr << "no block " << index << "\n";
+            return 2;
+        }
+        Constraints& block = *problem.constraints[index];
+        block.compute_bounds();
+        MatX H = MatX::Zero(block.varLength, block.varLength);
+        const VecX weights = VecX::Ones(block.m);
+        for (int it = 0; it < iterations; it++) {
+            const VecX z = problem.task.q0 + 0.1 * lambda[it % pool];
+            block.compute(z, true, false);
+            block.weighted_hessian(z, weights, H);
+            sink += H(0, 0);
+        }
+    } else if (algorithm.rfind("solve_", 0) == 0) {
+        // A full solve of a Kinova example (Ipopt's own instructions included):
+        // solve_armour, solve_polynomial, solve_inverse_kinematics, solve_minimum_torque.
+        for (int it = 0; it < iterations; it++) {
+            double tol = 0.0;
+            Ipopt::SmartPtr<Optimizer> problem =
+                bench::kinova_problem(algorithm.substr(6), model, tol);
+            bench::solve(problem, tol);
+            sink += problem->obj_value;
+        }
+#endif
     } else {
         std::cerr << "unknown algorithm '" << algorithm << "'\n";
         return 2;

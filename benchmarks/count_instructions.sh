@@ -4,6 +4,7 @@
 # ITER1 and ITER2 calls; per call = (I(ITER2) - I(ITER1)) / (ITER2 - ITER1).
 #
 #   benchmarks/count_instructions.sh [BUILD_DIR]      (default: build)
+#   SOLVES=1 benchmarks/count_instructions.sh build   also the full solves (several minutes)
 set -euo pipefail
 build=${1:-build}
 exe="$build/benchmarks/raptor_instruction_counts"
@@ -32,3 +33,22 @@ for algorithm in inverse_dynamics_weighted_hessian_n16 inverse_dynamics_hessian_
   i2=$(count "$algorithm" "$T2")
   printf "%-40s %14d\n" "$algorithm" $(( (i2 - i1) / (T2 - T1) ))
 done
+# The Kinova trajectory problem's constraint blocks (values, Jacobian, weighted Hessian), when
+# the examples are built: JointLimits, VelocityLimits, TorqueLimits, CollisionAvoidance.
+if "$exe" block_0 1 > /dev/null 2>&1; then
+  B1=${BLOCK_ITER1:-10}
+  B2=${BLOCK_ITER2:-60}
+  for block in 0 1 2 3; do
+    i1=$(count "block_$block" "$B1")
+    i2=$(count "block_$block" "$B2")
+    printf "%-40s %14d\n" "block_$block" $(( (i2 - i1) / (B2 - B1) ))
+  done
+  # Full solves of each Kinova example, Ipopt included (one and two solves).
+  if [ "${SOLVES:-0}" = "1" ]; then
+    for problem in armour inverse_kinematics minimum_torque polynomial; do
+      i1=$(count "solve_$problem" 1)
+      i2=$(count "solve_$problem" 2)
+      printf "%-40s %14d\n" "solve_$problem" $(( i2 - i1 ))
+    done
+  fi
+fi
