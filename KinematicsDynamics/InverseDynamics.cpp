@@ -6,7 +6,8 @@ InverseDynamics::Workspace::Workspace(std::shared_ptr<const Model> model, const 
     : rnea(model),
       T(MatX::Zero(3 * model->nv(), 3 * model->nv())),
       scratch(traj.hessian_chain_rule_scratch()),
-      Hx(MatX::Zero(3 * model->nv(), 3 * model->nv())) {}
+      Hx(MatX::Zero(3 * model->nv(), 3 * model->nv())),
+      unit(VecX::Zero(model->nv())) {}
 
 InverseDynamics::InverseDynamics(std::shared_ptr<const Model> model_in,
                                  std::shared_ptr<Trajectories> traj_in)
@@ -39,9 +40,7 @@ void InverseDynamics::compute_instance(int i, Workspace& ws, bool compute_deriva
     const int n = model->nv();
     RneaSecondDerivatives& rnea = ws.rnea;
     const VecX &q = traj->q(i), &v = traj->q_d(i), &a = traj->q_dd(i);
-    if (compute_hessian) {
-        rnea.RneaSecondDerivatives::compute(q, v, a);
-    } else if (compute_derivatives) {
+    if (compute_derivatives) {
         rnea.RneaDerivatives::compute(q, v, a);
     } else {
         rnea.Rnea::compute(q, v, a);
@@ -55,14 +54,18 @@ void InverseDynamics::compute_instance(int i, Workspace& ws, bool compute_deriva
         return;
     }
     for (int j = 0; j < n; j++) {
-        // T_j = [qq, qv, qa; vq, vv, 0; aq, 0, 0]
+        // T_j = [qq, qv, qa; vq, vv, 0; aq, 0, 0], the Hessian of e_j^T tau: nv weighted
+        // Hessians (O(nv^2) each) cost a third of the full tensors. dtau_* stay as computed.
+        ws.unit.setZero();
+        ws.unit(j) = 1.0;
+        rnea.compute_weighted(q, v, a, ws.unit);
         ws.T.setZero();
-        ws.T.block(0, 0, n, n) = rnea.d2tau_dq2[j];
-        ws.T.block(0, n, n, n) = rnea.d2tau_dqdv[j];
-        ws.T.block(n, 0, n, n) = rnea.d2tau_dqdv[j].transpose();
-        ws.T.block(n, n, n, n) = rnea.d2tau_dv2[j];
-        ws.T.block(0, 2 * n, n, n) = rnea.d2tau_dqda[j];
-        ws.T.block(2 * n, 0, n, n) = rnea.d2tau_dqda[j].transpose();
+        ws.T.block(0, 0, n, n) = rnea.H_qq;
+        ws.T.block(0, n, n, n) = rnea.H_qv;
+        ws.T.block(n, 0, n, n) = rnea.H_qv.transpose();
+        ws.T.block(n, n, n, n) = rnea.H_vv;
+        ws.T.block(0, 2 * n, n, n) = rnea.H_qa;
+        ws.T.block(2 * n, 0, n, n) = rnea.H_qa.transpose();
         MatX& H = ptau_pz_pz(j, i);
         traj->hessian_chain_rule(i, ws.T, H, ws.scratch);
         if (!traj->hessian_is_zero()) {

@@ -17,7 +17,8 @@ namespace RAPTOR {
 ///   ptau_pz(i)       nv x L:  dtau/dq pq_pz + dtau/dv pq_d_pz + dtau/da pq_dd_pz
 ///   ptau_pz_pz(j, i) L x L:   P^T T_j P + sum_m dtau_j/dx_m d2x_m/dz2, where P stacks the
 ///                             trajectory Jacobians, T_j is the second-order tensor of tau_j in
-///                             x = (q, v, a), and the last sum (the trajectory's own Hessians)
+///                             x = (q, v, a) (from the weighted RNEA Hessian with lambda = e_j),
+///                             and the last sum (the trajectory's own Hessians)
 ///                             is skipped for trajectories that are linear in z.
 /// Both products go through Trajectories::chain_rule / hessian_chain_rule, which touch only
 /// each joint's own entries of z.
@@ -56,6 +57,7 @@ class InverseDynamics {
         MatX T;        // 3 nv x 3 nv: tensor slice of one joint
         MatX scratch;  // for the block-structured chain rule
         MatX Hx;       // 3 nv x 3 nv: weighted Hessian in (q, v, a)
+        VecX unit;     // e_j, for the per-joint Hessians
     };
     void compute_instance(int i, Workspace& ws, bool compute_derivatives, bool compute_hessian);
     /// The weighted Hessian contribution of instance i, into contributions_[i].

@@ -36,11 +36,14 @@ void check_inverse_dynamics(std::shared_ptr<const Model> model, std::shared_ptr<
     };
     test::check_stacked_derivatives(model->name() + " / " + traj->name(), z, value, jacobian,
                                     hessian);
-    // The torques are those of RNEA at the trajectory's samples.
-    id.compute(z, false, false);
-    Rnea rnea(model);
-    rnea.compute(traj->q(N - 1), traj->q_d(N - 1), traj->q_dd(N - 1));
-    BOOST_TEST((rnea.tau - id.tau(N - 1)).cwiseAbs().maxCoeff() == 0.0);
+    // The torques are those of RNEA at the trajectory's samples (to rounding: with derivatives
+    // they come from the world-frame recursion, without from the body-frame one).
+    for (bool derivatives : {false, true}) {
+        id.compute(z + VecX::Constant(z.size(), derivatives ? 1e-3 : 2e-3), derivatives, false);
+        Rnea rnea(model);
+        rnea.compute(traj->q(N - 1), traj->q_d(N - 1), traj->q_dd(N - 1));
+        BOOST_TEST(relative_max_error(id.tau(N - 1), rnea.tau) < 1e-13);
+    }
 }
 
 }  // namespace
