@@ -4,7 +4,6 @@ namespace RAPTOR {
 
 InverseDynamics::Workspace::Workspace(std::shared_ptr<const Model> model, const Trajectories& traj)
     : rnea(model),
-      T(MatX::Zero(3 * model->nv(), 3 * model->nv())),
       scratch(traj.hessian_chain_rule_scratch()),
       Hx(MatX::Zero(3 * model->nv(), 3 * model->nv())),
       unit(VecX::Zero(model->nv())) {}
@@ -54,27 +53,11 @@ void InverseDynamics::compute_instance(int i, Workspace& ws, bool compute_deriva
         return;
     }
     for (int j = 0; j < n; j++) {
-        // T_j = [qq, qv, qa; vq, vv, 0; aq, 0, 0], the Hessian of e_j^T tau: nv weighted
-        // Hessians (O(nv^2) each) cost a third of the full tensors. dtau_* stay as computed.
+        // The Hessian of tau_j is the weighted one with lambda = e_j: nv O(nv^2) calls cost a
+        // third of the full tensors. tau and dtau_* stay as computed above.
         ws.unit.setZero();
         ws.unit(j) = 1.0;
-        rnea.compute_weighted(q, v, a, ws.unit);
-        ws.T.setZero();
-        ws.T.block(0, 0, n, n) = rnea.H_qq;
-        ws.T.block(0, n, n, n) = rnea.H_qv;
-        ws.T.block(n, 0, n, n) = rnea.H_qv.transpose();
-        ws.T.block(n, n, n, n) = rnea.H_vv;
-        ws.T.block(0, 2 * n, n, n) = rnea.H_qa;
-        ws.T.block(2 * n, 0, n, n) = rnea.H_qa.transpose();
-        MatX& H = ptau_pz_pz(j, i);
-        traj->hessian_chain_rule(i, ws.T, H, ws.scratch);
-        if (!traj->hessian_is_zero()) {
-            for (int m = 0; m < n; m++) {
-                H += rnea.dtau_dq(j, m) * traj->pq_pz_pz(m, i) +
-                     rnea.dtau_dv(j, m) * traj->pq_d_pz_pz(m, i) +
-                     rnea.dtau_da(j, m) * traj->pq_dd_pz_pz(m, i);
-            }
-        }
+        weighted_instance(i, ws, ws.unit, ptau_pz_pz(j, i));
     }
 }
 
@@ -101,10 +84,11 @@ void InverseDynamics::compute(const VecX& z, bool compute_derivatives, bool comp
     cache_.store(z, level);
 }
 
-void InverseDynamics::weighted_instance(int i, Workspace& ws, const VecX& lambda_i) {
+void InverseDynamics::weighted_instance(int i, Workspace& ws, const VecX& lambda_i, MatX& C) {
     const int n = model->nv();
     RneaSecondDerivatives& rnea = ws.rnea;
     rnea.compute_weighted(traj->q(i), traj->q_d(i), traj->q_dd(i), lambda_i);
+    // Hx = [qq, qv, qa; vq, vv, 0; aq, 0, 0]
     ws.Hx.setZero();
     ws.Hx.block(0, 0, n, n) = rnea.H_qq;
     ws.Hx.block(0, n, n, n) = rnea.H_qv;
@@ -112,7 +96,6 @@ void InverseDynamics::weighted_instance(int i, Workspace& ws, const VecX& lambda
     ws.Hx.block(n, n, n, n) = rnea.H_vv;
     ws.Hx.block(0, 2 * n, n, n) = rnea.H_qa;
     ws.Hx.block(2 * n, 0, n, n) = rnea.H_qa.transpose();
-    MatX& C = contributions_[i];
     traj->hessian_chain_rule(i, ws.Hx, C, ws.scratch);
     if (!traj->hessian_is_zero()) {
         // The trajectory's own curvature, weighted by the gradient of lambda^T tau.
@@ -140,7 +123,7 @@ void InverseDynamics::weighted_hessian(const VecX& z,
     traj->compute(z, true, !traj->hessian_is_zero());
     pool_->run(N, [&](int i, int worker) {
         if (active_[i]) {
-            weighted_instance(i, *workspaces_[worker], lambda(i));
+            weighted_instance(i, *workspaces_[worker], lambda(i), contributions_[i]);
         }
     });
     // Summed in instance order whatever the number of threads: identical results.

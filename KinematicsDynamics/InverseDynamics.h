@@ -54,14 +54,14 @@ class InverseDynamics {
     struct Workspace {
         Workspace(std::shared_ptr<const Model> model, const Trajectories& traj);
         RneaSecondDerivatives rnea;
-        MatX T;        // 3 nv x 3 nv: tensor slice of one joint
         MatX scratch;  // for the block-structured chain rule
         MatX Hx;       // 3 nv x 3 nv: weighted Hessian in (q, v, a)
         VecX unit;     // e_j, for the per-joint Hessians
     };
     void compute_instance(int i, Workspace& ws, bool compute_derivatives, bool compute_hessian);
-    /// The weighted Hessian contribution of instance i, into contributions_[i].
-    void weighted_instance(int i, Workspace& ws, const VecX& lambda_i);
+    /// The Hessian of lambda_i^T tau(t_i) w.r.t. z, into C (L x L): what weighted_hessian sums
+    /// over instances, and, with lambda_i = e_j, the per-joint Hessian ptau_pz_pz(j, i).
+    void weighted_instance(int i, Workspace& ws, const VecX& lambda_i, MatX& C);
 
     EvaluationCache cache_;
     std::vector<std::unique_ptr<Workspace>> workspaces_;  // one per thread
