@@ -26,10 +26,21 @@ void Constraints::compute(const VecX& z, bool compute_derivatives, bool compute_
     if (cache_.up_to_date(z, level)) {
         return;
     }
-    if (compute_hessian && pg_pz_pz.size() != m) {
-        pg_pz_pz.resize(m);
+    // The contract of evaluate(): what it is asked for is zeroed beforehand, so that a block
+    // may add into pg_pz and pg_pz_pz (a user block summing terms does), at every call.
+    if (compute_derivatives) {
+        pg_pz.setZero();
+    }
+    if (compute_hessian) {
+        if (pg_pz_pz.size() != m) {
+            pg_pz_pz.resize(m);
+        }
         for (int k = 0; k < m; k++) {
-            pg_pz_pz(k) = MatX::Zero(varLength, varLength);
+            if (pg_pz_pz(k).rows() != varLength || pg_pz_pz(k).cols() != varLength) {
+                pg_pz_pz(k) = MatX::Zero(varLength, varLength);
+            } else {
+                pg_pz_pz(k).setZero();
+            }
         }
     }
     evaluate(z, compute_derivatives, compute_hessian);

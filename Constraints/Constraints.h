@@ -60,7 +60,9 @@ class Constraints {
     std::vector<std::pair<int, int>> jacobian_pattern;
 
   protected:
-    /// Fill g (and pg_pz, and pg_pz_pz when asked; it is allocated and zeroed beforehand).
+    /// Fill g, and pg_pz when compute_derivatives, and pg_pz_pz when compute_hessian. Both are
+    /// allocated and set to zero before every call that asks for them, so a block may either
+    /// assign rows or add into them (+=); g must be assigned.
     virtual void evaluate(const VecX& z, bool compute_derivatives, bool compute_hessian) = 0;
     /// Fill g_lb and g_ub.
     virtual void fill_bounds() = 0;

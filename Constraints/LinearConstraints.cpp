@@ -30,8 +30,11 @@ LinearConstraints::LinearConstraints(const MatX& A_in, const VecX& lower_in, con
     pg_pz = A;
 }
 
-void LinearConstraints::evaluate(const VecX& z, bool, bool) {
+void LinearConstraints::evaluate(const VecX& z, bool compute_derivatives, bool) {
     g.noalias() = A * z;
+    if (compute_derivatives) {
+        pg_pz = A;  // zeroed by compute() before every call that asks for it
+    }
 }
 
 void LinearConstraints::weighted_hessian(const VecX&, const VecX& lambda, MatX&) {

@@ -18,6 +18,10 @@ void Costs::compute(const VecX& z, bool compute_derivatives, bool compute_hessia
     if (cache_.up_to_date(z, level)) {
         return;
     }
+    // Zeroed before every call that asks for them: a cost may add into grad_f and hess_f.
+    if (compute_derivatives) {
+        grad_f.setZero();
+    }
     if (compute_hessian) {
         hess_f.setZero();
     }

@@ -28,7 +28,8 @@ class Costs {
     MatX hess_f;
 
   protected:
-    /// Fill f, grad_f when asked, hess_f when asked (it is zeroed beforehand).
+    /// Fill f, grad_f when asked, hess_f when asked. grad_f and hess_f are set to zero before
+    /// every call that asks for them, so a cost may assign them or add into them (+=).
     virtual void evaluate(const VecX& z, bool compute_derivatives, bool compute_hessian) = 0;
 
   private:

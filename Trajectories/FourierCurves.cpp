@@ -52,8 +52,8 @@ void FourierCurves::evaluate(const VecX& z, double t, VecX& q_out, VecX& q_d_out
     const int wi = varLength - 1;  // index of w in z, when it is there
     const double w = frequency_in_z_ ? z(wi) : fixed_w_;
     if (w == 0.0) {
-        throw RaptorError(name() + "::compute: z(" + std::to_string(wi) +
-                          ") = w = 0, expected a non-zero base frequency");
+        throw DecisionVectorError(name() + "::compute", wi,
+                                  "= w = 0, expected a non-zero base frequency");
     }
     const int block = 2 * degree + 1;
     for (int j = 0; j < Nact; j++) {

@@ -91,7 +91,11 @@ void TrajectoryGroup::compute_grid(const VecX& z, bool compute_derivatives, bool
         Trajectories& member = *members[m];
         const int zo = z_offsets[m], len = member.varLength;
         member_z_[m] = z.segment(zo, len);
-        member.compute(member_z_[m], compute_derivatives, compute_hessian);
+        try {
+            member.compute(member_z_[m], compute_derivatives, compute_hessian);
+        } catch (const DecisionVectorError& e) {
+            throw e.restated(member_where(m), zo);
+        }
         for (int k = 0; k < member.N; k++) {
             const int i = instance_offsets[m] + k;
             q(i) = member.q(k);
@@ -123,8 +127,18 @@ void TrajectoryGroup::evaluate(const VecX& z, double t, VecX& q_out, VecX& q_d_o
     while (m + 1 < members.size() && t > time_offsets[m] + members[m]->T) {
         m++;
     }
-    members[m]->compute(z.segment(z_offsets[m], members[m]->varLength), t - time_offsets[m], q_out,
-                        q_d_out, q_dd_out);
+    try {
+        members[m]->compute(z.segment(z_offsets[m], members[m]->varLength), t - time_offsets[m],
+                            q_out, q_d_out, q_dd_out);
+    } catch (const DecisionVectorError& e) {
+        throw e.restated(member_where(m), z_offsets[m]);
+    }
+}
+
+std::string TrajectoryGroup::member_where(size_t m) const {
+    return "TrajectoryGroup::compute: member " + std::to_string(m) + ", z(" +
+           std::to_string(z_offsets[m]) + ".." +
+           std::to_string(z_offsets[m] + members[m]->varLength - 1) + ")";
 }
 
 }  // namespace RAPTOR

@@ -37,6 +37,10 @@ class TrajectoryGroup : public Trajectories {
                   MatX* pq_dd, MatX* hq, MatX* hq_d, MatX* hq_dd) const override;
 
   private:
+    /// "TrajectoryGroup::compute: member m, z(a..b)": an error of member m restated in the
+    /// group's terms (DecisionVectorError::restated adds the offset to the index).
+    std::string member_where(size_t m) const;
+
     std::vector<VecX> member_z_;
 };
 

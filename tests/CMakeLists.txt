@@ -66,6 +66,7 @@ foreach(constraint_test KinematicsConstraints CollisionAvoidance TrajectoryTermi
 endforeach()
 raptor_add_test(KinovaCollisionSpheres)
 raptor_add_test(Costs)
+raptor_add_test(UserBlocks)
 
 raptor_add_test(Optimizer)
 target_link_libraries(test_Optimizer PRIVATE kinova_trajectory_problem urdf_planner_problem)

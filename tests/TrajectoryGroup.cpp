@@ -70,3 +70,36 @@ BOOST_AUTO_TEST_CASE(members_must_agree) {
     BOOST_CHECK_THROW(TrajectoryGroup({a, b}), RaptorError);
     BOOST_CHECK_THROW(TrajectoryGroup({}), RaptorError);
 }
+
+// An error about one entry of a member's z names that entry's index in the group's z, where
+// the caller put it (the member's own index would point at the wrong variable).
+BOOST_AUTO_TEST_CASE(errors_name_the_index_in_the_groups_z) {
+    auto first = std::make_shared<Polynomial>(1.0, 4, 4, Uniform, 3);        // z(0..15)
+    auto second = std::make_shared<FourierCurves>(0.5, 3, 4, Chebyshev, 2);  // z(16..36)
+    TrajectoryGroup group({first, second});
+    BOOST_TEST(group.varLength == 37);
+    Eigen::VectorXd z = Eigen::VectorXd::Constant(37, 0.1);
+    z(36) = 0.0;  // the Fourier member's w: its own z(20)
+    auto message_of = [&](auto&& call, long index) {
+        try {
+            call();
+        } catch (const DecisionVectorError& e) {
+            BOOST_TEST(e.index == index);
+            return std::string(e.what());
+        }
+        return std::string("no error");
+    };
+    const std::string grid = message_of([&] { group.compute(z, true, false); }, 36);
+    BOOST_TEST_MESSAGE(grid);
+    BOOST_TEST(grid.find("z(36) = w = 0") != std::string::npos);
+    BOOST_TEST(grid.find("z(20)") == std::string::npos);
+    BOOST_TEST(grid.find("member 1") != std::string::npos);
+    Eigen::VectorXd q, q_d, q_dd;
+    const std::string single = message_of([&] { group.compute(z, 1.2, q, q_d, q_dd); }, 36);
+    BOOST_TEST(single.find("z(36) = w = 0") != std::string::npos);
+    // A NaN is caught by the group itself, at its own index.
+    z(36) = 2.0;
+    z(20) = std::nan("");
+    const std::string nan = message_of([&] { group.compute(z, true, false); }, 20);
+    BOOST_TEST(nan.find("z(20) is nan") != std::string::npos);
+}

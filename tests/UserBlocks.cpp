@@ -1,0 +1,137 @@
+// Blocks written the way a user writes them: by subclassing Constraints and Costs and, as the
+// headers allow, adding into the derivative arrays (+=) instead of assigning them. The
+// contracts the headers state (what is zeroed before evaluate) must hold for them too, at
+// every evaluation, not only the first.
+#define BOOST_TEST_MODULE UserBlocks
+#include <boost/test/unit_test.hpp>
+#include <random>
+
+#include "ConstraintChecks.h"
+#include "CostChecks.h"
+#include "OptimizerChecks.h"
+#include "Polynomial.h"
+
+using namespace RAPTOR;
+
+namespace {
+
+/// Row k = sum over the terms t of c_kt * prod(z_a, z_b) + d_k sin(z_k): each term's value,
+/// gradient and Hessian are added in turn.
+class SumOfTermsConstraint : public Constraints {
+  public:
+    explicit SumOfTermsConstraint(int varLength) : Constraints("SumOfTerms", 3, varLength) {
+        for (int k = 0; k < m; k++) {
+            declare_row(k, {k, (k + 1) % varLength, (k + 2) % varLength});
+        }
+        finish_pattern();
+    }
+
+  protected:
+    void evaluate(const VecX& z, bool compute_derivatives, bool compute_hessian) override {
+        const int n = varLength;
+        for (int k = 0; k < m; k++) {
+            const int a = k, b = (k + 1) % n, c = (k + 2) % n;
+            g(k) = z(a) * z(b) + 0.5 * z(b) * z(c) + std::sin(z(a));
+            if (compute_derivatives) {
+                // term 1: z_a z_b
+                pg_pz(k, a) += z(b);
+                pg_pz(k, b) += z(a);
+                // term 2: z_b z_c / 2
+                pg_pz(k, b) += 0.5 * z(c);
+                pg_pz(k, c) += 0.5 * z(b);
+                // term 3: sin z_a
+                pg_pz(k, a) += std::cos(z(a));
+            }
+            if (compute_hessian) {
+                pg_pz_pz(k)(a, b) += 1.0;
+                pg_pz_pz(k)(b, a) += 1.0;
+                pg_pz_pz(k)(b, c) += 0.5;
+                pg_pz_pz(k)(c, b) += 0.5;
+                pg_pz_pz(k)(a, a) += -std::sin(z(a));
+            }
+        }
+    }
+    void fill_bounds() override {
+        g_lb = VecX::Constant(m, -1.0);
+        g_ub = VecX::Constant(m, 1.0);
+    }
+};
+
+/// f = sum_k (z_k^2 + z_k z_{k+1})^... summed term by term into grad_f and hess_f.
+class SumOfTermsCost : public Costs {
+  public:
+    explicit SumOfTermsCost(int varLength) : Costs("SumOfTermsCost", varLength) {}
+
+  protected:
+    void evaluate(const VecX& z, bool compute_derivatives, bool compute_hessian) override {
+        f = 1.0;
+        for (int k = 0; k + 1 < varLength; k++) {
+            f += z(k) * z(k) * z(k + 1) * z(k + 1);
+            if (compute_derivatives) {
+                grad_f(k) += 2.0 * z(k) * z(k + 1) * z(k + 1);
+                grad_f(k + 1) += 2.0 * z(k) * z(k) * z(k + 1);
+            }
+            if (compute_hessian) {
+                hess_f(k, k) += 2.0 * z(k + 1) * z(k + 1);
+                hess_f(k + 1, k + 1) += 2.0 * z(k) * z(k);
+                hess_f(k, k + 1) += 4.0 * z(k) * z(k + 1);
+                hess_f(k + 1, k) += 4.0 * z(k) * z(k + 1);
+            }
+        }
+    }
+};
+
+class UserProblem : public Optimizer {
+  public:
+    void set_parameters() {
+        traj = std::make_shared<Polynomial>(1.0, 4, 2, Uniform, 2);  // varLength 6
+        add_constraint(std::make_shared<SumOfTermsConstraint>(traj->varLength));
+        add_cost(std::make_shared<SumOfTermsCost>(traj->varLength), 0.8);
+    }
+};
+
+VecX random_point(int n, unsigned seed) {
+    std::mt19937 rng(seed);
+    return test::random_state(n, rng, 1.0);
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(a_block_that_adds_into_its_derivatives_is_right_at_every_evaluation) {
+    SumOfTermsConstraint block(6);
+    // check_constraint evaluates the Hessians, then many Jacobians, then the weighted Hessian;
+    // the second and third points find the arrays holding the previous point's values.
+    for (unsigned seed : {1u, 2u, 3u}) {
+        test::check_constraint(block, random_point(6, seed), 1e-7, seed);
+    }
+    // The default weighted_hessian (what eval_h uses) at two points in a row, against the
+    // per-row Hessians of a block that has never been evaluated before.
+    const VecX z1 = random_point(6, 4), z2 = random_point(6, 5), lambda = random_point(3, 6);
+    MatX H = MatX::Zero(6, 6);
+    block.weighted_hessian(z1, lambda, H);
+    H.setZero();
+    block.weighted_hessian(z2, lambda, H);
+    SumOfTermsConstraint fresh(6);
+    fresh.compute(z2, true, true);
+    MatX expected = MatX::Zero(6, 6);
+    for (int k = 0; k < 3; k++) {
+        expected += lambda(k) * fresh.pg_pz_pz(k);
+    }
+    BOOST_TEST(relative_max_error(H, expected) < 1e-14);
+    BOOST_TEST(relative_max_error(block.pg_pz, fresh.pg_pz) < 1e-14);
+}
+
+BOOST_AUTO_TEST_CASE(a_cost_that_adds_into_its_derivatives_is_right_at_every_evaluation) {
+    SumOfTermsCost cost(6);
+    for (unsigned seed : {1u, 2u, 3u}) {
+        test::check_cost(cost, random_point(6, seed), 1e-7);
+    }
+}
+
+BOOST_AUTO_TEST_CASE(the_optimizer_assembles_user_blocks_exactly_at_successive_points) {
+    UserProblem nlp;
+    nlp.set_parameters();
+    for (unsigned seed : {7u, 8u, 9u}) {
+        test::check_assembled_derivatives(nlp, random_point(6, seed), seed);
+    }
+}
