@@ -23,6 +23,10 @@ find_package(console_bridge REQUIRED)
 find_package(PkgConfig REQUIRED)
 find_package(Threads REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+# LAPACK (Debian liblapack-dev): the KKT solver's dense Bunch-Kaufman factorization.
+find_package(LAPACK REQUIRED)
+# Ipopt's linear solver loader, through which the KKT solver is registered as MA27.
+find_file(RAPTOR_HSL_LOADER_HEADER HSLLoader.h PATHS ${IPOPT_INCLUDE_DIRS} NO_DEFAULT_PATH)
 
 # One folder per component; headers are installed flat into include/RAPTOR/.
 set(RAPTOR_COMPONENTS Utils Trajectories KinematicsDynamics Constraints Costs Optimizer)
@@ -47,8 +51,13 @@ target_include_directories(raptor PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/RAPTOR>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(raptor
-  PUBLIC Eigen3::Eigen PkgConfig::IPOPT Threads::Threads
+  PUBLIC Eigen3::Eigen PkgConfig::IPOPT Threads::Threads LAPACK::LAPACK
   PRIVATE urdfdom::urdfdom_model console_bridge::console_bridge)
+if(RAPTOR_HSL_LOADER_HEADER)
+  target_compile_definitions(raptor PRIVATE RAPTOR_HAVE_HSL_LOADER)
+else()
+  message(STATUS "Ipopt has no HSLLoader.h: RAPTOR's KKT solver cannot be registered, MUMPS only")
+endif()
 set_target_properties(raptor PROPERTIES EXPORT_NAME raptor)
 
 # Where the project's robot descriptions live, so examples and tests run from any directory.

@@ -41,6 +41,9 @@
 #include "TargetPose.h"
 #include "TrajectorySquares.h"
 
+#include "IpoptSetup.h"
+#include "KktSolver.h"
+#include "Ma27Adapter.h"
 #include "Optimizer.h"
 
 #include "ArmourBezierCurves.h"

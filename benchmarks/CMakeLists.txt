@@ -15,7 +15,7 @@ endif()
 
 add_executable(raptor_reference_scene ReferenceScene.cpp)
 target_link_libraries(raptor_reference_scene PRIVATE RAPTOR::raptor)
-target_include_directories(raptor_reference_scene PRIVATE ${PROJECT_SOURCE_DIR}/Examples/Kinova)
+target_include_directories(raptor_reference_scene PRIVATE ${PROJECT_SOURCE_DIR}/Examples/Kinova ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(raptor_reference_scene PRIVATE RAPTOR_ROBOTS_DIR="${RAPTOR_ROBOTS_DIR}")
 target_compile_options(raptor_reference_scene PRIVATE -Wall -Wextra)
 
@@ -30,4 +30,18 @@ if(benchmark_FOUND AND RAPTOR_BUILD_EXAMPLES)
   target_compile_options(raptor_benchmarks PRIVATE -Wall -Wextra)
 else()
   message(STATUS "Google Benchmark (libbenchmark-dev) not found: raptor_benchmarks is not built")
+endif()
+
+if(RAPTOR_BUILD_EXAMPLES)
+  # MUMPS against RAPTOR's KKT solver on every example problem (dmumps_c.h: libmumps-seq-dev,
+  # which coinor-libipopt-dev brings).
+  add_executable(raptor_solver_comparison SolverComparison.cpp)
+  target_link_libraries(raptor_solver_comparison PRIVATE kinova_trajectory_problem
+    urdf_planner_problem ${CMAKE_DL_LIBS})
+  target_include_directories(raptor_solver_comparison PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+    ${PROJECT_SOURCE_DIR}/Examples/Kinova/CollisionAvoidanceInverseKinematics
+    ${PROJECT_SOURCE_DIR}/Examples/Kinova/MinimumTorqueTrajectory)
+  target_compile_definitions(raptor_solver_comparison PRIVATE RAPTOR_ROBOTS_DIR="${RAPTOR_ROBOTS_DIR}"
+    RAPTOR_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/Examples")
+  target_compile_options(raptor_solver_comparison PRIVATE -Wall -Wextra)
 endif()

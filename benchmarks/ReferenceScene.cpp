@@ -1,74 +1,32 @@
-// The reference scene sized like the peers' Kinova example (issue: performance):
-// ArmourBezierCurves, T = 1 s, N = 16 Chebyshev instances, start at rest at q = 0, cost
-// |q(t_8) - q_des|^2 with q_des = 1 rad for every joint, 5 boxes of 0.1 m at (10, 0, 0.3 i)
-// (out of reach), joint, velocity and torque limits (+-90 N m joints 1-4, +-45 N m joints 5-7),
-// exact Hessian, MUMPS, initial guess z = 0, tol = constr_viol_tol = 1e-4.
+// The reference scene (ReferenceScene.h), solved with RAPTOR's KKT solver (or the one named).
 //
-//   raptor_reference_scene [repeats]
+//   raptor_reference_scene [repeats] [raptor|mumps]
 // Prints iterations, total solve time, time in RAPTOR's callbacks, Ipopt's own time and the
 // objective, for each repeat.
-#include <IpIpoptApplication.hpp>
 #include <iostream>
 
-#include "KinovaCollisionSpheres.h"
-#include "KinovaConstants.h"
-#include "RAPTOR.h"
+#include "ReferenceScene.h"
 
 using namespace RAPTOR;
 
-namespace {
-class ReferenceScene : public Optimizer {
-  public:
-    void set_parameters(std::shared_ptr<const Model> model) {
-        const VecX zero = VecX::Zero(7);
-        traj = std::make_shared<ArmourBezierCurves>(1.0, 16, 7, Chebyshev, zero, zero, zero);
-        auto dynamics = std::make_shared<InverseDynamics>(model, traj);
-        const VecX velocity = Eigen::Map<const VecX>(Kinova::VELOCITY_LIMITS, 7);
-        add_constraint(std::make_shared<JointLimits>(
-            traj, Eigen::Map<const VecX>(Kinova::JOINT_LIMITS_LOWER, 7),
-            Eigen::Map<const VecX>(Kinova::JOINT_LIMITS_UPPER, 7)));
-        add_constraint(std::make_shared<VelocityLimits>(traj, -velocity, velocity));
-        add_constraint(std::make_shared<TorqueLimits>(
-            dynamics, Eigen::Map<const VecX>(Kinova::TORQUE_LIMITS, 7)));
-        std::vector<BoxObstacle> boxes;
-        for (int i = 0; i < 5; i++) {
-            BoxObstacle box;
-            box.center = Eigen::Vector3d(10.0, 0.0, 0.3 * i);
-            box.half_sizes = Eigen::Vector3d::Constant(0.05);
-            box.name = "box_" + std::to_string(i);
-            boxes.push_back(box);
-        }
-        add_constraint(
-            std::make_shared<CollisionAvoidance>(model, traj, Kinova::collision_spheres(), boxes));
-        add_cost(std::make_shared<TargetConfiguration>(traj, VecX::Ones(7), std::vector<int>{8}));
-        initial_guess = zero;
-    }
-};
-}  // namespace
-
 int main(int argc, char** argv) {
     const int repeats = argc > 1 ? std::atoi(argv[1]) : 3;
+    const std::string solver = argc > 2 ? argv[2] : "raptor";
     const auto model = std::make_shared<const Model>(
         Model::from_urdf(std::string(RAPTOR_ROBOTS_DIR) + "/kinova-gen3/gen3.urdf"));
     for (int r = 0; r < repeats; r++) {
-        Ipopt::SmartPtr<ReferenceScene> problem = new ReferenceScene();
+        Ipopt::SmartPtr<bench::ReferenceScene> problem = new bench::ReferenceScene();
         problem->set_parameters(model);
-        Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
-        app->Options()->SetNumericValue("tol", 1e-4);
-        app->Options()->SetNumericValue("constr_viol_tol", 1e-4);
-        app->Options()->SetStringValue("linear_solver", "mumps");
-        app->Options()->SetStringValue("hessian_approximation", "exact");
-        app->Options()->SetIntegerValue("print_level", 0);
-        app->Initialize();
+        Ipopt::SmartPtr<Ipopt::IpoptApplication> app = bench::reference_scene_ipopt(solver);
         const auto status = app->OptimizeTNLP(problem);
         double callbacks = 0.0;
         for (const auto& entry : problem->timing) {
             callbacks += entry.seconds;
         }
-        std::cout << "reference scene: status " << static_cast<int>(status) << ", "
-                  << problem->iterations << " iterations, total " << 1e3 * problem->solve_time
-                  << " ms, callbacks " << 1e3 * callbacks << " ms, Ipopt "
-                  << 1e3 * (problem->solve_time - callbacks) << " ms, objective "
+        std::cout << "reference scene (" << solver << "): status " << static_cast<int>(status)
+                  << ", " << problem->iterations << " iterations, total "
+                  << 1e3 * problem->solve_time << " ms, callbacks " << 1e3 * callbacks
+                  << " ms, Ipopt " << 1e3 * (problem->solve_time - callbacks) << " ms, objective "
                   << problem->obj_value << ", max violation " << problem->max_violation << "\n";
     }
     return 0;

@@ -68,6 +68,7 @@ raptor_add_test(KinovaCollisionSpheres)
 raptor_add_test(Costs)
 raptor_add_test(UserBlocks)
 
+raptor_add_test(KktSolver)
 raptor_add_test(Optimizer)
 target_link_libraries(test_Optimizer PRIVATE kinova_trajectory_problem urdf_planner_problem)
 raptor_add_test(NoAllocation)

@@ -1,7 +1,8 @@
 // A trajectory planner for any URDF arm, driven by a YAML task file.
 //
 //   urdf_planner TASK.yaml [--output DIR] [--N instances] [--duration T] [--threads T]
-//                [--derivative-test] [--derivative-test-perturbation H] [--quiet]
+//                [--derivative-test] [--derivative-test-perturbation H] [--quiet] [--linear-solver
+//                raptor|mumps]
 //
 // Reads the task (robot, end-effector frame, start state, goal configuration or pose,
 // obstacles, T, N, trajectory type, limits; see README.md), solves it with Ipopt, prints the
@@ -25,8 +26,12 @@ int main(int argc, char** argv) {
     double duration = 0.0;       // 0: the task file's
     double perturbation = 1e-8;  // Ipopt's default step for the derivative checker
     int threads = 1;
+    examples::SolverSettings settings;
     for (int k = 1; k < argc; k++) {
         const std::string arg = argv[k];
+        if (examples::parse_linear_solver_flag(argc, argv, k, settings)) {
+            continue;
+        }
         if (arg == "--derivative-test") {
             derivative_test = true;
         } else if (arg == "--quiet") {
@@ -51,7 +56,8 @@ int main(int argc, char** argv) {
     if (task_path.empty()) {
         std::cerr << "usage: " << argv[0]
                   << " TASK.yaml [--output DIR] [--N instances] [--duration T] [--threads T]"
-                     " [--derivative-test] [--derivative-test-perturbation H] [--quiet]\n";
+                     " [--derivative-test] [--derivative-test-perturbation H] [--quiet] "
+                     "[--linear-solver raptor|mumps]\n";
         return 2;
     }
     try {
@@ -84,12 +90,14 @@ int main(int argc, char** argv) {
                                       "straight joint-space motion");
         }
 
-        examples::SolverSettings settings;
         settings.quiet = quiet;
         settings.derivative_test = derivative_test;
         settings.derivative_test_perturbation = perturbation;
         Ipopt::SmartPtr<Ipopt::IpoptApplication> app = examples::make_ipopt(settings);
         const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(problem);
+        if (examples::report_setup_failure(status)) {
+            return 1;
+        }
         if (derivative_test) {
             return 0;
         }

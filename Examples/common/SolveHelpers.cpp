@@ -6,35 +6,27 @@
 namespace RAPTOR {
 namespace examples {
 
-Ipopt::SmartPtr<Ipopt::IpoptApplication> make_ipopt(const SolverSettings& settings) {
-    Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
-    app->Options()->SetNumericValue("tol", settings.tol);
-    app->Options()->SetNumericValue("constr_viol_tol", settings.tol);
-    app->Options()->SetNumericValue("max_cpu_time", 120.0);
-    app->Options()->SetIntegerValue("max_iter", 500);
-    app->Options()->SetStringValue("linear_solver", "mumps");
-    app->Options()->SetStringValue("hessian_approximation", "exact");
-    app->Options()->SetStringValue("mu_strategy", "adaptive");
-    app->Options()->SetIntegerValue("print_level", settings.quiet ? 0 : 5);
-    app->Options()->SetStringValue("print_timing_statistics", settings.timing ? "yes" : "no");
-    if (settings.derivative_test) {
-        app->Options()->SetStringValue("derivative_test", "second-order");
-        app->Options()->SetNumericValue("derivative_test_perturbation",
-                                        settings.derivative_test_perturbation);
-        app->Options()->SetNumericValue("point_perturbation_radius", 0.1);
-        app->Options()->SetIntegerValue("max_iter", 0);
+bool parse_linear_solver_flag(int argc, char** argv, int& k, SolverSettings& settings) {
+    if (std::string(argv[k]) != "--linear-solver" || k + 1 >= argc) {
+        return false;
     }
-    if (app->Initialize() != Ipopt::Solve_Succeeded) {
-        throw RaptorError("Ipopt failed to initialize");
+    settings.linear_solver = argv[++k];
+    return true;
+}
+
+bool report_setup_failure(Ipopt::ApplicationReturnStatus status) {
+    if (!is_setup_failure(status)) {
+        return false;
     }
-    return app;
+    std::cerr << "Ipopt did not solve: " << describe_status(status) << "\n";
+    return true;
 }
 
 void print_solve_summary(const Optimizer& problem, Ipopt::ApplicationReturnStatus status) {
-    std::cout << "\nIpopt status " << static_cast<int>(status) << " ("
-              << (status == Ipopt::Solve_Succeeded ? "success" : "not solved") << "), "
-              << problem.iterations << " iterations, " << problem.solve_time << " s, objective "
-              << problem.obj_value << "\nmax constraint violation " << problem.max_violation
+    std::cout << "\nIpopt status " << static_cast<int>(status) << " (" << describe_status(status)
+              << "), " << problem.iterations << " iterations, " << problem.solve_time
+              << " s, objective " << problem.obj_value << "\nmax constraint violation "
+              << problem.max_violation
               << (problem.max_violation_block.empty()
                       ? ""
                       : " in " + problem.max_violation_block + " (" + problem.max_violation_where +

@@ -6,23 +6,24 @@
 #include <IpIpoptApplication.hpp>
 
 #include "CollisionAvoidance.h"
+#include "IpoptSetup.h"
 #include "Optimizer.h"
 #include "TrajectoryReport.h"
 
 namespace RAPTOR {
 namespace examples {
 
-struct SolverSettings {
-    double tol = 1e-6;  // tol and constr_viol_tol
-    bool quiet = false;
-    bool timing = false;           // Ipopt's print_timing_statistics
-    bool derivative_test = false;  // second-order derivative checker at the start, no iterations
-    double derivative_test_perturbation = 1e-8;  // Ipopt's default
-};
+// The Ipopt set-up is the library's (Optimizer/IpoptSetup.h): RAPTOR's KKT solver by default.
+using RAPTOR::make_ipopt;
+using RAPTOR::SolverSettings;
 
-/// An initialized Ipopt application: MUMPS, exact Hessian, adaptive barrier, max_cpu_time
-/// 120 s (3.11 has no max_wall_time). Throws RaptorError when Ipopt does not initialize.
-Ipopt::SmartPtr<Ipopt::IpoptApplication> make_ipopt(const SolverSettings& settings);
+/// Reads "--linear-solver NAME" at argv[k] (advancing k); false when argv[k] is another flag.
+bool parse_linear_solver_flag(int argc, char** argv, int& k, SolverSettings& settings);
+
+/// When Ipopt stopped before its first iteration (an invalid option, a linear solver it could
+/// not load, a refused problem), prints its status and reason and returns true: the caller
+/// stops there instead of reporting on a solution that does not exist.
+bool report_setup_failure(Ipopt::ApplicationReturnStatus status);
 
 /// Status, iterations, time, objective, largest violation and where, feasibility.
 void print_solve_summary(const Optimizer& problem, Ipopt::ApplicationReturnStatus status);

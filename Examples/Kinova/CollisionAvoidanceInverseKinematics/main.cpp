@@ -2,6 +2,7 @@
 // (position and orientation), inside the joint limits and clear of box obstacles.
 //
 //   kinova_collision_avoidance_inverse_kinematics [--urdf PATH] [--derivative-test] [--quiet]
+//   [--linear-solver raptor|mumps]
 //
 // The decision vector is the configuration itself (Plain trajectory, one instance). Rows:
 // JointLimits (joints 2, 4, 6), CollisionAvoidance (24 spheres x 3 boxes, >= 1 cm) and
@@ -24,8 +25,12 @@ using Kinova::InverseKinematicsProblem;
 int main(int argc, char** argv) {
     std::string urdf = std::string(RAPTOR_ROBOTS_DIR) + "/kinova-gen3/gen3.urdf";
     bool derivative_test = false, quiet = false;
+    examples::SolverSettings settings;
     for (int k = 1; k < argc; k++) {
         const std::string arg = argv[k];
+        if (examples::parse_linear_solver_flag(argc, argv, k, settings)) {
+            continue;
+        }
         if (arg == "--derivative-test") {
             derivative_test = true;
         } else if (arg == "--quiet") {
@@ -33,7 +38,9 @@ int main(int argc, char** argv) {
         } else if (arg == "--urdf" && k + 1 < argc) {
             urdf = argv[++k];
         } else {
-            std::cerr << "usage: " << argv[0] << " [--urdf PATH] [--derivative-test] [--quiet]\n";
+            std::cerr
+                << "usage: " << argv[0]
+                << " [--urdf PATH] [--derivative-test] [--quiet] [--linear-solver raptor|mumps]\n";
             return 2;
         }
     }
@@ -48,17 +55,19 @@ int main(int argc, char** argv) {
                   << p_target.transpose() << "), pointing down, around " << scene.boxes.size()
                   << " boxes; " << problem->num_constraints() << " constraints\n";
 
-        examples::SolverSettings settings;
         settings.tol = 1e-8;
         settings.quiet = quiet;
         settings.derivative_test = derivative_test;
         Ipopt::SmartPtr<Ipopt::IpoptApplication> app = examples::make_ipopt(settings);
         const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(problem);
+        if (examples::report_setup_failure(status)) {
+            return 1;
+        }
         if (derivative_test) {
             return 0;
         }
-        std::cout << "Ipopt status " << static_cast<int>(status) << ", " << problem->iterations
-                  << " iterations, " << problem->solve_time
+        std::cout << "Ipopt status " << static_cast<int>(status) << " (" << describe_status(status)
+                  << "), " << problem->iterations << " iterations, " << problem->solve_time
                   << " s\nq = " << problem->solution.transpose() << "\n";
         problem->pose->compute(problem->solution, false);
         problem->collision->compute(problem->solution, false);

@@ -2,7 +2,8 @@
 //
 //   kinova_collision_avoidance_trajectory [--polynomial] [--urdf PATH] [--output DIR] [--N
 //   instances]
-//                                         [--derivative-test] [--timing] [--quiet]
+//                                         [--derivative-test] [--timing] [--quiet] [--linear-solver
+//                                         raptor|mumps]
 //
 // Prints the scene, shows that the straight joint-space motion collides, solves with Ipopt
 // (exact sparse Jacobian and Hessian, MUMPS), prints the solve summary and the constraint table,
@@ -25,8 +26,12 @@ int main(int argc, char** argv) {
     std::string output = ".";
     bool polynomial = false, derivative_test = false, timing = false, quiet = false;
     int N = 16, threads = 1;
+    examples::SolverSettings settings;
     for (int k = 1; k < argc; k++) {
         const std::string arg = argv[k];
+        if (examples::parse_linear_solver_flag(argc, argv, k, settings)) {
+            continue;
+        }
         if (arg == "--polynomial") {
             polynomial = true;
         } else if (arg == "--derivative-test") {
@@ -45,7 +50,7 @@ int main(int argc, char** argv) {
             std::cerr << "unknown argument '" << arg << "'\n"
                       << "usage: " << argv[0]
                       << " [--polynomial] [--urdf PATH] [--output DIR] [--derivative-test] "
-                         "[--timing] [--quiet]\n";
+                         "[--timing] [--quiet] [--linear-solver raptor|mumps]\n";
             return 2;
         }
     }
@@ -73,13 +78,15 @@ int main(int argc, char** argv) {
         examples::print_clearance(*problem->collision, problem->straight_motion(),
                                   "straight joint-space motion");
 
-        examples::SolverSettings settings;
         settings.quiet = quiet;
         settings.timing = timing;
         settings.derivative_test = derivative_test;
         settings.derivative_test_perturbation = 1e-7;
         Ipopt::SmartPtr<Ipopt::IpoptApplication> app = examples::make_ipopt(settings);
         const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(problem);
+        if (examples::report_setup_failure(status)) {
+            return 1;
+        }
         if (derivative_test) {
             return 0;
         }

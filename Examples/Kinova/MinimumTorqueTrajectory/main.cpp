@@ -5,6 +5,7 @@
 // tightened by 0.02 rad and 0.05 rad/s at the instances, so that they hold between them).
 //
 //   kinova_minimum_torque_trajectory [--urdf PATH] [--output DIR] [--derivative-test] [--quiet]
+//   [--linear-solver raptor|mumps]
 //
 // Prints the solve summary and the torque cost against the quintic straight-line motion that
 // starts the solve, checks the solution on a 1000-sample grid and writes DIR/minimum_torque.csv
@@ -29,8 +30,12 @@ int main(int argc, char** argv) {
     std::string urdf = std::string(RAPTOR_ROBOTS_DIR) + "/kinova-gen3/gen3.urdf";
     std::string output = ".";
     bool derivative_test = false, quiet = false;
+    examples::SolverSettings settings;
     for (int k = 1; k < argc; k++) {
         const std::string arg = argv[k];
+        if (examples::parse_linear_solver_flag(argc, argv, k, settings)) {
+            continue;
+        }
         if (arg == "--derivative-test") {
             derivative_test = true;
         } else if (arg == "--quiet") {
@@ -39,7 +44,8 @@ int main(int argc, char** argv) {
             (arg == "--urdf" ? urdf : output) = argv[++k];
         } else {
             std::cerr << "usage: " << argv[0]
-                      << " [--urdf PATH] [--output DIR] [--derivative-test] [--quiet]\n";
+                      << " [--urdf PATH] [--output DIR] [--derivative-test] [--quiet] "
+                         "[--linear-solver raptor|mumps]\n";
             return 2;
         }
     }
@@ -55,21 +61,24 @@ int main(int argc, char** argv) {
                   << problem->traj->varLength << " variables\nstraight-line quintic motion: mean "
                   << "squared torque " << straight_cost << " (N m)^2\n";
 
-        examples::SolverSettings settings;
         settings.tol = 1e-7;
         settings.quiet = quiet;
         settings.derivative_test = derivative_test;
         Ipopt::SmartPtr<Ipopt::IpoptApplication> app = examples::make_ipopt(settings);
         const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(problem);
+        if (examples::report_setup_failure(status)) {
+            return 1;
+        }
         if (derivative_test) {
             return 0;
         }
         problem->torque->compute(problem->solution, false);
         const double optimized_cost = problem->torque->f / problem->traj->N;
-        std::cout << "Ipopt status " << static_cast<int>(status) << ", " << problem->iterations
-                  << " iterations, " << problem->solve_time << " s, objective "
-                  << problem->obj_value << "\nmean squared torque " << optimized_cost
-                  << " (N m)^2, " << 100.0 * (1.0 - optimized_cost / straight_cost)
+        std::cout << "Ipopt status " << static_cast<int>(status) << " (" << describe_status(status)
+                  << "), " << problem->iterations << " iterations, " << problem->solve_time
+                  << " s, objective " << problem->obj_value << "\nmean squared torque "
+                  << optimized_cost << " (N m)^2, "
+                  << 100.0 * (1.0 - optimized_cost / straight_cost)
                   << "% below the straight-line motion\n";
         problem->summarize_constraints();
 

@@ -1,0 +1,625 @@
+#include "KktSolver.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+
+#include "RaptorError.h"
+
+extern "C" {
+// LAPACK (Debian liblapack): Bunch-Kaufman LDL^T of a dense symmetric matrix and its solve.
+void dsytrf_(const char* uplo, const int* n, double* a, const int* lda, int* ipiv, double* work,
+             const int* lwork, int* info, std::size_t uplo_length);
+void dsytrs_(const char* uplo, const int* n, const int* nrhs, const double* a, const int* lda,
+             const int* ipiv, double* b, const int* ldb, int* info, std::size_t uplo_length);
+}
+
+namespace RAPTOR {
+
+namespace {
+
+enum Role : int { kLeaf = 0, kIndependent = 1, kDense = 2, kUndecided = -1 };
+
+// slot[k] >= 0: the unknown's row in the dense block. Otherwise how it was eliminated:
+constexpr int kEliminated = -1;  // 1x1 pivot
+constexpr int kPairLeaf = -2;    // the leaf of a 2x2 pivot
+constexpr int kPairHead = -3;    // the independent unknown of a 2x2 pivot (aux = its leaf)
+constexpr int kWeakLeaf = -4;    // a leaf whose 1x1 pivot failed (decided with its partner)
+
+constexpr int kHeaderInts = 16;
+constexpr int kMagic = 0x4b4b5452;       // "RTKK": the integer array holds a factorization
+constexpr int kDenseWorkPerColumn = 64;  // dsytrf's blocked workspace (block size)
+
+/// Where everything sits in the caller's arrays.
+struct Layout {
+    // integer
+    int* header;
+    int* role;     // n: copy of keep's roles (MA27's solve gets no IKEEP)
+    int* partner;  // n
+    int* ptr;      // n + 1
+    int* adj;      // 2 per item: neighbour, triplet index
+    int* slot;     // n
+    int* aux;      // n
+    int* owner;    // n: the unknown in each dense row
+    int* list;     // n: compact dense rows of one column
+    int* ipiv;     // dense_size
+    // real
+    double* values;  // nnz (the caller's values, kept)
+    double* D;       // n: pivots (1x1) or inverse-pivot entries (2x2)
+    double* E;       // n: the off-diagonal inverse entry of a 2x2 pivot, at its head
+    double* G;       // n: gather by unknown
+    double* V;       // n: compact values of one column
+    double* S;       // dense_size^2, column-major, lower triangle used
+    double* work;    // kDenseWorkPerColumn * dense_size
+};
+
+long integer_base(int n, int off_diagonal) {
+    return kHeaderInts + (n + 1) + 4L * off_diagonal + 6L * n;
+}
+
+long real_base(int n, int nnz) {
+    return nnz + 4L * n;
+}
+
+Layout layout_of(int n, int nnz, int items, int dense_size, const KktSolver::Memory& m) {
+    Layout l;
+    l.header = m.integer;
+    l.role = l.header + kHeaderInts;
+    l.partner = l.role + n;
+    l.ptr = l.partner + n;
+    l.adj = l.ptr + n + 1;
+    l.slot = l.adj + 2L * items;
+    l.aux = l.slot + n;
+    l.owner = l.aux + n;
+    l.list = l.owner + n;
+    l.ipiv = l.list + n;
+    l.values = m.real;
+    l.D = l.values + nnz;
+    l.E = l.D + n;
+    l.G = l.E + n;
+    l.V = l.G + n;
+    l.S = l.V + n;
+    l.work = l.S + static_cast<long>(dense_size) * dense_size;
+    return l;
+}
+
+/// The largest dense order the arrays hold.
+int dense_capacity(int n, int nnz, int off_diagonal, const KktSolver::Memory& m) {
+    const long ints = m.integer_size - integer_base(n, off_diagonal);
+    const long reals = m.real_size - real_base(n, nnz);
+    if (ints < 0 || reals < kDenseWorkPerColumn) {
+        return -1;
+    }
+    // s^2 + 64 s <= reals
+    long s = static_cast<long>(std::sqrt(static_cast<double>(reals) + 1024.0) - 32.0);
+    while (s > 0 && s * s + kDenseWorkPerColumn * s > reals) {
+        s--;
+    }
+    while ((s + 1) * (s + 1) + kDenseWorkPerColumn * (s + 1) <= reals) {
+        s++;
+    }
+    return static_cast<int>(std::min<long>({s, ints, static_cast<long>(n)}));
+}
+
+bool valid_entry(int i, int j, int n) {
+    return i >= 0 && i < n && j >= 0 && j < n;
+}
+
+}  // namespace
+
+long KktSolver::required_real(int n, int nnz, int dense_size) {
+    return real_base(n, nnz) + static_cast<long>(dense_size) * dense_size +
+           kDenseWorkPerColumn * static_cast<long>(std::max(dense_size, 1));
+}
+
+long KktSolver::required_integer(int n, int off_diagonal, int dense_size) {
+    return integer_base(n, off_diagonal) + std::max(dense_size, 1);
+}
+
+int KktSolver::suggested_dense_size(const Statistics& s) {
+    const int room = std::min(s.leaves + s.independent, std::max(64, s.dense));
+    return s.dense + room;
+}
+
+KktSolver::Statistics KktSolver::analyse_structure(int n, int nnz, const int* rows, const int* cols,
+                                                   int base, int* keep, int* scratch, int* marks) {
+    Statistics st;
+    st.n = n;
+    st.nnz = nnz;
+    int* ptr = scratch;
+    int* adj = scratch + n + 1;
+    int* role = keep;
+    int* partner = keep + n;
+    int* degree = keep + 2 * n;
+    std::fill(ptr, ptr + n + 1, 0);
+    for (int e = 0; e < nnz; e++) {
+        const int i = rows[e] - base, j = cols[e] - base;
+        if (!valid_entry(i, j, n)) {
+            st.ignored_entries++;
+        } else if (i != j) {
+            ptr[i + 1]++;
+            ptr[j + 1]++;
+            st.off_diagonal++;
+        }
+    }
+    for (int k = 0; k < n; k++) {
+        ptr[k + 1] += ptr[k];
+    }
+    int* cursor = marks;  // n
+    std::copy(ptr, ptr + n, cursor);
+    for (int e = 0; e < nnz; e++) {
+        const int i = rows[e] - base, j = cols[e] - base;
+        if (valid_entry(i, j, n) && i != j) {
+            adj[cursor[i]++] = j;
+            adj[cursor[j]++] = i;
+        }
+    }
+    // Distinct neighbours (repeated triplets are one entry); the neighbour of a degree-1 node.
+    int* stamp = marks;  // reused: n
+    std::fill(stamp, stamp + n, -1);
+    for (int k = 0; k < n; k++) {
+        int distinct = 0;
+        partner[k] = -1;
+        for (int t = ptr[k]; t < ptr[k + 1]; t++) {
+            const int a = adj[t];
+            if (stamp[a] != k) {
+                stamp[a] = k;
+                distinct++;
+                partner[k] = a;
+            }
+        }
+        degree[k] = distinct;
+    }
+    // Leaves: one neighbour, which is not itself a leaf (of a pair, the lower index is).
+    for (int k = 0; k < n; k++) {
+        const bool leaf = degree[k] == 1 && (degree[partner[k]] != 1 || k < partner[k]);
+        role[k] = leaf ? kLeaf : kUndecided;
+    }
+    // Independent set among the others, greedily by ascending degree without the leaves.
+    int* order = marks;  // n
+    int candidates = 0;
+    std::fill(stamp + n, stamp + 2 * n, 0);  // marks[n..2n): effective degree
+    int* effective = marks + n;
+    for (int k = 0; k < n; k++) {
+        if (role[k] == kLeaf) {
+            continue;
+        }
+        int d = 0;
+        for (int t = ptr[k]; t < ptr[k + 1]; t++) {
+            d += role[adj[t]] != kLeaf;  // repeated entries counted: a tie-breaker only
+        }
+        effective[k] = d;
+        order[candidates++] = k;
+    }
+    std::sort(order, order + candidates, [&](int a, int b) {
+        return effective[a] != effective[b] ? effective[a] < effective[b] : a < b;
+    });
+    for (int c = 0; c < candidates; c++) {
+        const int k = order[c];
+        bool free = true;
+        for (int t = ptr[k]; t < ptr[k + 1] && free; t++) {
+            free = role[adj[t]] != kIndependent;
+        }
+        if (free) {
+            role[k] = kIndependent;
+        }
+    }
+    int dense = 0;
+    for (int k = 0; k < n; k++) {
+        if (role[k] == kUndecided) {
+            role[k] = kDense;
+            partner[k] = dense++;
+            st.dense++;
+        } else if (role[k] == kIndependent) {
+            partner[k] = -1;
+            st.independent++;
+        } else {
+            st.leaves++;
+        }
+    }
+    st.dense_size = st.dense;
+    return st;
+}
+
+KktSolver::Status KktSolver::factorize_in(int n, int nnz, const int* rows, const int* cols,
+                                          int base, const Memory& memory, double u,
+                                          double null_tolerance, Statistics* statistics,
+                                          long* needed_real, long* needed_integer) {
+    const int* role = memory.keep;
+    const int* partner = memory.keep + n;
+    int off = 0, ignored = 0;
+    for (int e = 0; e < nnz; e++) {
+        const int i = rows[e] - base, j = cols[e] - base;
+        if (!valid_entry(i, j, n)) {
+            ignored++;
+        } else if (i != j) {
+            off++;
+        }
+    }
+    const int items = 2 * off;
+    const int capacity = dense_capacity(n, nnz, off, memory);
+    auto need = [&](int dense_size) {
+        // Room for a quarter more than this time, so that Ipopt reallocates rarely.
+        const int want = std::min(n, dense_size + dense_size / 4 + 16);
+        *needed_real = std::max(memory.real_size, required_real(n, nnz, want));
+        *needed_integer = std::max(memory.integer_size, required_integer(n, off, want));
+        return Status::NeedMoreMemory;
+    };
+    if (capacity < 0) {
+        return need(0);
+    }
+    Layout L = layout_of(n, nnz, items, 0, memory);  // S and ipiv placed once nS is known
+    const double* a = L.values;
+    std::copy(role, role + n, L.role);
+    std::copy(partner, partner + n, L.partner);
+    // Adjacency with the triplet index of each entry, both directions.
+    std::fill(L.ptr, L.ptr + n + 1, 0);
+    for (int e = 0; e < nnz; e++) {
+        const int i = rows[e] - base, j = cols[e] - base;
+        if (valid_entry(i, j, n) && i != j) {
+            L.ptr[i + 1]++;
+            L.ptr[j + 1]++;
+        }
+    }
+    for (int k = 0; k < n; k++) {
+        L.ptr[k + 1] += L.ptr[k];
+    }
+    std::copy(L.ptr, L.ptr + n, L.list);  // cursors
+    std::fill(L.D, L.D + n, 0.0);
+    for (int e = 0; e < nnz; e++) {
+        const int i = rows[e] - base, j = cols[e] - base;
+        if (!valid_entry(i, j, n)) {
+            continue;
+        }
+        if (i == j) {
+            L.D[i] += a[e];
+        } else {
+            int& ci = L.list[i];
+            L.adj[2 * ci] = j;
+            L.adj[2 * ci + 1] = e;
+            ci++;
+            int& cj = L.list[j];
+            L.adj[2 * cj] = i;
+            L.adj[2 * cj + 1] = e;
+            cj++;
+        }
+    }
+    auto merged_with_partner = [&](int leaf) {
+        double v = 0.0;
+        for (int t = L.ptr[leaf]; t < L.ptr[leaf + 1]; t++) {
+            v += a[L.adj[2 * t + 1]];
+        }
+        return v;
+    };
+
+    Statistics st = statistics != nullptr ? *statistics : Statistics();
+    st.n = n;
+    st.nnz = nnz;
+    st.ignored_entries = ignored;
+    st.deferred = 0;
+    st.two_by_two_pivots = 0;
+    int negative = 0;
+    double flops = 0.0;
+    int nS = 0;
+    for (int k = 0; k < n; k++) {
+        L.aux[k] = -1;
+        L.slot[k] = kUndecided;
+        if (role[k] == kDense) {
+            L.slot[k] = partner[k];
+            nS++;
+        }
+    }
+    const int static_dense = nS;
+    // 1. Leaves: 1x1 pivots when they pass the threshold test; the others wait for their
+    //    partner (a 2x2 pivot) or, next to a dense unknown, go to the dense block.
+    for (int l = 0; l < n; l++) {
+        if (role[l] != kLeaf) {
+            continue;
+        }
+        const int j = partner[l];
+        const double v = merged_with_partner(l), p = L.D[l];
+        if (std::abs(p) > null_tolerance && p != 0.0 && std::abs(p) >= u * std::abs(v)) {
+            L.slot[l] = kEliminated;
+            L.D[j] -= v * v / p;
+            negative += p < 0.0;
+            flops += 1.0;
+        } else if (role[j] == kIndependent) {
+            L.slot[l] = kWeakLeaf;
+            L.aux[j] = L.aux[j] == -1 ? l : -2;  // -2: more than one
+        } else {
+            L.slot[l] = nS++;
+        }
+    }
+    // 2. Independent unknowns: their neighbours are dense or their own leaves.
+    for (int k = 0; k < n; k++) {
+        if (role[k] != kIndependent) {
+            continue;
+        }
+        double cmax = 0.0;
+        for (int t = L.ptr[k]; t < L.ptr[k + 1]; t++) {
+            const int nb = L.adj[2 * t];
+            if (role[nb] == kDense) {
+                L.G[nb] += a[L.adj[2 * t + 1]];
+            }
+        }
+        for (int t = L.ptr[k]; t < L.ptr[k + 1]; t++) {
+            const int nb = L.adj[2 * t];
+            if (role[nb] == kDense) {
+                cmax = std::max(cmax, std::abs(L.G[nb]));
+            }
+        }
+        for (int t = L.ptr[k]; t < L.ptr[k + 1]; t++) {
+            L.G[L.adj[2 * t]] = 0.0;
+        }
+        const int weak = L.aux[k];
+        if (weak == -1) {
+            const double p = L.D[k];
+            if (std::abs(p) > null_tolerance && p != 0.0 && std::abs(p) >= u * cmax) {
+                L.slot[k] = kEliminated;
+                negative += p < 0.0;
+            } else {
+                L.slot[k] = nS++;
+            }
+        } else if (weak >= 0) {
+            const double pl = L.D[weak], pk = L.D[k], v = merged_with_partner(weak);
+            const double det = pl * pk - v * v;
+            const double scale = std::abs(pl * pk) + v * v;
+            bool accept = det != 0.0 && std::abs(det) > 1e-14 * scale;
+            double inv_ll = 0.0, inv_lk = 0.0, inv_kk = 0.0;
+            if (accept) {
+                inv_ll = pk / det;
+                inv_lk = -v / det;
+                inv_kk = pl / det;
+                accept = u * cmax * std::max(std::abs(inv_lk), std::abs(inv_kk)) <= 1.0;
+            }
+            if (accept) {
+                L.slot[weak] = kPairLeaf;
+                L.slot[k] = kPairHead;
+                L.D[weak] = inv_ll;
+                L.E[k] = inv_lk;
+                L.D[k] = inv_kk;
+                negative += det < 0.0 ? 1 : (pl + pk < 0.0 ? 2 : 0);
+                st.two_by_two_pivots++;
+                flops += 6.0;
+            } else {
+                L.slot[weak] = nS++;
+                L.slot[k] = nS++;
+            }
+        } else {
+            for (int t = L.ptr[k]; t < L.ptr[k + 1]; t++) {
+                const int nb = L.adj[2 * t];
+                if (L.slot[nb] == kWeakLeaf) {
+                    L.slot[nb] = nS++;
+                }
+            }
+            L.slot[k] = nS++;
+        }
+    }
+    st.deferred = nS - static_dense;
+    if (nS > capacity) {
+        return need(nS);
+    }
+    L = layout_of(n, nnz, items, nS, memory);
+    for (int k = 0; k < n; k++) {
+        if (L.slot[k] >= 0) {
+            L.owner[L.slot[k]] = k;
+        }
+    }
+    // 3. The dense block: its own entries, then each eliminated column's update.
+    double* S = L.S;
+    std::fill(S, S + static_cast<long>(nS) * nS, 0.0);
+    for (int s = 0; s < nS; s++) {
+        const int k = L.owner[s];
+        S[s + static_cast<long>(s) * nS] += L.D[k];
+        for (int t = L.ptr[k]; t < L.ptr[k + 1]; t++) {
+            const int sa = L.slot[L.adj[2 * t]];
+            if (sa >= 0 && sa < s) {
+                S[s + static_cast<long>(sa) * nS] += a[L.adj[2 * t + 1]];
+            }
+        }
+    }
+    for (int k = 0; k < n; k++) {
+        if (role[k] != kIndependent || L.slot[k] >= 0) {
+            continue;
+        }
+        const double coefficient = L.slot[k] == kEliminated ? 1.0 / L.D[k] : L.D[k];
+        for (int t = L.ptr[k]; t < L.ptr[k + 1]; t++) {
+            const int nb = L.adj[2 * t];
+            if (L.slot[nb] >= 0) {
+                L.G[nb] += a[L.adj[2 * t + 1]];
+            }
+        }
+        int d = 0;
+        for (int t = L.ptr[k]; t < L.ptr[k + 1]; t++) {
+            const int nb = L.adj[2 * t];
+            if (L.slot[nb] >= 0 && L.G[nb] != 0.0) {
+                // Insertion by dense row, so that the update walks down each column.
+                int at = d++;
+                const int row = L.slot[nb];
+                while (at > 0 && L.list[at - 1] > row) {
+                    L.list[at] = L.list[at - 1];
+                    L.V[at] = L.V[at - 1];
+                    at--;
+                }
+                L.list[at] = row;
+                L.V[at] = L.G[nb];
+                L.G[nb] = 0.0;
+            }
+        }
+        for (int t1 = 0; t1 < d; t1++) {
+            double* column = S + static_cast<long>(L.list[t1]) * nS;
+            const double w = coefficient * L.V[t1];
+            for (int t2 = t1; t2 < d; t2++) {
+                column[L.list[t2]] -= w * L.V[t2];
+            }
+        }
+        flops += 0.5 * d * (d + 1.0);
+    }
+    // 4. Bunch-Kaufman on the dense block; its D gives the rest of the inertia.
+    bool singular = false;
+    if (nS > 0) {
+        const int lwork = kDenseWorkPerColumn * nS;
+        int info = 0;
+        dsytrf_("L", &nS, S, &nS, L.ipiv, L.work, &lwork, &info, 1);
+        if (info < 0) {
+            throw RaptorError("KktSolver: dsytrf rejected argument " + std::to_string(-info));
+        }
+        singular = info > 0;
+        for (int s = 0; s < nS && !singular; s++) {
+            const double d11 = S[s + static_cast<long>(s) * nS];
+            if (L.ipiv[s] > 0) {
+                singular = std::abs(d11) <= null_tolerance || d11 == 0.0;
+                negative += d11 < 0.0;
+            } else {
+                const double d21 = S[s + 1 + static_cast<long>(s) * nS];
+                const double d22 = S[s + 1 + static_cast<long>(s + 1) * nS];
+                const double det = d11 * d22 - d21 * d21;
+                singular = det == 0.0;
+                negative += det < 0.0 ? 1 : (d11 + d22 < 0.0 ? 2 : 0);
+                s++;
+            }
+        }
+        flops += static_cast<double>(nS) * nS * nS / 3.0;
+    }
+    L.header[0] = singular ? 0 : kMagic;
+    L.header[1] = nS;
+    L.header[2] = items;
+    L.header[3] = negative;
+    L.header[4] = n;
+    L.header[5] = nnz;
+    st.dense_size = nS;
+    st.negative_eigenvalues = negative;
+    st.flops = flops;
+    if (statistics != nullptr) {
+        *statistics = st;
+    }
+    return singular ? Status::Singular : Status::Success;
+}
+
+void KktSolver::solve_in(int n, const Memory& memory, double* x, double* work) {
+    if (memory.integer[0] != kMagic || memory.integer[4] != n) {
+        throw RaptorError("KktSolver::solve: no factorization of this matrix to solve with");
+    }
+    const int nS = memory.integer[1], items = memory.integer[2], nnz = memory.integer[5];
+    const Layout L = layout_of(n, nnz, items, nS, memory);
+    const int* role = L.role;
+    const int* partner = L.partner;
+    const double* a = L.values;
+    auto partner_value = [&](int leaf) {
+        double v = 0.0;
+        for (int t = L.ptr[leaf]; t < L.ptr[leaf + 1]; t++) {
+            v += a[L.adj[2 * t + 1]];
+        }
+        return v;
+    };
+    // Forward: L y = b, in the elimination order (leaves, independent unknowns, dense block).
+    for (int l = 0; l < n; l++) {
+        if (role[l] == kLeaf && L.slot[l] == kEliminated) {
+            x[partner[l]] -= partner_value(l) / L.D[l] * x[l];
+        }
+    }
+    for (int k = 0; k < n; k++) {
+        if (role[k] != kIndependent || L.slot[k] >= 0) {
+            continue;
+        }
+        const double t =
+            L.slot[k] == kEliminated ? x[k] / L.D[k] : L.E[k] * x[L.aux[k]] + L.D[k] * x[k];
+        for (int i = L.ptr[k]; i < L.ptr[k + 1]; i++) {
+            const int nb = L.adj[2 * i];
+            if (L.slot[nb] >= 0) {
+                x[nb] -= a[L.adj[2 * i + 1]] * t;
+            }
+        }
+    }
+    if (nS > 0) {
+        for (int s = 0; s < nS; s++) {
+            work[s] = x[L.owner[s]];
+        }
+        const int one = 1;
+        int info = 0;
+        dsytrs_("L", &nS, &one, L.S, &nS, L.ipiv, work, &nS, &info, 1);
+        for (int s = 0; s < nS; s++) {
+            x[L.owner[s]] = work[s];
+        }
+    }
+    // Backward: D^-1 and L^T, in reverse order.
+    for (int k = 0; k < n; k++) {
+        if (role[k] != kIndependent || L.slot[k] >= 0) {
+            continue;
+        }
+        double r = x[k];
+        for (int i = L.ptr[k]; i < L.ptr[k + 1]; i++) {
+            const int nb = L.adj[2 * i];
+            if (L.slot[nb] >= 0) {
+                r -= a[L.adj[2 * i + 1]] * x[nb];
+            }
+        }
+        if (L.slot[k] == kEliminated) {
+            x[k] = r / L.D[k];
+        } else {
+            const int leaf = L.aux[k];
+            const double y_leaf = x[leaf];
+            x[leaf] = L.D[leaf] * y_leaf + L.E[k] * r;
+            x[k] = L.E[k] * y_leaf + L.D[k] * r;
+        }
+    }
+    for (int l = 0; l < n; l++) {
+        if (role[l] == kLeaf && L.slot[l] == kEliminated) {
+            x[l] = (x[l] - partner_value(l) * x[partner[l]]) / L.D[l];
+        }
+    }
+}
+
+void KktSolver::analyse(int n, const std::vector<int>& rows, const std::vector<int>& cols,
+                        int index_base) {
+    if (n < 0 || rows.size() != cols.size()) {
+        throw RaptorError("KktSolver::analyse: n = " + std::to_string(n) + ", " +
+                          std::to_string(rows.size()) + " rows and " + std::to_string(cols.size()) +
+                          " columns");
+    }
+    n_ = n;
+    rows_ = rows;
+    cols_ = cols;
+    index_base_ = index_base;
+    keep_.assign(3 * static_cast<size_t>(n), 0);
+    std::vector<int> scratch(n + 1 + 2 * rows.size()), marks(2 * static_cast<size_t>(n) + 1);
+    statistics_ = analyse_structure(n, static_cast<int>(rows.size()), rows.data(), cols.data(),
+                                    index_base, keep_.data(), scratch.data(), marks.data());
+    const int off = statistics_.off_diagonal;
+    const int dense = suggested_dense_size(statistics_);
+    real_.assign(required_real(n, static_cast<int>(rows.size()), dense), 0.0);
+    integer_.assign(required_integer(n, off, dense), 0);
+    work_.assign(std::max(n, 1), 0.0);  // the dense block's order is at most n
+    factorized_ = false;
+}
+
+KktSolver::Status KktSolver::factorize(const double* values, double pivot_tolerance,
+                                       double null_pivot_tolerance) {
+    const int nnz = static_cast<int>(rows_.size());
+    for (;;) {
+        std::copy(values, values + nnz, real_.begin());
+        const Memory memory{keep_.data(), real_.data(), static_cast<long>(real_.size()),
+                            integer_.data(), static_cast<long>(integer_.size())};
+        long needed_real = 0, needed_integer = 0;
+        const Status status =
+            factorize_in(n_, nnz, rows_.data(), cols_.data(), index_base_, memory, pivot_tolerance,
+                         null_pivot_tolerance, &statistics_, &needed_real, &needed_integer);
+        if (status != Status::NeedMoreMemory) {
+            factorized_ = status == Status::Success;
+            return status;
+        }
+        real_.resize(needed_real);
+        integer_.resize(needed_integer);
+    }
+}
+
+void KktSolver::solve(double* rhs) {
+    if (!factorized_) {
+        throw RaptorError("KktSolver::solve: call factorize first (and it must succeed)");
+    }
+    const Memory memory{keep_.data(), real_.data(), static_cast<long>(real_.size()),
+                        integer_.data(), static_cast<long>(integer_.size())};
+    solve_in(n_, memory, rhs, work_.data());
+}
+
+}  // namespace RAPTOR

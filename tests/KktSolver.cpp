@@ -1,0 +1,309 @@
+#define BOOST_TEST_MODULE KktSolver
+// RAPTOR's KKT solver alone: solution residual and inertia (against an eigen-decomposition)
+// on random KKT matrices shaped like Ipopt's for RAPTOR's problems, on generic sparse
+// symmetric indefinite matrices, on dense ones (nothing to eliminate), on singular ones; the
+// pivot tolerance; the memory protocol the MA27 adapter relies on.
+#include "KktSolver.h"
+
+#include <Eigen/Dense>
+#include <boost/test/unit_test.hpp>
+#include <random>
+
+using namespace RAPTOR;
+
+namespace {
+
+/// A symmetric matrix as triplets, kept dense too for the reference.
+struct Triplets {
+    int n = 0;
+    std::vector<int> rows, cols;
+    std::vector<double> values;
+    Eigen::MatrixXd dense;
+
+    explicit Triplets(int n_in) : n(n_in), dense(Eigen::MatrixXd::Zero(n_in, n_in)) {}
+    void add(int i, int j, double v, bool upper = false) {
+        if (upper && i > j) {
+            std::swap(i, j);
+        }
+        rows.push_back(i);
+        cols.push_back(j);
+        values.push_back(v);
+        dense(i, j) += v;
+        if (i != j) {
+            dense(j, i) += v;
+        }
+    }
+};
+
+/// An Ipopt-shaped KKT matrix: variables x (W + Sigma_x dense), slacks s (Sigma_s), equality
+/// rows c (-delta_c), inequality rows d (J_d x - s, -delta_d). sigma_exponent spreads the
+/// slack weights over 10^-e .. 10^e, as near convergence.
+Triplets kkt_matrix(int nx, int mc, int md, double sigma_exponent, double delta_c, double delta_d,
+                    std::mt19937& rng) {
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    Triplets K(nx + md + mc + md);
+    for (int i = 0; i < nx; i++) {
+        for (int j = 0; j <= i; j++) {
+            K.add(i, j, u(rng) + (i == j ? 1.0 : 0.0), true);
+        }
+        K.add(i, i, 0.1);  // Sigma_x + delta_x: a second entry on the diagonal (summed)
+    }
+    for (int k = 0; k < md; k++) {
+        K.add(nx + k, nx + k, std::pow(10.0, sigma_exponent * u(rng)));
+    }
+    for (int k = 0; k < mc; k++) {
+        const int row = nx + md + k;
+        K.add(row, row, -delta_c);
+        K.add(row, k % nx, 1.0 + u(rng));  // every row touches a variable
+        for (int j = 0; j < nx; j++) {
+            if (u(rng) > 0.0) {
+                K.add(row, j, u(rng));
+            }
+        }
+    }
+    for (int k = 0; k < md; k++) {
+        const int row = nx + md + mc + k;
+        K.add(row, nx + k, -1.0);
+        K.add(row, row, -delta_d);
+        K.add(row, k % nx, 50.0 + 50.0 * u(rng));
+        for (int j = 0; j < nx; j++) {
+            if (u(rng) > -0.4) {
+                K.add(row, j, 100.0 * u(rng));  // t^7 coefficient columns are large
+            }
+        }
+    }
+    return K;
+}
+
+/// The reference inertia. KKT matrices near convergence have condition numbers near 1e20, where
+/// the eigenvalues of K itself have no reliable sign; a symmetric (Ruiz) scaling D K D has the
+/// same inertia (Sylvester) and eigenvalues far from zero, so the count comes from it.
+int negative_eigenvalues(const Eigen::MatrixXd& K) {
+    Eigen::MatrixXd A = K;
+    for (int iteration = 0; iteration < 20; iteration++) {
+        Eigen::VectorXd scale = A.cwiseAbs().rowwise().maxCoeff();
+        for (Eigen::Index i = 0; i < scale.size(); i++) {
+            scale(i) = scale(i) > 0.0 ? 1.0 / std::sqrt(scale(i)) : 1.0;
+        }
+        A = scale.asDiagonal() * A * scale.asDiagonal();
+    }
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(A);
+    BOOST_TEST(eig.eigenvalues().cwiseAbs().minCoeff() > 1e-14, "reference too close to singular");
+    return static_cast<int>((eig.eigenvalues().array() < 0.0).count());
+}
+
+/// Factorizes, checks the inertia and the residual of two solves; returns the statistics.
+KktSolver::Statistics check_solves(const Triplets& K, double pivot_tolerance, unsigned seed,
+                                   int index_base = 0) {
+    KktSolver solver;
+    std::vector<int> rows = K.rows, cols = K.cols;
+    for (size_t e = 0; e < rows.size(); e++) {
+        rows[e] += index_base;
+        cols[e] += index_base;
+    }
+    solver.analyse(K.n, rows, cols, index_base);
+    BOOST_REQUIRE(solver.factorize(K.values.data(), pivot_tolerance) == KktSolver::Status::Success);
+    BOOST_TEST(solver.negative_eigenvalues() == negative_eigenvalues(K.dense));
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    for (int trial = 0; trial < 2; trial++) {
+        Eigen::VectorXd b(K.n);
+        for (int i = 0; i < K.n; i++) {
+            b(i) = u(rng);
+        }
+        Eigen::VectorXd x = b;
+        solver.solve(x.data());
+        // Backward error, as Ipopt's iterative refinement measures it.
+        const double residual =
+            (K.dense * x - b).cwiseAbs().maxCoeff() /
+            (K.dense.cwiseAbs().maxCoeff() * x.cwiseAbs().maxCoeff() + b.cwiseAbs().maxCoeff());
+        BOOST_TEST(residual < 1e-13, "residual " << residual);
+    }
+    return solver.statistics();
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(kkt_matrices_of_raptors_shape) {
+    std::mt19937 rng(1);
+    int two_by_two = 0, deferred = 0;
+    for (int trial = 0; trial < 24; trial++) {
+        const int nx = 5 + trial % 9, mc = trial % 4, md = 20 + 3 * trial;
+        const double spread = trial % 3 == 0 ? 12.0 : 4.0;
+        const double delta_c = trial % 5 == 0 ? 1e-8 : 0.0;
+        const double delta_d = trial % 2 == 0 ? 1e-8 : 0.0;
+        const Triplets K = kkt_matrix(nx, mc, md, spread, delta_c, delta_d, rng);
+        const KktSolver::Statistics s = check_solves(K, 1e-8, trial, trial % 2);
+        // The structure is found: slacks are leaves, the rows independent (or leaves, when a
+        // row touches one variable only), the variables dense.
+        BOOST_TEST(s.leaves >= md);
+        BOOST_TEST(s.leaves + s.independent == 2 * md + mc);
+        BOOST_TEST(s.dense == nx);
+        two_by_two += s.two_by_two_pivots;
+        deferred += s.deferred;
+    }
+    // The spread weights exercise the 2x2 pivots (tiny slack weights) and the deferrals
+    // (equality rows with zero pivots, rows near their bounds).
+    BOOST_TEST(two_by_two > 0);
+    BOOST_TEST(deferred > 0);
+}
+
+BOOST_AUTO_TEST_CASE(generic_sparse_symmetric_indefinite_matrices) {
+    std::mt19937 rng(2);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    for (int trial = 0; trial < 20; trial++) {
+        const int n = 10 + 7 * trial;
+        Triplets K(n);
+        const double density = 3.0 / n;
+        for (int i = 0; i < n; i++) {
+            K.add(i, i, 2.0 * u(rng));
+            for (int j = 0; j < i; j++) {
+                if (0.5 * (u(rng) + 1.0) < density) {
+                    K.add(i, j, u(rng), trial % 2 == 1);
+                }
+            }
+        }
+        if (trial % 3 == 0) {  // repeated entries are summed
+            K.add(n - 1, 0, 0.25);
+            K.add(n - 1, 0, 0.25);
+        }
+        check_solves(K, trial % 4 == 0 ? 0.1 : 1e-8, 100 + trial);
+    }
+}
+
+BOOST_AUTO_TEST_CASE(dense_matrices_where_nothing_can_be_eliminated_early) {
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    for (int n : {1, 2, 3, 17, 60}) {
+        Triplets K(n);
+        for (int i = 0; i < n; i++) {
+            for (int j = 0; j <= i; j++) {
+                K.add(i, j, u(rng));
+            }
+        }
+        const KktSolver::Statistics s = check_solves(K, 1e-8, n);
+        BOOST_TEST(s.dense + s.independent + s.leaves == n);
+        if (n >= 3) {
+            BOOST_TEST(s.dense_size >= n - 1);  // one unknown at most goes before the dense block
+        }
+    }
+    // A zero diagonal everywhere (a pure saddle point): every pivot is deferred.
+    Triplets K(4);
+    K.add(1, 0, 1.0);
+    K.add(3, 2, 2.0);
+    K.add(2, 1, 0.5);
+    K.add(3, 0, -1.0);
+    check_solves(K, 1e-8, 5);
+}
+
+BOOST_AUTO_TEST_CASE(singular_matrices_are_reported) {
+    auto status_of = [](const Triplets& K) {
+        KktSolver solver;
+        solver.analyse(K.n, K.rows, K.cols);
+        return solver.factorize(K.values.data());
+    };
+    {  // [[1, 1], [1, 1]]: the Schur complement is exactly zero
+        Triplets K(2);
+        K.add(0, 0, 1.0);
+        K.add(1, 0, 1.0);
+        K.add(1, 1, 1.0);
+        BOOST_TEST((status_of(K) == KktSolver::Status::Singular));
+    }
+    {  // a KKT matrix with an equality row that is all zero (delta_c = 0)
+        std::mt19937 rng(4);
+        Triplets K = kkt_matrix(6, 2, 10, 3.0, 0.0, 0.0, rng);
+        Triplets Z(K.n + 1);
+        for (size_t e = 0; e < K.rows.size(); e++) {
+            Z.add(K.rows[e], K.cols[e], K.values[e]);
+        }
+        Z.add(K.n, K.n, 0.0);
+        BOOST_TEST((status_of(Z) == KktSolver::Status::Singular));
+    }
+    {  // two identical equality rows (rank-deficient J_c), in exact arithmetic
+        Triplets K(5);
+        for (int i = 0; i < 3; i++) {
+            K.add(i, i, 1.0);
+        }
+        for (int row : {3, 4}) {
+            K.add(row, row, 0.0);
+            K.add(row, 0, 1.0);
+            K.add(row, 2, 2.0);
+        }
+        BOOST_TEST((status_of(K) == KktSolver::Status::Singular));
+        // The perturbation Ipopt then applies (-delta_c on those rows) makes it regular.
+        K.add(3, 3, -1e-8);
+        K.add(4, 4, -1e-8);
+        BOOST_TEST((status_of(K) == KktSolver::Status::Success));
+    }
+}
+
+BOOST_AUTO_TEST_CASE(the_pivot_tolerance_decides_between_1x1_and_2x2_pivots) {
+    // Three coupled variables (0, 1, 2), a slack (3) of weight 1e-6 and its row (4): the slack
+    // is a 1x1 pivot at u = 1e-8, paired with its row at u = 1e-4 (Ipopt raises u when it asks
+    // for more accuracy). The 1x1 pivot grows the factors by 1e6, which the solution's
+    // backward error shows (Ipopt's iterative refinement removes it); the 2x2 pivot does not.
+    Triplets K(5);
+    for (int i = 0; i < 3; i++) {
+        for (int j = 0; j <= i; j++) {
+            K.add(i, j, i == j ? 4.0 : 1.0);
+        }
+    }
+    K.add(3, 3, 1e-6);
+    K.add(4, 3, -1.0);
+    K.add(4, 0, 3.0);
+    K.add(4, 4, 0.0);
+    KktSolver solver;
+    solver.analyse(K.n, K.rows, K.cols);
+    BOOST_TEST(solver.statistics().leaves == 1);
+    for (double u : {1e-8, 1e-4}) {
+        BOOST_REQUIRE((solver.factorize(K.values.data(), u) == KktSolver::Status::Success));
+        BOOST_TEST(solver.negative_eigenvalues() == negative_eigenvalues(K.dense));
+        BOOST_TEST(solver.statistics().two_by_two_pivots == (u > 1e-6 ? 1 : 0));
+        const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(5, 1.0, 2.0);
+        Eigen::VectorXd x = b;
+        solver.solve(x.data());
+        const double residual = (K.dense * x - b).cwiseAbs().maxCoeff();
+        BOOST_TEST_MESSAGE("u = " << u << ": residual " << residual);
+        BOOST_TEST(residual < (u > 1e-6 ? 1e-14 : 1e-8));
+    }
+}
+
+BOOST_AUTO_TEST_CASE(memory_protocol_of_the_adapter) {
+    // factorize_in on arrays too small for the dense block asks for the sizes it needs and
+    // allocates nothing itself; with those sizes it succeeds.
+    std::mt19937 rng(5);
+    const Triplets K = kkt_matrix(8, 3, 30, 10.0, 0.0, 0.0, rng);
+    const int n = K.n, nnz = static_cast<int>(K.rows.size());
+    std::vector<int> keep(3 * n), scratch(n + 1 + 2 * nnz), marks(2 * n);
+    const KktSolver::Statistics structure = KktSolver::analyse_structure(
+        n, nnz, K.rows.data(), K.cols.data(), 0, keep.data(), scratch.data(), marks.data());
+    std::vector<double> real(KktSolver::required_real(n, nnz, structure.dense));
+    std::vector<int> integer(KktSolver::required_integer(n, structure.off_diagonal, 0));
+    std::copy(K.values.begin(), K.values.end(), real.begin());
+    long needed_real = 0, needed_integer = 0;
+    KktSolver::Statistics s;
+    KktSolver::Memory memory{keep.data(), real.data(), static_cast<long>(real.size()),
+                             integer.data(), static_cast<long>(integer.size())};
+    BOOST_TEST((KktSolver::factorize_in(n, nnz, K.rows.data(), K.cols.data(), 0, memory, 1e-8, 0.0,
+                                        &s, &needed_real,
+                                        &needed_integer) == KktSolver::Status::NeedMoreMemory));
+    BOOST_TEST(needed_integer > static_cast<long>(integer.size()));
+    real.resize(needed_real);
+    integer.resize(needed_integer);
+    std::copy(K.values.begin(), K.values.end(), real.begin());
+    memory = {keep.data(), real.data(), static_cast<long>(real.size()), integer.data(),
+              static_cast<long>(integer.size())};
+    BOOST_TEST(
+        (KktSolver::factorize_in(n, nnz, K.rows.data(), K.cols.data(), 0, memory, 1e-8, 0.0, &s,
+                                 &needed_real, &needed_integer) == KktSolver::Status::Success));
+    BOOST_TEST(s.negative_eigenvalues == negative_eigenvalues(K.dense));
+    Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(n, -1.0, 1.0), x = b;
+    std::vector<double> work(n);
+    memory.keep = nullptr;  // the solve does not need it (MA27's solve is not given it)
+    KktSolver::solve_in(n, memory, x.data(), work.data());
+    BOOST_TEST((K.dense * x - b).norm() < 1e-9 * (1.0 + x.norm()));
+    // A solve without a factorization is an error, not garbage.
+    std::vector<int> empty(integer.size(), 0);
+    memory.integer = empty.data();
+    BOOST_CHECK_THROW(KktSolver::solve_in(n, memory, x.data(), work.data()), std::exception);
+}
