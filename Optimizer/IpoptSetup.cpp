@@ -7,6 +7,27 @@
 
 namespace RAPTOR {
 
+namespace {
+
+/// Ipopt's Set*Value return false (and print to its journal only) for a value they refuse.
+void require(bool accepted, const std::string& option, const std::string& value) {
+    if (!accepted) {
+        throw RaptorError("Ipopt option " + option + " = " + value + " was refused");
+    }
+}
+
+void set(Ipopt::OptionsList& options, const std::string& name, const std::string& value) {
+    require(options.SetStringValue(name, value), name, value);
+}
+void set(Ipopt::OptionsList& options, const std::string& name, double value) {
+    require(options.SetNumericValue(name, value), name, std::to_string(value));
+}
+void set(Ipopt::OptionsList& options, const std::string& name, int value) {
+    require(options.SetIntegerValue(name, value), name, std::to_string(value));
+}
+
+}  // namespace
+
 std::string chosen_linear_solver(const SolverSettings& settings) {
     const char* environment = std::getenv("RAPTOR_LINEAR_SOLVER");
     if (environment != nullptr && *environment != '\0') {
@@ -22,41 +43,44 @@ void set_linear_solver(Ipopt::IpoptApplication& app, const std::string& which) {
                 "linear solver 'raptor': this Ipopt has no HSL loader (HSLLoader.h) to register "
                 "RAPTOR's KktSolver with; use linear_solver 'mumps'");
         }
-        app.Options()->SetStringValue("linear_solver", "ma27");
+        set(*app.Options(), "linear_solver", std::string("ma27"));
         // Ipopt's MA27 defaults: start at u = 1e-8, raise up to 1e-4 when it asks for accuracy.
-        app.Options()->SetNumericValue("ma27_pivtol", 1e-8);
-        app.Options()->SetNumericValue("ma27_pivtolmax", 1e-4);
+        set(*app.Options(), "ma27_pivtol", 1e-8);
+        set(*app.Options(), "ma27_pivtolmax", 1e-4);
         return;
     }
-    app.Options()->SetStringValue("linear_solver", which);
+    if (!app.Options()->SetStringValue("linear_solver", which)) {
+        throw RaptorError("linear solver '" + which +
+                          "': Ipopt does not accept it (raptor, mumps, or one of Ipopt's "
+                          "linear_solver values: ma27, ma57, ma77, ma86, ma97, pardiso, wsmp)");
+    }
     if (which == "mumps") {
-        app.Options()->SetIntegerValue("mumps_mem_percent", 100);
+        set(*app.Options(), "mumps_mem_percent", 100);
     }
 }
 
 Ipopt::SmartPtr<Ipopt::IpoptApplication> make_ipopt(const SolverSettings& settings) {
     Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
     Ipopt::OptionsList& options = *app->Options();
-    options.SetNumericValue("tol", settings.tol);
-    options.SetNumericValue("constr_viol_tol", settings.tol);
-    options.SetNumericValue("max_cpu_time", settings.max_cpu_time);
-    options.SetIntegerValue("max_iter", settings.max_iter);
-    options.SetStringValue("hessian_approximation", "exact");
-    options.SetStringValue("mu_strategy", settings.mu_strategy);
+    set(options, "tol", settings.tol);
+    set(options, "constr_viol_tol", settings.tol);
+    set(options, "max_cpu_time", settings.max_cpu_time);
+    set(options, "max_iter", settings.max_iter);
+    set(options, "hessian_approximation", "exact");
+    set(options, "mu_strategy", settings.mu_strategy);
     if (settings.mu_strategy == "adaptive") {
-        options.SetStringValue("mu_oracle", settings.mu_oracle);
+        set(options, "mu_oracle", settings.mu_oracle);
     }
-    options.SetNumericValue("bound_push", settings.bound_push);
-    options.SetNumericValue("bound_frac", settings.bound_frac);
-    options.SetIntegerValue("print_level", settings.quiet ? 0 : 5);
-    options.SetStringValue("print_timing_statistics", settings.timing ? "yes" : "no");
+    set(options, "bound_push", settings.bound_push);
+    set(options, "bound_frac", settings.bound_frac);
+    set(options, "print_level", settings.quiet ? 0 : 5);
+    set(options, "print_timing_statistics", settings.timing ? "yes" : "no");
     set_linear_solver(*app, chosen_linear_solver(settings));
     if (settings.derivative_test) {
-        options.SetStringValue("derivative_test", "second-order");
-        options.SetNumericValue("derivative_test_perturbation",
-                                settings.derivative_test_perturbation);
-        options.SetNumericValue("point_perturbation_radius", 0.1);
-        options.SetIntegerValue("max_iter", 0);
+        set(options, "derivative_test", "second-order");
+        set(options, "derivative_test_perturbation", settings.derivative_test_perturbation);
+        set(options, "point_perturbation_radius", 0.1);
+        set(options, "max_iter", 0);
     }
     const Ipopt::ApplicationReturnStatus status = app->Initialize();
     if (status != Ipopt::Solve_Succeeded) {

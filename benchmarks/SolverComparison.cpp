@@ -82,17 +82,27 @@ Result solve_once(const std::string& which, const std::string& solver, int N,
                   const SolverSettings& options) {
     SolverSettings settings = options;
     settings.quiet = true;
-    settings.linear_solver = solver;
+    // "mumps-defaults": the set-up before RAPTOR's solver, MUMPS with Ipopt's default options.
+    const bool old_defaults = solver == "mumps-defaults";
+    settings.linear_solver = old_defaults ? "mumps" : solver;
+    if (old_defaults) {
+        settings.mu_oracle = "quality-function";
+        settings.bound_push = 0.01;
+        settings.bound_frac = 0.01;
+    }
     Ipopt::SmartPtr<Optimizer> problem;
     Ipopt::SmartPtr<Ipopt::IpoptApplication> app;
     if (which == "reference_scene") {
         Ipopt::SmartPtr<bench::ReferenceScene> scene = new bench::ReferenceScene();
         scene->set_parameters(kinova());
         problem = GetRawPtr(scene);
-        app = bench::reference_scene_ipopt(solver);
+        app = bench::reference_scene_ipopt(settings.linear_solver);
     } else {
         problem = build(which, settings, N);
         app = make_ipopt(settings);
+    }
+    if (old_defaults) {
+        app->Options()->SetIntegerValue("mumps_mem_percent", 1000);
     }
     reset_kkt_solver_counters();
     const long mumps_before = mumps_factorizations.load();
@@ -128,15 +138,15 @@ Result best_of(int repeats, const std::string& which, const std::string& solver,
 }
 
 void print_header() {
-    std::cout << std::left << std::setw(18) << "problem" << std::setw(8) << "solver" << std::setw(7)
-              << "status" << std::setw(6) << "iter" << std::setw(7) << "fact" << std::setw(11)
-              << "Ipopt (s)" << std::setw(13) << "callbacks" << std::setw(11) << "total (s)"
-              << std::setw(15) << "objective"
+    std::cout << std::left << std::setw(20) << "problem" << std::setw(11) << "solver"
+              << std::setw(7) << "status" << std::setw(6) << "iter" << std::setw(7) << "fact"
+              << std::setw(11) << "Ipopt (s)" << std::setw(13) << "callbacks" << std::setw(11)
+              << "total (s)" << std::setw(15) << "objective"
               << "dense block (mean/max)\n";
 }
 
 void print_row(const std::string& which, const std::string& solver, const Result& r) {
-    std::cout << std::left << std::setw(18) << which << std::setw(8) << solver << std::setw(7)
+    std::cout << std::left << std::setw(20) << which << std::setw(11) << solver << std::setw(7)
               << r.status << std::setw(6) << r.iterations << std::setw(7) << r.factorizations
               << std::setw(11) << std::setprecision(4) << r.total - r.callbacks << std::setw(13)
               << r.callbacks << std::setw(11) << r.total << std::setw(15) << std::setprecision(8)
@@ -185,16 +195,21 @@ int main(int argc, char** argv) {
         const SolverSettings defaults;
         std::cout << "MUMPS (mumps_mem_percent 100) against RAPTOR's KKT solver, best of "
                   << repeats << ", the library's default options\n";
+        std::cout << "(mumps-old: MUMPS with Ipopt's default options, as before)\n";
         print_header();
         for (const std::string& which : problems) {
+            const Result old = best_of(repeats, which, "mumps-defaults", 16, defaults);
             const Result mumps = best_of(repeats, which, "mumps", 16, defaults);
             const Result raptor = best_of(repeats, which, "raptor", 16, defaults);
+            print_row(which, "mumps-old", old);
             print_row(which, "mumps", mumps);
             print_row(which, "raptor", raptor);
-            std::cout << std::left << std::setw(18) << ""
-                      << "ratio: Ipopt time " << std::setprecision(3)
-                      << (mumps.total - mumps.callbacks) / (raptor.total - raptor.callbacks)
-                      << "x, total " << mumps.total / raptor.total << "x\n";
+            auto ipopt = [](const Result& r) { return r.total - r.callbacks; };
+            std::cout << std::left << std::setw(20) << "" << std::setprecision(3)
+                      << "raptor vs mumps: Ipopt time " << ipopt(mumps) / ipopt(raptor)
+                      << "x, total " << mumps.total / raptor.total
+                      << "x; vs mumps-old: " << ipopt(old) / ipopt(raptor) << "x, total "
+                      << old.total / raptor.total << "x\n";
         }
         if (scaling) {
             std::cout << "\nKinova Polynomial problem against N: Ipopt time per iteration (ms)\n"

@@ -142,8 +142,25 @@ add_test(NAME benchmark_smoke_instruction_counts COMMAND raptor_instruction_coun
 add_test(NAME benchmark_smoke_instruction_counts_trajectory COMMAND raptor_instruction_counts
   inverse_dynamics_weighted_hessian_n16 1)
 add_test(NAME benchmark_smoke_reference_scene COMMAND raptor_reference_scene 1)
+if(TARGET raptor_solver_comparison)
+  add_test(NAME benchmark_smoke_solver_comparison COMMAND raptor_solver_comparison --repeats 1
+    --problems reference_scene,minimum_torque)
+  set_tests_properties(benchmark_smoke_solver_comparison PROPERTIES PASS_REGULAR_EXPRESSION "raptor vs mumps")
+endif()
+# Ipopt's setup failures are reported as such (not as an error of a later component).
+add_test(NAME example_reports_ipopt_setup_failure COMMAND kinova_collision_avoidance_trajectory
+  --quiet --linear-solver ma57)
+set_tests_properties(example_reports_ipopt_setup_failure PROPERTIES
+  PASS_REGULAR_EXPRESSION "Ipopt did not solve: Invalid_Option")
 if(TARGET raptor_benchmarks)
   add_test(NAME benchmark_smoke_google_benchmark COMMAND raptor_benchmarks
     --benchmark_filter=BM_Rnea$|BM_FrameJacobian|BM_ConstraintBlock/3|WeightedHessianN16 --benchmark_min_time=0.001)
 endif()
 raptor_add_test(ParallelFor)
+
+# RAPTOR's KKT solver inside Ipopt, against MUMPS, on every example problem; two threads.
+raptor_add_test(KktSolverInIpopt)
+target_link_libraries(test_KktSolverInIpopt PRIVATE kinova_trajectory_problem urdf_planner_problem)
+target_include_directories(test_KktSolverInIpopt PRIVATE ${PROJECT_SOURCE_DIR}/benchmarks
+  ${PROJECT_SOURCE_DIR}/Examples/Kinova/CollisionAvoidanceInverseKinematics
+  ${PROJECT_SOURCE_DIR}/Examples/Kinova/MinimumTorqueTrajectory)

@@ -9,6 +9,7 @@
 #include "DynamicsFixtures.h"
 #include "InverseKinematicsProblem.h"
 #include "KinovaTrajectoryOptimizer.h"
+#include "KktSolver.h"
 #include "MinimumTorqueProblem.h"
 
 namespace {
@@ -109,4 +110,50 @@ BOOST_AUTO_TEST_CASE(callbacks_do_not_allocate_after_the_first_point) {
     torque->set_parameters(test::kinova(), Kinova::minimum_torque_start(),
                            Kinova::minimum_torque_end(), 6);
     check_no_allocation(*torque, "minimum torque", 4);
+}
+
+// The KKT solver never allocates in a factorization or a solve once its arrays are sized
+// (here a KKT matrix with equality rows, whose zero pivots are deferred to the dense block).
+BOOST_AUTO_TEST_CASE(kkt_factorization_and_solve_do_not_allocate) {
+    const int nx = 12, mc = 4, md = 80, n = nx + md + mc + md;
+    std::vector<int> rows, cols;
+    std::vector<double> values;
+    std::mt19937 rng(9);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    auto add = [&](int i, int j, double v) {
+        rows.push_back(i);
+        cols.push_back(j);
+        values.push_back(v);
+    };
+    for (int i = 0; i < nx; i++) {
+        for (int j = 0; j <= i; j++) {
+            add(i, j, u(rng) + (i == j ? 3.0 : 0.0));
+        }
+    }
+    for (int k = 0; k < md; k++) {
+        add(nx + k, nx + k, std::pow(10.0, 6.0 * u(rng)));
+        add(nx + md + mc + k, nx + k, -1.0);
+        for (int j = 0; j < nx; j++) {
+            add(nx + md + mc + k, j, u(rng));
+        }
+    }
+    for (int k = 0; k < mc; k++) {
+        add(nx + md + k, nx + md + k, 0.0);
+        for (int j = 0; j < nx; j++) {
+            add(nx + md + k, j, u(rng));
+        }
+    }
+    KktSolver solver;
+    solver.analyse(n, rows, cols);
+    BOOST_REQUIRE((solver.factorize(values.data()) == KktSolver::Status::Success));
+    std::vector<double> rhs(n, 1.0);
+    solver.solve(rhs.data());
+    for (double& v : values) {
+        v *= 1.0 + 1e-3 * u(rng);  // the next iterate's values
+    }
+    const long before = allocations.load();
+    BOOST_REQUIRE((solver.factorize(values.data()) == KktSolver::Status::Success));
+    solver.solve(rhs.data());
+    const long during = allocations.load() - before;
+    BOOST_TEST(during == 0, during << " allocations in a factorization and a solve");
 }

@@ -6,9 +6,9 @@
 //                                         raptor|mumps]
 //
 // Prints the scene, shows that the straight joint-space motion collides, solves with Ipopt
-// (exact sparse Jacobian and Hessian, MUMPS), prints the solve summary and the constraint table,
-// checks the solution on a 1000-sample grid, and writes trajectory.csv (t, q, q_d, q_dd, tau)
-// and, when gnuplot is installed, trajectory.png into the output folder.
+// (exact sparse Jacobian and Hessian, RAPTOR's KKT solver), prints the solve summary and the
+// constraint table, checks the solution on a 1000-sample grid, and writes trajectory.csv (t, q,
+// q_d, q_dd, tau) and, when gnuplot is installed, trajectory.png into the output folder.
 #include <IpIpoptApplication.hpp>
 #include <filesystem>
 #include <iostream>
