@@ -13,6 +13,24 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 option(RAPTOR_BUILD_TESTS "Build the unit tests" ON)
 option(RAPTOR_BUILD_EXAMPLES "Build the examples" ON)
+# AddressSanitizer + UndefinedBehaviorSanitizer on everything built here (CI builds the tests
+# this way in a second folder, with clang: g++ takes 6x longer to compile Eigen code with
+# -fsanitize=undefined); any report aborts the program.
+option(RAPTOR_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+# libFuzzer harnesses (fuzz/, clang only): everything is also instrumented for coverage.
+option(RAPTOR_BUILD_FUZZERS "Build the libFuzzer harnesses in fuzz/ (needs clang)" OFF)
+set(RAPTOR_SANITIZER_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all
+  -fno-omit-frame-pointer)
+if(RAPTOR_SANITIZE OR RAPTOR_BUILD_FUZZERS)
+  add_compile_options(${RAPTOR_SANITIZER_FLAGS})
+  add_link_options(${RAPTOR_SANITIZER_FLAGS})
+endif()
+if(RAPTOR_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "RAPTOR_BUILD_FUZZERS needs clang (CXX=clang++), not ${CMAKE_CXX_COMPILER_ID}")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
@@ -85,6 +103,10 @@ if(RAPTOR_BUILD_EXAMPLES)
 endif()
 
 add_subdirectory(benchmarks)
+
+if(RAPTOR_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
+endif()
 
 if(RAPTOR_BUILD_TESTS)
   enable_testing()

@@ -35,6 +35,8 @@ class CollisionAvoidance : public Constraints {
                        double safety_margin = 0.0, bool self_collision = false);
 
     std::string row_description(int k) const override;
+    int row_instance(int k) const override { return rows[k].instance; }
+    double fine_grid_allowance(int) const override { return safety_margin; }
 
     /// The (sphere, obstacle) pairs that get rows: a pair whose obstacle lies farther from the
     /// base than the sphere can ever reach (sum of the rigid offsets on its chain, plus radius and

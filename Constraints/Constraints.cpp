@@ -51,6 +51,18 @@ void Constraints::compute_bounds() {
     fill_bounds();
     check_size(name + "::compute_bounds", "g_lb", g_lb.size(), m);
     check_size(name + "::compute_bounds", "g_ub", g_ub.size(), m);
+    if (repair_margin != 0.0) {
+        for (int k = 0; k < m; k++) {
+            if (row_instance(k) < 0) {
+                continue;
+            }
+            const double lower = std::isfinite(g_lb(k)) ? g_lb(k) + repair_margin : g_lb(k);
+            const double upper = std::isfinite(g_ub(k)) ? g_ub(k) - repair_margin : g_ub(k);
+            const double middle = 0.5 * (g_lb(k) + g_ub(k));
+            g_lb(k) = lower <= upper ? lower : middle;
+            g_ub(k) = lower <= upper ? upper : middle;
+        }
+    }
     for (int k = 0; k < m; k++) {
         if (std::isnan(g_lb(k)) || std::isnan(g_ub(k))) {
             throw RaptorError(name + ": bound of row " + std::to_string(k) + " (" +
@@ -97,6 +109,14 @@ double Constraints::max_violation(int* row) const {
 
 std::string Constraints::row_description(int k) const {
     return "row " + std::to_string(k);
+}
+
+int Constraints::row_instance(int) const {
+    return -1;
+}
+
+double Constraints::fine_grid_allowance(int) const {
+    return 0.0;
 }
 
 int Constraints::print_violation_information(double tol) const {

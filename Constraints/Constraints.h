@@ -49,6 +49,20 @@ class Constraints {
     /// What row k is, in words ("time instance 3, joint_2").
     virtual std::string row_description(int k) const;
 
+    /// The time instance (index into the trajectory's tspan) that row k samples, or -1 for a
+    /// row not tied to a sampled instant (terminal, pose at a given instance, linear rows).
+    /// The fine-grid verification places violations in time with it (Optimizer::solve).
+    virtual int row_instance(int k) const;
+    /// How far row k may lie outside its bounds between the optimization's instances and still
+    /// pass the fine-grid verification: 0, but CollisionAvoidance's safety margin (the spheres
+    /// may come closer than the margin between instances, but never touch an obstacle).
+    virtual double fine_grid_allowance(int k) const;
+
+    /// Tightens the bounds of every row with an instance (row_instance >= 0) by this much on
+    /// each finite side: the repair for a problem that cannot be refined in time
+    /// (Optimizer::solve). Applied by compute_bounds(); 0 by default.
+    double repair_margin = 0.0;
+
     std::string name;
     int m = 0;
     int varLength = 0;

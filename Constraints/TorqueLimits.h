@@ -21,6 +21,7 @@ class TorqueLimits : public Constraints {
     TorqueLimits(std::shared_ptr<InverseDynamics> dynamics, const VecX& limit);
 
     std::string row_description(int k) const override;
+    int row_instance(int k) const override { return rows[k].first; }
     void weighted_hessian(const VecX& z, const VecX& lambda, MatX& H) override;
 
     std::shared_ptr<InverseDynamics> dynamics;

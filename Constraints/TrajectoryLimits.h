@@ -23,6 +23,7 @@ class TrajectoryLimits : public Constraints {
                      std::vector<std::string> joint_names = {});
 
     std::string row_description(int k) const override;
+    int row_instance(int k) const override { return rows[k].first; }
     void weighted_hessian(const VecX& z, const VecX& lambda, MatX& H) override;
 
     std::shared_ptr<Trajectories> traj;

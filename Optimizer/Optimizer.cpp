@@ -1,7 +1,9 @@
 #include "Optimizer.h"
 
 #include <IpIpoptData.hpp>
+#include <algorithm>
 #include <cmath>
+#include <functional>
 #include <iomanip>
 #include <iostream>
 #include <limits>
@@ -376,6 +378,197 @@ void Optimizer::print_timing_table() const {
     }
     std::cout << std::left << std::setw(24) << "all callbacks" << std::setprecision(4) << total
               << " s\n";
+}
+
+}  // namespace RAPTOR
+
+namespace RAPTOR {
+
+bool Optimizer::build_on_grid(const VecX&) {
+    return false;
+}
+
+bool Optimizer::rebuild(const VecX& tspan) {
+    std::shared_ptr<Trajectories> saved_traj = traj;
+    std::vector<std::shared_ptr<Constraints>> saved_constraints = std::move(constraints);
+    std::vector<WeightedCost> saved_costs = std::move(costs);
+    const VecX saved_guess = initial_guess;
+    constraints.clear();
+    costs.clear();
+    prepared_ = false;
+    if (!build_on_grid(tspan)) {
+        traj = std::move(saved_traj);
+        constraints = std::move(saved_constraints);
+        costs = std::move(saved_costs);
+        initial_guess = saved_guess;
+        return false;
+    }
+    initial_guess = saved_guess;
+    if (!traj || traj->tspan.size() != tspan.size()) {
+        throw RaptorError("Optimizer::build_on_grid: the trajectory it built has " +
+                          std::to_string(traj ? traj->tspan.size() : 0) +
+                          " instances, the grid asked for " + std::to_string(tspan.size()));
+    }
+    for (size_t b = 0; b < constraints.size() && b < repair_margins_.size(); b++) {
+        constraints[b]->repair_margin = repair_margins_[b];
+    }
+    return true;
+}
+
+FineGridVerdict Optimizer::verify_on_fine_grid(const VecX& z, const RepairSettings& repair) {
+    FineGridVerdict verdict;
+    if (!traj || traj->tspan.size() < 2 || repair.samples < 2) {
+        verdict.not_checked = "a single instant: nothing lies between instances";
+        return verdict;
+    }
+    const VecX grid = traj->tspan;
+    const VecX fine = VecX::LinSpaced(repair.samples, grid(0), grid(grid.size() - 1));
+    const std::vector<double> margins = std::move(repair_margins_);
+    repair_margins_.clear();  // the verdict is against the true bounds
+    const bool built = rebuild(fine);
+    repair_margins_ = margins;
+    if (!built) {
+        verdict.not_checked = "the problem does not override Optimizer::build_on_grid";
+        return verdict;
+    }
+    verdict.checked = true;
+    verdict.samples = repair.samples;
+    verdict.block_worst.assign(constraints.size(), 0.0);
+    std::vector<double> at_instance(repair.samples, 0.0);
+    for (size_t b = 0; b < constraints.size(); b++) {
+        Constraints& block = *constraints[b];
+        block.compute(z, false, false);
+        block.compute_bounds();
+        for (int k = 0; k < block.m; k++) {
+            const double excess = std::isfinite(block.g(k))
+                                      ? block.violation(k) - block.fine_grid_allowance(k)
+                                      : std::numeric_limits<double>::infinity();
+            if (excess <= repair.tolerance) {
+                continue;
+            }
+            verdict.failing_rows++;
+            verdict.block_worst[b] = std::max(verdict.block_worst[b], excess);
+            const int i = block.row_instance(k);
+            if (i >= 0 && i < repair.samples) {
+                at_instance[i] = std::max(at_instance[i], excess);
+            }
+            if (excess > verdict.worst) {
+                verdict.worst = excess;
+                verdict.worst_block = block.name;
+                verdict.worst_where = block.row_description(k);
+                verdict.worst_time = i >= 0 && i < repair.samples ? fine(i) : grid(grid.size() - 1);
+            }
+        }
+    }
+    verdict.ok = verdict.failing_rows == 0;
+    // The worst sample of each stretch of consecutive failing samples.
+    std::vector<std::pair<double, double>> stretches;  // (excess, time)
+    for (int i = 0; i < repair.samples;) {
+        if (at_instance[i] <= 0.0) {
+            i++;
+            continue;
+        }
+        int worst = i;
+        for (; i < repair.samples && at_instance[i] > 0.0; i++) {
+            worst = at_instance[i] > at_instance[worst] ? i : worst;
+        }
+        stretches.emplace_back(at_instance[worst], fine(worst));
+    }
+    std::sort(stretches.begin(), stretches.end(), std::greater<>());
+    for (const auto& [excess, time] : stretches) {
+        verdict.violation_times.push_back(time);
+    }
+    if (!rebuild(grid)) {
+        throw RaptorError(
+            "Optimizer::verify_on_fine_grid: build_on_grid took the fine grid but "
+            "refused the problem's own grid");
+    }
+    evaluate_all(z, false);
+    return verdict;
+}
+
+Ipopt::ApplicationReturnStatus Optimizer::solve(const SolverSettings& settings,
+                                                const RepairSettings& repair) {
+    if (ReferenceCount() < 1) {
+        throw RaptorError(
+            "Optimizer::solve: the problem must be held by an Ipopt::SmartPtr (Ipopt's "
+            "OptimizeTNLP takes one and would delete a problem that is not)");
+    }
+    Ipopt::SmartPtr<Ipopt::IpoptApplication> app = make_ipopt(settings);
+    repair_rounds = 0;
+    repair_margins_.clear();
+    fine_grid = FineGridVerdict();
+    fine_grid.not_checked = "repair off";
+    initial_grid_size = traj ? static_cast<int>(traj->tspan.size()) : 0;
+    solve_status = app->OptimizeTNLP(this);
+    iterations_all_rounds = iterations;
+    solve_time_all_rounds = solve_time;
+    while (repair.enabled && !is_setup_failure(solve_status) && solution.size() > 0) {
+        fine_grid = verify_on_fine_grid(solution, repair);
+        if (!fine_grid.checked || fine_grid.ok || repair_rounds >= repair.max_rounds) {
+            break;
+        }
+        // Refine: the worst instants of the failing stretches join the grid.
+        const VecX grid = traj->tspan;
+        std::vector<double> times(grid.data(), grid.data() + grid.size());
+        const double span = grid(grid.size() - 1) - grid(0);
+        int added = 0;
+        for (double t : fine_grid.violation_times) {
+            if (added >= repair.max_added_per_round) {
+                break;
+            }
+            bool present = false;
+            for (double s : times) {
+                present = present || std::abs(s - t) <= 1e-9 * std::max(1.0, span);
+            }
+            if (!present) {
+                times.push_back(t);
+                added++;
+            }
+        }
+        std::sort(times.begin(), times.end());
+        bool repaired = added > 0 && rebuild(Eigen::Map<const VecX>(
+                                         times.data(), static_cast<Eigen::Index>(times.size())));
+        if (!repaired) {
+            // The grid cannot grow there: tighten the failing blocks instead.
+            repair_margins_.resize(constraints.size(), 0.0);
+            for (size_t b = 0; b < constraints.size() && b < fine_grid.block_worst.size(); b++) {
+                if (fine_grid.block_worst[b] > 0.0) {
+                    repair_margins_[b] += 1.5 * fine_grid.block_worst[b] + repair.tolerance;
+                    repaired = true;
+                }
+            }
+            if (!repaired || !rebuild(grid)) {
+                break;
+            }
+        }
+        initial_guess = solution;
+        repair_rounds++;
+        solve_status = app->OptimizeTNLP(this);
+        iterations_all_rounds += iterations;
+        solve_time_all_rounds += solve_time;
+    }
+    final_grid_size = traj ? static_cast<int>(traj->tspan.size()) : 0;
+    return solve_status;
+}
+
+void Optimizer::print_fine_grid_verdict() const {
+    if (!fine_grid.checked) {
+        std::cout << "fine grid: not checked (" << fine_grid.not_checked << ")\n";
+        return;
+    }
+    std::cout << "fine grid (" << fine_grid.samples << " samples): ";
+    if (fine_grid.ok) {
+        std::cout << "every row within its bounds";
+    } else {
+        std::cout << "VIOLATED in " << fine_grid.failing_rows << " rows, worst by "
+                  << fine_grid.worst << " in " << fine_grid.worst_block << " ("
+                  << fine_grid.worst_where << ")";
+    }
+    std::cout << "; " << repair_rounds << " repair round" << (repair_rounds == 1 ? "" : "s")
+              << " (grid " << initial_grid_size << " -> " << final_grid_size << " instances, "
+              << iterations_all_rounds << " iterations and " << solve_time_all_rounds
+              << " s in all)\n";
 }
 
 }  // namespace RAPTOR

@@ -1,5 +1,8 @@
 #include "ArmourBezierCurves.h"
 
+#include <cmath>
+#include <limits>
+
 #include "BezierCurves.h"
 
 namespace RAPTOR {
@@ -18,6 +21,43 @@ ArmourBezierCurves::ArmourBezierCurves(const VecX& tspan, int Nact, const VecX& 
                           ", expected T > 0");
     }
     set_initial_state(q0_in, q_d0_in, q_dd0_in);
+}
+
+std::pair<VecX, VecX> ArmourBezierCurves::limit_box(const VecX& q_lower, const VecX& q_upper,
+                                                    const VecX& velocity, int samples) const {
+    check_size("ArmourBezierCurves::limit_box", "q_lower", q_lower.size(), Nact);
+    check_size("ArmourBezierCurves::limit_box", "q_upper", q_upper.size(), Nact);
+    check_size("ArmourBezierCurves::limit_box", "velocity", velocity.size(), Nact);
+    if (samples < 2) {
+        throw RaptorError("ArmourBezierCurves::limit_box: samples = " + std::to_string(samples) +
+                          ", expected at least 2");
+    }
+    const double inf = std::numeric_limits<double>::infinity();
+    VecX lower = VecX::Constant(Nact, -inf), upper = VecX::Constant(Nact, inf);
+    auto narrow = [&](int j, double a, double b, double lo, double hi) {
+        // lo <= a + b z <= hi
+        if (std::abs(b) < 1e-12) {
+            return;
+        }
+        double from = (lo - a) / b, to = (hi - a) / b;
+        if (b < 0.0) {
+            std::swap(from, to);
+        }
+        lower(j) = std::max(lower(j), from);
+        upper(j) = std::min(upper(j), to);
+    };
+    VecX q_a, q_d_a, q_dd_a, q_b, q_d_b, q_dd_b;
+    const VecX zero = VecX::Zero(Nact), ones = VecX::Ones(Nact);
+    for (int k = 0; k < samples; k++) {
+        const double t = T * k / (samples - 1);
+        compute(zero, t, q_a, q_d_a, q_dd_a);
+        compute(ones, t, q_b, q_d_b, q_dd_b);
+        for (int j = 0; j < Nact; j++) {
+            narrow(j, q_a(j), q_b(j) - q_a(j), q_lower(j), q_upper(j));
+            narrow(j, q_d_a(j), q_d_b(j) - q_d_a(j), -velocity(j), velocity(j));
+        }
+    }
+    return {lower, upper};
 }
 
 void ArmourBezierCurves::set_initial_state(const VecX& q0_in, const VecX& q_d0_in,

@@ -23,6 +23,16 @@ class ArmourBezierCurves : public Trajectories {
     bool hessian_is_zero() const override { return true; }
     std::vector<int> joint_dependencies(int j) const override { return {j}; }
 
+    /// The box of end points that keeps every joint within [q_lower, q_upper] and |q_d| <=
+    /// velocity at `samples` uniform instants of [0, T]: joint j moves affinely in z_j alone, so
+    /// each limit at each instant bounds z_j to an interval, and their intersection is exact on
+    /// those instants (from rest it is |z_j - q0_j| <= velocity_j T / 1.875, the smoothstep's
+    /// peak rate). Instants where z_j has no effect (t = 0) are skipped; an empty interval
+    /// comes back with lower > upper. For starting points and bounds on z; infinite limits give
+    /// infinite sides.
+    std::pair<VecX, VecX> limit_box(const VecX& q_lower, const VecX& q_upper, const VecX& velocity,
+                                    int samples = 1000) const;
+
     /// The fixed initial state, dim Nact each.
     VecX q0, q_d0, q_dd0;
 

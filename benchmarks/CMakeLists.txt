@@ -45,3 +45,12 @@ if(RAPTOR_BUILD_EXAMPLES)
     RAPTOR_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/Examples")
   target_compile_options(raptor_solver_comparison PRIVATE -Wall -Wextra)
 endif()
+
+if(RAPTOR_BUILD_EXAMPLES)
+  # 100 random initial guesses on the main Kinova scene and the reference scene.
+  add_executable(raptor_random_starts RandomStarts.cpp)
+  target_link_libraries(raptor_random_starts PRIVATE kinova_trajectory_problem)
+  target_include_directories(raptor_random_starts PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(raptor_random_starts PRIVATE RAPTOR_ROBOTS_DIR="${RAPTOR_ROBOTS_DIR}")
+  target_compile_options(raptor_random_starts PRIVATE -Wall -Wextra)
+endif()

@@ -17,9 +17,13 @@ namespace bench {
 
 class ReferenceScene : public Optimizer {
   public:
-    void set_parameters(std::shared_ptr<const Model> model) {
+    /// On N = 16 Chebyshev instances, or on the given ones (over [0, 1]).
+    void set_parameters(std::shared_ptr<const Model> model_in, const VecX& tspan = VecX()) {
+        model = std::move(model_in);
         const VecX zero = VecX::Zero(7);
-        traj = std::make_shared<ArmourBezierCurves>(1.0, 16, 7, Chebyshev, zero, zero, zero);
+        traj = tspan.size() > 0
+                   ? std::make_shared<ArmourBezierCurves>(tspan, 7, zero, zero, zero)
+                   : std::make_shared<ArmourBezierCurves>(1.0, 16, 7, Chebyshev, zero, zero, zero);
         auto dynamics = std::make_shared<InverseDynamics>(model, traj);
         const VecX velocity = Eigen::Map<const VecX>(Kinova::VELOCITY_LIMITS, 7);
         add_constraint(std::make_shared<JointLimits>(
@@ -28,31 +32,60 @@ class ReferenceScene : public Optimizer {
         add_constraint(std::make_shared<VelocityLimits>(traj, -velocity, velocity));
         add_constraint(std::make_shared<TorqueLimits>(
             dynamics, Eigen::Map<const VecX>(Kinova::TORQUE_LIMITS, 7)));
-        std::vector<BoxObstacle> boxes;
+        add_constraint(std::make_shared<CollisionAvoidance>(model, traj,
+                                                            Kinova::collision_spheres(), boxes()));
+        // The cost at the middle instance of the original grid (t_8 of 16 Chebyshev instances):
+        // on a refined grid, the instance at that same time.
+        const ArmourBezierCurves original(1.0, 16, 7, Chebyshev, zero, zero, zero);
+        int middle = 0;
+        for (int i = 0; i < traj->N; i++) {
+            if (std::abs(traj->tspan(i) - original.tspan(8)) <
+                std::abs(traj->tspan(middle) - original.tspan(8))) {
+                middle = i;
+            }
+        }
+        add_cost(
+            std::make_shared<TargetConfiguration>(traj, VecX::Ones(7), std::vector<int>{middle}));
+        initial_guess = zero;
+    }
+
+    bool build_on_grid(const VecX& tspan) override {
+        set_parameters(model, tspan);
+        return true;
+    }
+
+    /// 5 boxes of 0.1 m at (10, 0, 0.3 i): out of reach.
+    static std::vector<BoxObstacle> boxes() {
+        std::vector<BoxObstacle> out;
         for (int i = 0; i < 5; i++) {
             BoxObstacle box;
             box.center = Eigen::Vector3d(10.0, 0.0, 0.3 * i);
             box.half_sizes = Eigen::Vector3d::Constant(0.05);
             box.name = "box_" + std::to_string(i);
-            boxes.push_back(box);
+            out.push_back(box);
         }
-        add_constraint(
-            std::make_shared<CollisionAvoidance>(model, traj, Kinova::collision_spheres(), boxes));
-        add_cost(std::make_shared<TargetConfiguration>(traj, VecX::Ones(7), std::vector<int>{8}));
-        initial_guess = zero;
+        return out;
     }
+
+    std::shared_ptr<const Model> model;
 };
 
-/// The reference scene's Ipopt options (the peers' defaults) with the given linear solver.
+/// The reference scene's Ipopt options (the peers' defaults: monotone barrier, bound_push and
+/// bound_frac 0.01, tol = constr_viol_tol = 1e-4) with the given linear solver, silent.
+inline SolverSettings reference_scene_settings(const std::string& solver) {
+    SolverSettings settings;
+    settings.tol = 1e-4;
+    settings.max_iter = 3000;
+    settings.mu_strategy = "monotone";
+    settings.bound_push = 0.01;
+    settings.bound_frac = 0.01;
+    settings.quiet = true;
+    settings.linear_solver = solver;
+    return settings;
+}
+
 inline Ipopt::SmartPtr<Ipopt::IpoptApplication> reference_scene_ipopt(const std::string& solver) {
-    Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
-    app->Options()->SetNumericValue("tol", 1e-4);
-    app->Options()->SetNumericValue("constr_viol_tol", 1e-4);
-    set_linear_solver(*app, solver);
-    app->Options()->SetStringValue("hessian_approximation", "exact");
-    app->Options()->SetIntegerValue("print_level", 0);
-    app->Initialize();
-    return app;
+    return make_ipopt(reference_scene_settings(solver));
 }
 
 }  // namespace bench

@@ -24,8 +24,13 @@ set_tests_properties(example_kinova_model_summary PROPERTIES
   PASS_REGULAR_EXPRESSION "nq = 7, nv = 7")
 
 # Install into a scratch prefix, then build and run a consumer project against it.
+set(RAPTOR_CONSUMER_FLAGS "")
+if(RAPTOR_SANITIZE)  # the consumer links the instrumented static library
+  string(REPLACE ";" " " RAPTOR_CONSUMER_FLAGS "${RAPTOR_SANITIZER_FLAGS}")
+endif()
 add_test(NAME packaging
   COMMAND ${CMAKE_COMMAND} -DRAPTOR_BINARY_DIR=${PROJECT_BINARY_DIR}
+          "-DCONSUMER_FLAGS=${RAPTOR_CONSUMER_FLAGS}"
           -DCONSUMER_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/packaging
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/packaging
           -P ${CMAKE_CURRENT_SOURCE_DIR}/packaging/run_packaging_test.cmake)
@@ -71,11 +76,14 @@ raptor_add_test(UserBlocks)
 raptor_add_test(KktSolver)
 raptor_add_test(Optimizer)
 target_link_libraries(test_Optimizer PRIVATE kinova_trajectory_problem urdf_planner_problem)
-raptor_add_test(NoAllocation)
-target_link_libraries(test_NoAllocation PRIVATE kinova_trajectory_problem)
-target_include_directories(test_NoAllocation PRIVATE
-  ${PROJECT_SOURCE_DIR}/Examples/Kinova/CollisionAvoidanceInverseKinematics
-  ${PROJECT_SOURCE_DIR}/Examples/Kinova/MinimumTorqueTrajectory)
+if(NOT RAPTOR_SANITIZE)
+  # It replaces malloc to count calls, which AddressSanitizer's own malloc rules out.
+  raptor_add_test(NoAllocation)
+  target_link_libraries(test_NoAllocation PRIVATE kinova_trajectory_problem)
+  target_include_directories(test_NoAllocation PRIVATE
+    ${PROJECT_SOURCE_DIR}/Examples/Kinova/CollisionAvoidanceInverseKinematics
+    ${PROJECT_SOURCE_DIR}/Examples/Kinova/MinimumTorqueTrajectory)
+endif()
 target_include_directories(test_Optimizer PRIVATE
   ${PROJECT_SOURCE_DIR}/Examples/Kinova/CollisionAvoidanceInverseKinematics
   ${PROJECT_SOURCE_DIR}/Examples/Kinova/MinimumTorqueTrajectory)
@@ -94,6 +102,13 @@ foreach(variant armour polynomial)
     PASS_REGULAR_EXPRESSION "No errors detected by derivative checker")
   add_test(NAME example_collision_avoidance_trajectory_${variant}
     COMMAND kinova_collision_avoidance_trajectory ${flag} --quiet --output ${CMAKE_CURRENT_BINARY_DIR}/out_${variant})
+endforeach()
+# Coarse and fine grids whose solutions fail between the instances (a collision at N = 8, a
+# velocity excess at N = 32) end clean on the 1000-sample check after the repair rounds.
+foreach(N 8 32)
+  add_test(NAME example_collision_avoidance_trajectory_polynomial_N${N}_repaired
+    COMMAND kinova_collision_avoidance_trajectory --polynomial --quiet --N ${N}
+            --output ${CMAKE_CURRENT_BINARY_DIR}/out_polynomial_N${N})
 endforeach()
 # Two threads give the same trajectory, to the last digit of the CSV, as the serial run.
 set_tests_properties(example_collision_avoidance_trajectory_armour PROPERTIES FIXTURES_SETUP armour_serial)
@@ -164,3 +179,16 @@ target_link_libraries(test_KktSolverInIpopt PRIVATE kinova_trajectory_problem ur
 target_include_directories(test_KktSolverInIpopt PRIVATE ${PROJECT_SOURCE_DIR}/benchmarks
   ${PROJECT_SOURCE_DIR}/Examples/Kinova/CollisionAvoidanceInverseKinematics
   ${PROJECT_SOURCE_DIR}/Examples/Kinova/MinimumTorqueTrajectory)
+
+if(RAPTOR_SANITIZE)
+  # A report fails a test even where the test passes on a regular expression (which would
+  # otherwise ignore the exit code).
+  get_directory_property(raptor_all_tests TESTS)
+  set_tests_properties(${raptor_all_tests} PROPERTIES
+    FAIL_REGULAR_EXPRESSION "ERROR: AddressSanitizer;ERROR: LeakSanitizer;runtime error:"
+    ENVIRONMENT "ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1;UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
+endif()
+
+# Verification on a fine grid and repair of solutions (Optimizer::solve).
+raptor_add_test(Repair)
+target_link_libraries(test_Repair PRIVATE kinova_trajectory_problem)

@@ -12,6 +12,21 @@ std::shared_ptr<Trajectories> Planner::make_trajectory(int N, TimeDiscretization
                                                 task.q_dd0);
 }
 
+std::shared_ptr<Trajectories> Planner::make_trajectory(const VecX& tspan) const {
+    const int n = task.model->nv();
+    if (task.trajectory == "polynomial") {
+        return std::make_shared<Polynomial>(tspan, n, task.degree);
+    }
+    return std::make_shared<ArmourBezierCurves>(tspan, n, task.q0, task.q_d0, task.q_dd0);
+}
+
+bool Planner::build_on_grid(const VecX& tspan) {
+    const PlannerTask same = task;
+    grid = tspan;
+    set_parameters(same);
+    return true;
+}
+
 VecX Planner::straight_motion() const {
     if (!task.goal_q) {
         throw RaptorError("Planner::straight_motion: the task has no goal configuration");
@@ -36,7 +51,7 @@ void Planner::set_parameters(const PlannerTask& task_in) {
     task = task_in;
     const auto& model = task.model;
     const int n = model->nv();
-    traj = make_trajectory(task.instances, Chebyshev);
+    traj = grid.size() > 0 ? make_trajectory(grid) : make_trajectory(task.instances, Chebyshev);
     dynamics = std::make_shared<InverseDynamics>(model, traj);
     add_constraint(std::make_shared<JointLimits>(traj, task.position_lower, task.position_upper,
                                                  model->joint_names()));

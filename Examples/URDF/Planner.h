@@ -21,10 +21,15 @@ class Planner : public Optimizer {
 
     /// A trajectory of the task's family on another grid.
     std::shared_ptr<Trajectories> make_trajectory(int N, TimeDiscretization grid) const;
+    std::shared_ptr<Trajectories> make_trajectory(const VecX& tspan) const;
+    /// The same task on the grid tspan (Optimizer::solve's fine-grid check and repair).
+    bool build_on_grid(const VecX& tspan) override;
     /// The straight joint-space motion to the goal configuration (only with a goal q).
     VecX straight_motion() const;
 
     PlannerTask task;
+    /// The instances, when build_on_grid set them (otherwise task.instances Chebyshev ones).
+    VecX grid;
     std::shared_ptr<InverseDynamics> dynamics;
     std::shared_ptr<CollisionAvoidance> collision;
 };

@@ -27,9 +27,14 @@ int main(int argc, char** argv) {
     double perturbation = 1e-8;  // Ipopt's default step for the derivative checker
     int threads = 1;
     examples::SolverSettings settings;
+    RepairSettings repair;
     for (int k = 1; k < argc; k++) {
         const std::string arg = argv[k];
         if (examples::parse_linear_solver_flag(argc, argv, k, settings)) {
+            continue;
+        }
+        if (arg == "--no-repair") {
+            repair.enabled = false;
             continue;
         }
         if (arg == "--derivative-test") {
@@ -57,7 +62,7 @@ int main(int argc, char** argv) {
         std::cerr << "usage: " << argv[0]
                   << " TASK.yaml [--output DIR] [--N instances] [--duration T] [--threads T]"
                      " [--derivative-test] [--derivative-test-perturbation H] [--quiet] "
-                     "[--linear-solver raptor|mumps]\n";
+                     "[--linear-solver raptor|mumps] [--no-repair]\n";
         return 2;
     }
     try {
@@ -93,8 +98,9 @@ int main(int argc, char** argv) {
         settings.quiet = quiet;
         settings.derivative_test = derivative_test;
         settings.derivative_test_perturbation = perturbation;
-        Ipopt::SmartPtr<Ipopt::IpoptApplication> app = examples::make_ipopt(settings);
-        const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(problem);
+        // Solve, verify on a 1000-sample grid and repair (RepairSettings; --no-repair: off).
+        repair.enabled = repair.enabled && !derivative_test;
+        const Ipopt::ApplicationReturnStatus status = problem->solve(settings, repair);
         if (examples::report_setup_failure(status)) {
             return 1;
         }
@@ -103,6 +109,7 @@ int main(int argc, char** argv) {
         }
         examples::print_solve_summary(*problem, status);
         problem->summarize_constraints();
+        problem->print_fine_grid_verdict();
 
         const std::string folder = output.empty() ? task.output : output;
         std::filesystem::create_directories(folder);

@@ -2,7 +2,7 @@
 // (position and orientation), inside the joint limits and clear of box obstacles.
 //
 //   kinova_collision_avoidance_inverse_kinematics [--urdf PATH] [--derivative-test] [--quiet]
-//   [--linear-solver raptor|mumps]
+//   [--linear-solver raptor|mumps] [--no-repair]
 //
 // The decision vector is the configuration itself (Plain trajectory, one instance). Rows:
 // JointLimits (joints 2, 4, 6), CollisionAvoidance (24 spheres x 3 boxes, >= 1 cm) and
@@ -26,9 +26,14 @@ int main(int argc, char** argv) {
     std::string urdf = std::string(RAPTOR_ROBOTS_DIR) + "/kinova-gen3/gen3.urdf";
     bool derivative_test = false, quiet = false;
     examples::SolverSettings settings;
+    RepairSettings repair;
     for (int k = 1; k < argc; k++) {
         const std::string arg = argv[k];
         if (examples::parse_linear_solver_flag(argc, argv, k, settings)) {
+            continue;
+        }
+        if (arg == "--no-repair") {
+            repair.enabled = false;
             continue;
         }
         if (arg == "--derivative-test") {
@@ -38,9 +43,9 @@ int main(int argc, char** argv) {
         } else if (arg == "--urdf" && k + 1 < argc) {
             urdf = argv[++k];
         } else {
-            std::cerr
-                << "usage: " << argv[0]
-                << " [--urdf PATH] [--derivative-test] [--quiet] [--linear-solver raptor|mumps]\n";
+            std::cerr << "usage: " << argv[0]
+                      << " [--urdf PATH] [--derivative-test] [--quiet] [--linear-solver "
+                         "raptor|mumps] [--no-repair]\n";
             return 2;
         }
     }
@@ -58,8 +63,9 @@ int main(int argc, char** argv) {
         settings.tol = 1e-8;
         settings.quiet = quiet;
         settings.derivative_test = derivative_test;
-        Ipopt::SmartPtr<Ipopt::IpoptApplication> app = examples::make_ipopt(settings);
-        const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(problem);
+        // Solve, verify on a 1000-sample grid and repair (RepairSettings; --no-repair: off).
+        repair.enabled = repair.enabled && !derivative_test;
+        const Ipopt::ApplicationReturnStatus status = problem->solve(settings, repair);
         if (examples::report_setup_failure(status)) {
             return 1;
         }

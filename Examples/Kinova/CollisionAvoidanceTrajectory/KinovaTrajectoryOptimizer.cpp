@@ -49,6 +49,20 @@ std::shared_ptr<Trajectories> make_trajectory(const TrajectoryTask& task, int N,
                                                 task.q_dd0);
 }
 
+std::shared_ptr<Trajectories> make_trajectory(const TrajectoryTask& task, const VecX& tspan) {
+    if (task.polynomial) {
+        return std::make_shared<Polynomial>(tspan, NUM_JOINTS, task.degree);
+    }
+    return std::make_shared<ArmourBezierCurves>(tspan, NUM_JOINTS, task.q0, task.q_d0, task.q_dd0);
+}
+
+bool TrajectoryOptimizer::build_on_grid(const VecX& tspan) {
+    TrajectoryTask on_grid = task;
+    on_grid.tspan = tspan;
+    set_parameters(model, on_grid);
+    return true;
+}
+
 void TrajectoryOptimizer::set_parameters(std::shared_ptr<const Model> model_in,
                                          const TrajectoryTask& task_in) {
     model = std::move(model_in);
@@ -61,7 +75,8 @@ void TrajectoryOptimizer::set_parameters(std::shared_ptr<const Model> model_in,
         throw RaptorError("Kinova::TrajectoryOptimizer: model " + model->name() + " has " +
                           std::to_string(model->nv()) + " joints, expected 7");
     }
-    traj = make_trajectory(task, task.N, Chebyshev);
+    traj = task.tspan.size() > 0 ? make_trajectory(task, task.tspan)
+                                 : make_trajectory(task, task.N, Chebyshev);
     dynamics = std::make_shared<InverseDynamics>(model, traj);
     dynamics->set_num_threads(task.threads);
     const VecX velocity = from_array(VELOCITY_LIMITS);

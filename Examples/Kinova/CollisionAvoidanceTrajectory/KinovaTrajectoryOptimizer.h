@@ -23,6 +23,9 @@ struct TrajectoryTask {
     VecX q0, q_d0, q_dd0, q_goal;
     double T = 1.0;
     int N = 16;  // Chebyshev instances
+    /// When set, the instances themselves (over [0, T]) instead of N Chebyshev instances: the
+    /// grid the repair of Optimizer::solve refines.
+    VecX tspan;
     bool polynomial = false;
     int degree = 7;  // Polynomial variant only
     std::vector<BoxObstacle> boxes;
@@ -44,6 +47,9 @@ class TrajectoryOptimizer : public Optimizer {
     /// (Armour: z = q_goal; Polynomial: the quintic rest-to-rest coefficients).
     VecX straight_motion() const;
 
+    /// The same task on the grid tspan (Optimizer::solve's fine-grid check and repair).
+    bool build_on_grid(const VecX& tspan) override;
+
     std::shared_ptr<const Model> model;
     TrajectoryTask task;
     std::shared_ptr<InverseDynamics> dynamics;
@@ -53,6 +59,8 @@ class TrajectoryOptimizer : public Optimizer {
 /// A trajectory of the same family as `task` on another grid (for the fine-grid check).
 std::shared_ptr<Trajectories> make_trajectory(const TrajectoryTask& task, int N,
                                               TimeDiscretization grid);
+/// ... on the given instances.
+std::shared_ptr<Trajectories> make_trajectory(const TrajectoryTask& task, const VecX& tspan);
 
 }  // namespace Kinova
 }  // namespace RAPTOR

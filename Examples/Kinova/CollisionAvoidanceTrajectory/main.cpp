@@ -27,9 +27,14 @@ int main(int argc, char** argv) {
     bool polynomial = false, derivative_test = false, timing = false, quiet = false;
     int N = 16, threads = 1;
     examples::SolverSettings settings;
+    RepairSettings repair;
     for (int k = 1; k < argc; k++) {
         const std::string arg = argv[k];
         if (examples::parse_linear_solver_flag(argc, argv, k, settings)) {
+            continue;
+        }
+        if (arg == "--no-repair") {
+            repair.enabled = false;
             continue;
         }
         if (arg == "--polynomial") {
@@ -50,7 +55,7 @@ int main(int argc, char** argv) {
             std::cerr << "unknown argument '" << arg << "'\n"
                       << "usage: " << argv[0]
                       << " [--polynomial] [--urdf PATH] [--output DIR] [--derivative-test] "
-                         "[--timing] [--quiet] [--linear-solver raptor|mumps]\n";
+                         "[--timing] [--quiet] [--linear-solver raptor|mumps] [--no-repair]\n";
             return 2;
         }
     }
@@ -82,8 +87,9 @@ int main(int argc, char** argv) {
         settings.timing = timing;
         settings.derivative_test = derivative_test;
         settings.derivative_test_perturbation = 1e-7;
-        Ipopt::SmartPtr<Ipopt::IpoptApplication> app = examples::make_ipopt(settings);
-        const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(problem);
+        // Solve, verify on a 1000-sample grid and repair (RepairSettings; --no-repair: off).
+        repair.enabled = repair.enabled && !derivative_test;
+        const Ipopt::ApplicationReturnStatus status = problem->solve(settings, repair);
         if (examples::report_setup_failure(status)) {
             return 1;
         }
@@ -94,6 +100,7 @@ int main(int argc, char** argv) {
         examples::print_solve_summary(*problem, status);
         std::cout << "solution z = " << problem->solution.transpose() << "\n\n";
         problem->summarize_constraints();
+        problem->print_fine_grid_verdict();
         if (timing) {
             std::cout << "\n";
             problem->print_timing_table();

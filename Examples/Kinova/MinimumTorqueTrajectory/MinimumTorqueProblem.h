@@ -15,8 +15,6 @@ namespace Kinova {
 
 constexpr int MINIMUM_TORQUE_DEGREE = 6;
 constexpr double MINIMUM_TORQUE_DURATION = 1.0;
-constexpr double POSITION_MARGIN = 0.02;  // rad
-constexpr double VELOCITY_MARGIN = 0.05;  // rad/s
 
 /// The example's rest-to-rest motion.
 inline VecX minimum_torque_start() {
@@ -30,18 +28,23 @@ class MinimumTorqueProblem : public Optimizer {
   public:
     void set_parameters(std::shared_ptr<const Model> model, const VecX& q_start, const VecX& q_end,
                         int N) {
-        traj = std::make_shared<Polynomial>(MINIMUM_TORQUE_DURATION, N, 7, Chebyshev,
-                                            MINIMUM_TORQUE_DEGREE);
+        const Polynomial chebyshev(MINIMUM_TORQUE_DURATION, N, 7, Chebyshev, MINIMUM_TORQUE_DEGREE);
+        set_parameters(model, q_start, q_end, chebyshev.tspan);
+    }
+    /// ... on the given instances over [0, MINIMUM_TORQUE_DURATION].
+    void set_parameters(std::shared_ptr<const Model> model_in, const VecX& q_start_in,
+                        const VecX& q_end_in, const VecX& tspan) {
+        model = model_in;
+        q_start = q_start_in;
+        q_end = q_end_in;
+        const int N = static_cast<int>(tspan.size());
+        traj = std::make_shared<Polynomial>(tspan, 7, MINIMUM_TORQUE_DEGREE);
         dynamics = std::make_shared<InverseDynamics>(model, traj);
-        // The limits hold at the N instances; between them a polynomial pushed against a limit
-        // overshoots a little, so the optimization uses limits tightened by these margins and the
-        // 1000-sample check holds the true ones.
-        const VecX velocity =
-            Eigen::Map<const VecX>(Kinova::VELOCITY_LIMITS, 7).array() - VELOCITY_MARGIN;
-        const VecX lower =
-            Eigen::Map<const VecX>(Kinova::JOINT_LIMITS_LOWER, 7).array() + POSITION_MARGIN;
-        const VecX upper =
-            Eigen::Map<const VecX>(Kinova::JOINT_LIMITS_UPPER, 7).array() - POSITION_MARGIN;
+        // The limits hold at the instances; Optimizer::solve checks them on a fine grid and
+        // adds instances where a polynomial pushed against a limit overshoots between them.
+        const VecX velocity = Eigen::Map<const VecX>(Kinova::VELOCITY_LIMITS, 7);
+        const VecX lower = Eigen::Map<const VecX>(Kinova::JOINT_LIMITS_LOWER, 7);
+        const VecX upper = Eigen::Map<const VecX>(Kinova::JOINT_LIMITS_UPPER, 7);
         add_constraint(std::make_shared<JointLimits>(traj, lower, upper, model->joint_names()));
         add_constraint(
             std::make_shared<VelocityLimits>(traj, -velocity, velocity, model->joint_names()));
@@ -65,6 +68,16 @@ class MinimumTorqueProblem : public Optimizer {
             initial_guess(j * (MINIMUM_TORQUE_DEGREE + 1) + 5) = 6 * d / std::pow(T, 5);
         }
     }
+    /// The same motion on the grid tspan (Optimizer::solve's fine-grid check and repair).
+    bool build_on_grid(const VecX& tspan) override {
+        const VecX guess = initial_guess;
+        set_parameters(model, q_start, q_end, tspan);
+        initial_guess = guess;
+        return true;
+    }
+
+    std::shared_ptr<const Model> model;
+    VecX q_start, q_end;
     std::shared_ptr<InverseDynamics> dynamics;
     std::shared_ptr<MinimizeTorque> torque;
 };

@@ -5,7 +5,7 @@
 // tightened by 0.02 rad and 0.05 rad/s at the instances, so that they hold between them).
 //
 //   kinova_minimum_torque_trajectory [--urdf PATH] [--output DIR] [--derivative-test] [--quiet]
-//   [--linear-solver raptor|mumps]
+//   [--linear-solver raptor|mumps] [--no-repair]
 //
 // Prints the solve summary and the torque cost against the quintic straight-line motion that
 // starts the solve, checks the solution on a 1000-sample grid and writes DIR/minimum_torque.csv
@@ -31,9 +31,14 @@ int main(int argc, char** argv) {
     std::string output = ".";
     bool derivative_test = false, quiet = false;
     examples::SolverSettings settings;
+    RepairSettings repair;
     for (int k = 1; k < argc; k++) {
         const std::string arg = argv[k];
         if (examples::parse_linear_solver_flag(argc, argv, k, settings)) {
+            continue;
+        }
+        if (arg == "--no-repair") {
+            repair.enabled = false;
             continue;
         }
         if (arg == "--derivative-test") {
@@ -45,7 +50,7 @@ int main(int argc, char** argv) {
         } else {
             std::cerr << "usage: " << argv[0]
                       << " [--urdf PATH] [--output DIR] [--derivative-test] [--quiet] "
-                         "[--linear-solver raptor|mumps]\n";
+                         "[--linear-solver raptor|mumps] [--no-repair]\n";
             return 2;
         }
     }
@@ -64,8 +69,9 @@ int main(int argc, char** argv) {
         settings.tol = 1e-7;
         settings.quiet = quiet;
         settings.derivative_test = derivative_test;
-        Ipopt::SmartPtr<Ipopt::IpoptApplication> app = examples::make_ipopt(settings);
-        const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(problem);
+        // Solve, verify on a 1000-sample grid and repair (RepairSettings; --no-repair: off).
+        repair.enabled = repair.enabled && !derivative_test;
+        const Ipopt::ApplicationReturnStatus status = problem->solve(settings, repair);
         if (examples::report_setup_failure(status)) {
             return 1;
         }
@@ -81,6 +87,7 @@ int main(int argc, char** argv) {
                   << 100.0 * (1.0 - optimized_cost / straight_cost)
                   << "% below the straight-line motion\n";
         problem->summarize_constraints();
+        problem->print_fine_grid_verdict();
 
         std::filesystem::create_directories(output);
         examples::FineGridLimits limits;

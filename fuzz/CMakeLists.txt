@@ -1,0 +1,12 @@
+# libFuzzer harnesses (clang only: configure with CXX=clang++ -DRAPTOR_BUILD_FUZZERS=ON; the
+# top-level CMakeLists instruments everything with -fsanitize=fuzzer-no-link,address,undefined).
+# .ci/fuzz runs each for a bounded time on the seed corpus.
+add_executable(fuzz_urdf FuzzUrdf.cpp)
+target_link_libraries(fuzz_urdf PRIVATE RAPTOR::raptor)
+target_link_options(fuzz_urdf PRIVATE -fsanitize=fuzzer)
+
+if(RAPTOR_BUILD_EXAMPLES)
+  add_executable(fuzz_planner_task FuzzPlannerTask.cpp)
+  target_link_libraries(fuzz_planner_task PRIVATE urdf_planner_problem)
+  target_link_options(fuzz_planner_task PRIVATE -fsanitize=fuzzer)
+endif()

@@ -1,0 +1,174 @@
+#define BOOST_TEST_MODULE Repair
+// Optimizer::solve verifies every solution on a fine grid and repairs it: the instants where a
+// limit or a clearance fails between the optimization's instances join the grid (or, where the
+// problem cannot take that grid, the failing blocks' bounds are tightened) and the problem is
+// solved again from the last solution. The verdict is cross-checked with the examples' own
+// fine-grid report (TrajectoryReport.h: RNEA and sphere distances computed apart from the
+// constraint blocks).
+#include <boost/test/unit_test.hpp>
+
+#include "DynamicsFixtures.h"
+#include "KinovaCollisionSpheres.h"
+#include "KinovaConstants.h"
+#include "KinovaTrajectoryOptimizer.h"
+#include "TrajectoryReport.h"
+
+using namespace RAPTOR;
+
+namespace {
+
+SolverSettings quiet() {
+    SolverSettings settings;
+    settings.quiet = true;
+    return settings;
+}
+
+Kinova::TrajectoryTask polynomial_task(int N) {
+    Kinova::TrajectoryTask task = Kinova::TrajectoryTask::default_scene();
+    task.polynomial = true;
+    task.N = N;
+    return task;
+}
+
+/// The examples' independent check of a solution: margins on 1000 uniform samples.
+examples::FineGridReport independent_check(const Kinova::TrajectoryOptimizer& problem) {
+    examples::FineGridLimits limits;
+    limits.q_lower = Eigen::Map<const VecX>(Kinova::JOINT_LIMITS_LOWER, 7);
+    limits.q_upper = Eigen::Map<const VecX>(Kinova::JOINT_LIMITS_UPPER, 7);
+    limits.velocity = Eigen::Map<const VecX>(Kinova::VELOCITY_LIMITS, 7);
+    limits.torque = Eigen::Map<const VecX>(Kinova::TORQUE_LIMITS, 7);
+    limits.spheres = Kinova::collision_spheres();
+    limits.boxes = problem.task.boxes;
+    return examples::evaluate_on_fine_grid(problem.model,
+                                           Kinova::make_trajectory(problem.task, 1000, Uniform),
+                                           problem.solution, limits, "");
+}
+
+bool independent_ok(const examples::FineGridReport& r) {
+    return r.position_margin >= -1e-6 && r.velocity_margin >= -1e-6 && r.torque_margin >= -1e-6 &&
+           r.min_clearance >= 0.0;
+}
+
+/// Refuses every grid but its own first one and uniform ones: the repair must tighten bounds.
+class UniformGridsOnly : public Kinova::TrajectoryOptimizer {
+  public:
+    bool build_on_grid(const VecX& tspan) override {
+        const VecX uniform = VecX::LinSpaced(tspan.size(), tspan(0), tspan(tspan.size() - 1));
+        const bool own = first_grid.size() == tspan.size() && first_grid == tspan;
+        if (!own && (tspan - uniform).cwiseAbs().maxCoeff() > 1e-12) {
+            return false;
+        }
+        return Kinova::TrajectoryOptimizer::build_on_grid(tspan);
+    }
+    VecX first_grid;
+};
+
+/// Without build_on_grid: nothing can be verified.
+class NoGrid : public Optimizer {
+  public:
+    NoGrid() {
+        traj = std::make_shared<Polynomial>(1.0, 5, 1, Uniform, 3);
+        add_constraint(
+            std::make_shared<JointLimits>(traj, VecX::Constant(1, -1.0), VecX::Constant(1, 1.0)));
+        add_cost(std::make_shared<TargetConfiguration>(traj, VecX::Constant(1, 0.5),
+                                                       std::vector<int>{4}));
+    }
+};
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(a_collision_between_instances_is_repaired) {
+    // N = 8: the solution on the instances goes 8 cm into the wall between them.
+    for (bool repair_on : {false, true}) {
+        Ipopt::SmartPtr<Kinova::TrajectoryOptimizer> problem = new Kinova::TrajectoryOptimizer();
+        problem->set_parameters(test::kinova(), polynomial_task(8));
+        RepairSettings repair;
+        repair.enabled = repair_on;
+        const auto status = problem->solve(quiet(), repair);
+        BOOST_TEST(status == Ipopt::Solve_Succeeded);
+        const examples::FineGridReport report = independent_check(*problem);
+        BOOST_TEST_MESSAGE("N = 8, repair " << repair_on << ": clearance " << report.min_clearance
+                                            << ", rounds " << problem->repair_rounds << ", grid "
+                                            << problem->final_grid_size);
+        if (!repair_on) {
+            BOOST_TEST(report.min_clearance < -0.05);
+            BOOST_TEST(!problem->fine_grid.checked);
+            // The verification alone finds it, and names the block.
+            const FineGridVerdict verdict =
+                problem->verify_on_fine_grid(problem->solution, RepairSettings());
+            BOOST_TEST(verdict.checked);
+            BOOST_TEST(!verdict.ok);
+            BOOST_TEST(verdict.block_worst[3] > 0.05);  // CollisionAvoidance
+            BOOST_TEST(!verdict.violation_times.empty());
+            BOOST_TEST(problem->traj->N == 8);  // back on its own grid
+        } else {
+            BOOST_TEST(problem->fine_grid.checked);
+            BOOST_TEST(problem->fine_grid.ok);
+            BOOST_TEST(problem->repair_rounds >= 1);
+            BOOST_TEST(problem->final_grid_size > 8);
+            BOOST_TEST(problem->traj->N == problem->final_grid_size);
+            BOOST_TEST(independent_ok(report));
+            BOOST_TEST(problem->ifFeasible);
+        }
+    }
+}
+
+BOOST_AUTO_TEST_CASE(a_velocity_excess_between_instances_is_repaired) {
+    Ipopt::SmartPtr<Kinova::TrajectoryOptimizer> problem = new Kinova::TrajectoryOptimizer();
+    problem->set_parameters(test::kinova(), polynomial_task(32));
+    BOOST_TEST(problem->solve(quiet()) == Ipopt::Solve_Succeeded);
+    const examples::FineGridReport report = independent_check(*problem);
+    BOOST_TEST_MESSAGE("N = 32: velocity margin " << report.velocity_margin << ", rounds "
+                                                  << problem->repair_rounds);
+    BOOST_TEST(problem->fine_grid.ok);
+    BOOST_TEST(problem->repair_rounds >= 1);
+    BOOST_TEST(independent_ok(report));
+}
+
+BOOST_AUTO_TEST_CASE(where_the_grid_cannot_grow_the_bounds_are_tightened) {
+    Ipopt::SmartPtr<UniformGridsOnly> problem = new UniformGridsOnly();
+    // 16 uniform instances: the velocity of joint_1 exceeds its limit by 0.0074 rad/s between
+    // them.
+    Kinova::TrajectoryTask task = polynomial_task(16);
+    task.tspan = VecX::LinSpaced(16, 0.0, task.T);
+    problem->first_grid = task.tspan;
+    problem->set_parameters(test::kinova(), task);
+    BOOST_TEST(problem->solve(quiet()) == Ipopt::Solve_Succeeded);
+    BOOST_TEST_MESSAGE("uniform grids only: rounds " << problem->repair_rounds << ", worst "
+                                                     << problem->fine_grid.worst);
+    BOOST_TEST(problem->repair_rounds >= 1);
+    BOOST_TEST(problem->final_grid_size == 16);
+    double margin = 0.0;
+    for (const auto& block : problem->constraints) {
+        margin = std::max(margin, block->repair_margin);
+    }
+    BOOST_TEST(margin > 0.0);
+    BOOST_TEST(problem->fine_grid.ok);
+    BOOST_TEST(independent_ok(independent_check(*problem)));
+}
+
+BOOST_AUTO_TEST_CASE(a_problem_without_build_on_grid_is_not_verified) {
+    Ipopt::SmartPtr<NoGrid> problem = new NoGrid();
+    BOOST_TEST(problem->solve(quiet()) == Ipopt::Solve_Succeeded);
+    BOOST_TEST(!problem->fine_grid.checked);
+    BOOST_TEST(problem->fine_grid.not_checked.find("build_on_grid") != std::string::npos);
+    BOOST_TEST(problem->repair_rounds == 0);
+}
+
+BOOST_AUTO_TEST_CASE(solve_needs_a_problem_held_by_a_smart_pointer) {
+    NoGrid on_the_stack;
+    BOOST_CHECK_THROW(on_the_stack.solve(quiet()), RaptorError);
+}
+
+BOOST_AUTO_TEST_CASE(repair_margins_tighten_only_rows_with_an_instance) {
+    auto traj = std::make_shared<Polynomial>(1.0, 3, 2, Uniform, 2);
+    JointLimits limits(traj, VecX::Constant(2, -1.0), VecX::Constant(2, 1.0));
+    limits.repair_margin = 0.25;
+    limits.compute_bounds();
+    BOOST_TEST(limits.g_lb.maxCoeff() == -0.75);
+    BOOST_TEST(limits.g_ub.minCoeff() == 0.75);
+    limits.repair_margin = 5.0;  // more than the width: both bounds meet in the middle
+    limits.compute_bounds();
+    BOOST_TEST(limits.g_lb.cwiseAbs().maxCoeff() == 0.0);
+    BOOST_TEST(limits.g_ub.cwiseAbs().maxCoeff() == 0.0);
+}
