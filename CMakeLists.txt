@@ -19,7 +19,11 @@ option(RAPTOR_BUILD_EXAMPLES "Build the examples" ON)
 option(RAPTOR_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 # libFuzzer harnesses (fuzz/, clang only): everything is also instrumented for coverage.
 option(RAPTOR_BUILD_FUZZERS "Build the libFuzzer harnesses in fuzz/ (needs clang)" OFF)
-set(RAPTOR_SANITIZER_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all
+# Four UBSan checks are left to ASan, which catches the same faults (out-of-bounds access,
+# null dereference; x86 takes unaligned loads): with them Eigen code runs 40x slower (the
+# weighted RNEA Hessian: 2 us plain, 5 us with these flags, 87 us with all of -fsanitize=undefined).
+set(RAPTOR_SANITIZER_FLAGS -fsanitize=address,undefined
+  -fno-sanitize=pointer-overflow,null,alignment,object-size -fno-sanitize-recover=all
   -fno-omit-frame-pointer)
 if(RAPTOR_SANITIZE OR RAPTOR_BUILD_FUZZERS)
   add_compile_options(${RAPTOR_SANITIZER_FLAGS})
@@ -43,6 +47,10 @@ find_package(Threads REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 # LAPACK (Debian liblapack-dev): the KKT solver's dense Bunch-Kaufman factorization.
 find_package(LAPACK REQUIRED)
+# TinyXML (libtinyxml-dev, which liburdfdom-dev depends on): Model checks the joint graph before
+# urdfdom parses the file.
+find_path(RAPTOR_TINYXML_INCLUDE_DIR tinyxml.h REQUIRED)
+find_library(RAPTOR_TINYXML_LIBRARY tinyxml REQUIRED)
 # Ipopt's linear solver loader, through which the KKT solver is registered as MA27.
 find_file(RAPTOR_HSL_LOADER_HEADER HSLLoader.h PATHS ${IPOPT_INCLUDE_DIRS} NO_DEFAULT_PATH)
 
@@ -70,7 +78,8 @@ target_include_directories(raptor PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(raptor
   PUBLIC Eigen3::Eigen PkgConfig::IPOPT Threads::Threads LAPACK::LAPACK
-  PRIVATE urdfdom::urdfdom_model console_bridge::console_bridge)
+  PRIVATE urdfdom::urdfdom_model console_bridge::console_bridge ${RAPTOR_TINYXML_LIBRARY})
+target_include_directories(raptor PRIVATE ${RAPTOR_TINYXML_INCLUDE_DIR})
 if(RAPTOR_HSL_LOADER_HEADER)
   target_compile_definitions(raptor PRIVATE RAPTOR_HAVE_HSL_LOADER)
 else()

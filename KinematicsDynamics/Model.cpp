@@ -1,6 +1,7 @@
 #include "Model.h"
 
 #include <console_bridge/console.h>
+#include <tinyxml.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include <cmath>
@@ -64,6 +65,32 @@ bool finite_pose(const urdf::Pose& pose) {
            std::isfinite(pose.rotation.w);
 }
 
+/// Owns a urdfdom model and frees it. urdfdom's links hold their children by shared_ptr, so a
+/// link that is the child of two joints (a kinematic loop, refused below) closes a cycle that
+/// would never be freed (found by LeakSanitizer on tests/data/kinematic_loop.urdf): the links'
+/// child and parent-joint pointers are cleared first.
+class UrdfModel {
+  public:
+    UrdfModel() = default;
+    UrdfModel(const UrdfModel&) = delete;
+    UrdfModel& operator=(const UrdfModel&) = delete;
+    ~UrdfModel() {
+        if (model) {
+            for (auto& [name, link] : model->links_) {
+                if (link) {
+                    link->child_links.clear();
+                    link->child_joints.clear();
+                    link->parent_joint.reset();
+                }
+            }
+        }
+    }
+    urdf::ModelInterface* operator->() const { return model.get(); }
+    urdf::ModelInterface& operator*() const { return *model; }
+
+    urdf::ModelInterfaceSharedPtr model;
+};
+
 }  // namespace
 
 /// Walks the urdfdom tree, validates it and fills a Model.
@@ -72,7 +99,8 @@ class ModelBuilder {
     explicit ModelBuilder(const std::string& path) : path_(path) {}
 
     Model build() {
-        auto urdf = parse();
+        UrdfModel urdf;
+        parse(urdf);
         model_.name_ = urdf->getName();
         model_.source_ = path_;
         check_single_tree(*urdf);
@@ -92,7 +120,7 @@ class ModelBuilder {
         throw RaptorError(path_ + ": " + reason);
     }
 
-    urdf::ModelInterfaceSharedPtr parse() {
+    void parse(UrdfModel& urdf) {
         std::error_code ec;
         if (!std::filesystem::exists(path_, ec)) {
             fail("file does not exist");
@@ -107,14 +135,15 @@ class ModelBuilder {
         std::stringstream buffer;
         buffer << in.rdbuf();
 
+        check_joint_graph(buffer.str());
+
         // console_bridge's handler is process-wide: serialize parses.
         static std::mutex parse_mutex;
         std::lock_guard<std::mutex> lock(parse_mutex);
         CapturingOutputHandler handler;
         console_bridge::useOutputHandler(&handler);
-        urdf::ModelInterfaceSharedPtr urdf;
         try {
-            urdf = urdf::parseURDF(buffer.str());
+            urdf.model = urdf::parseURDF(buffer.str());
         } catch (const std::exception& e) {
             handler.errors.push_back(e.what());
         }
@@ -125,13 +154,57 @@ class ModelBuilder {
         if (!handler.errors.empty()) {
             fail("invalid URDF: " + join(handler.errors));
         }
-        if (!urdf) {
+        if (!urdf.model) {
             fail("invalid URDF (urdfdom returned no model)");
         }
         if (urdf->links_.empty()) {
             fail("no links");
         }
-        return urdf;
+    }
+
+    /// Before urdfdom sees the file: the joints must form a tree of links. urdfdom builds the
+    /// links' shared_ptr parent/child graph before it checks for a root, so a loop of joints
+    /// (found by fuzzing: a joint whose child is an ancestor) leaks inside urdfdom when it then
+    /// fails. XML errors are left to urdfdom, which reports them.
+    void check_joint_graph(const std::string& text) const {
+        TiXmlDocument document;
+        document.Parse(text.c_str());
+        const TiXmlElement* robot =
+            document.Error() ? nullptr : document.FirstChildElement("robot");
+        if (robot == nullptr) {
+            return;
+        }
+        std::map<std::string, std::pair<std::string, std::string>>
+            parent_of;  // child -> (joint, parent)
+        for (const TiXmlElement* joint = robot->FirstChildElement("joint"); joint != nullptr;
+             joint = joint->NextSiblingElement("joint")) {
+            const char* name = joint->Attribute("name");
+            const TiXmlElement* parent = joint->FirstChildElement("parent");
+            const TiXmlElement* child = joint->FirstChildElement("child");
+            const char* parent_link = parent != nullptr ? parent->Attribute("link") : nullptr;
+            const char* child_link = child != nullptr ? child->Attribute("link") : nullptr;
+            if (name == nullptr || parent_link == nullptr || child_link == nullptr) {
+                continue;  // urdfdom reports it
+            }
+            const auto [it, inserted] =
+                parent_of.emplace(child_link, std::make_pair(std::string(name), parent_link));
+            if (!inserted) {
+                fail(std::string("kinematic loop: link '") + child_link +
+                     "' is the child of two joints ('" + it->second.first + "' and '" + name +
+                     "'); RAPTOR needs a tree");
+            }
+        }
+        for (const auto& [link, joint_and_parent] : parent_of) {
+            std::string at = link;
+            for (size_t steps = 0; parent_of.count(at) > 0; steps++) {
+                if (steps > parent_of.size()) {
+                    fail("kinematic loop: the joints from link '" + link +
+                         "' up to the root lead back to it (joint '" + joint_and_parent.first +
+                         "'); RAPTOR needs a tree");
+                }
+                at = parent_of.at(at).second;
+            }
+        }
     }
 
     /// urdfdom lets a link be the child of two joints (the last one wins), which hides a

@@ -30,7 +30,7 @@ if(RAPTOR_SANITIZE)  # the consumer links the instrumented static library
 endif()
 add_test(NAME packaging
   COMMAND ${CMAKE_COMMAND} -DRAPTOR_BINARY_DIR=${PROJECT_BINARY_DIR}
-          "-DCONSUMER_FLAGS=${RAPTOR_CONSUMER_FLAGS}"
+          "-DCONSUMER_FLAGS=${RAPTOR_CONSUMER_FLAGS}" -DCONSUMER_CXX_COMPILER=${CMAKE_CXX_COMPILER}
           -DCONSUMER_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/packaging
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/packaging
           -P ${CMAKE_CURRENT_SOURCE_DIR}/packaging/run_packaging_test.cmake)
@@ -143,7 +143,8 @@ set_tests_properties(example_urdf_planner_panda_derivatives PROPERTIES
   PASS_REGULAR_EXPRESSION "No errors detected by derivative checker")
 foreach(case "missing_goal:missing_goal.yaml: goal: missing" "unknown_frame:robot.end_effector: unknown frame 'gripper_tip'"
         "wrong_size:start.q: has 6 values, expected 7" "missing_urdf:robot.urdf: missing"
-        "bad_obstacle:obstacles.0..box.half_sizes: missing" "bad_trajectory_type:trajectory.type: 'spline'")
+        "bad_obstacle:obstacles.0..box.half_sizes: missing" "bad_trajectory_type:trajectory.type: 'spline'"
+        "goal_not_a_map:goal: expected a map" "bad_instances:trajectory.instances: 1e.300, expected a whole number")
   string(REPLACE ":" ";" parts "${case}")
   list(GET parts 0 name)
   list(SUBLIST parts 1 -1 message_parts)

@@ -175,6 +175,7 @@ BOOST_AUTO_TEST_CASE(bad_urdfs_give_clear_messages) {
     check_rejected("no_links.urdf", "No link elements found");
     check_rejected("two_roots.urdf", "Two root links found");
     check_rejected("kinematic_loop.urdf", "kinematic loop: link 'arm' is the child of two joints");
+    check_rejected("joint_cycle.urdf", "kinematic loop: the joints from link");
     check_rejected("floating_joint.urdf", "unsupported joint type 'floating'");
     check_rejected("planar_joint.urdf", "unsupported joint type 'planar'");
     check_rejected("not_a_number_mass.urdf", "mass [abc] is not a float");

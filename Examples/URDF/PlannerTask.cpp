@@ -22,10 +22,35 @@ class Reader {
 
     YAML::Node required(const YAML::Node& node, const std::string& key,
                         const std::string& field) const {
-        if (!node.IsMap() || !node[key]) {
+        if (!node.IsMap()) {
+            const size_t dot = field.rfind('.');
+            fail(dot == std::string::npos ? "top level" : field.substr(0, dot),
+                 "expected a map (with " + key + ")");
+        }
+        if (!node[key]) {
             fail(field, "missing");
         }
         return node[key];
+    }
+
+    /// An optional map-valued entry: empty when absent, a RaptorError when not a map.
+    YAML::Node section(const YAML::Node& node, const std::string& key,
+                       const std::string& field) const {
+        const YAML::Node value = node.IsMap() ? node[key] : YAML::Node();
+        if (value && !value.IsMap()) {
+            fail(field, "expected a map");
+        }
+        return value;
+    }
+
+    /// A whole number within [lo, hi] (checked before the conversion to int).
+    int integer(const YAML::Node& node, const std::string& field, int lo, int hi) const {
+        const double value = number(node, field);
+        if (value != std::floor(value) || value < lo || value > hi) {
+            fail(field, to_string(value) + ", expected a whole number in [" + std::to_string(lo) +
+                            ", " + std::to_string(hi) + "]");
+        }
+        return static_cast<int>(value);
     }
 
     double number(const YAML::Node& node, const std::string& field,
@@ -109,7 +134,9 @@ std::vector<CollisionSphere> automatic_spheres(const Model& model, double radius
     return spheres;
 }
 
-PlannerTask load_task(const std::string& path) {
+namespace {
+
+PlannerTask read_task(const std::string& path) {
     PlannerTask task;
     task.file = path;
     Reader read(path);
@@ -152,8 +179,7 @@ PlannerTask load_task(const std::string& path) {
                   "unknown frame '" + task.end_effector + "' in " + task.urdf);
     }
 
-    if (root["trajectory"]) {
-        const YAML::Node t = root["trajectory"];
+    if (const YAML::Node t = read.section(root, "trajectory", "trajectory")) {
         if (t["type"]) {
             task.trajectory = read.text(t["type"], "trajectory.type");
             if (task.trajectory != "armour" && task.trajectory != "polynomial") {
@@ -168,30 +194,31 @@ PlannerTask load_task(const std::string& path) {
             }
         }
         if (t["instances"]) {
-            task.instances = static_cast<int>(read.number(t["instances"], "trajectory.instances"));
-            if (task.instances < 2) {
-                read.fail("trajectory.instances", "must be >= 2");
-            }
+            task.instances = read.integer(t["instances"], "trajectory.instances", 2, 100000);
         }
         if (t["degree"]) {
-            task.degree = static_cast<int>(read.number(t["degree"], "trajectory.degree"));
-            if (task.degree < 5) {
-                read.fail("trajectory.degree",
-                          "must be >= 5 (start and goal states need 6 coefficients)");
-            }
+            // >= 5: start and goal states need 6 coefficients; <= 30: the basis lives on the
+            // stack (Trajectories/README.md).
+            task.degree = read.integer(t["degree"], "trajectory.degree", 5, 30);
         }
     }
 
     const YAML::Node start = read.required(root, "start", "start");
+    if (!start.IsMap()) {
+        read.fail("start", "expected a map (with q)");
+    }
     task.q0 = read.vector(read.required(start, "q", "start.q"), "start.q", n);
     task.q_d0 = start["q_d"] ? read.vector(start["q_d"], "start.q_d", n) : VecX::Zero(n);
     task.q_dd0 = start["q_dd"] ? read.vector(start["q_dd"], "start.q_dd", n) : VecX::Zero(n);
 
     const YAML::Node goal = read.required(root, "goal", "goal");
+    if (!goal.IsMap()) {
+        read.fail("goal", "expected a map (with q or pose)");
+    }
     if (goal["q"]) {
         task.goal_q = read.vector(goal["q"], "goal.q", n);
     } else if (goal["pose"]) {
-        const YAML::Node pose = goal["pose"];
+        const YAML::Node pose = read.section(goal, "pose", "goal.pose");
         task.goal_position = Eigen::Vector3d(read.vector(
             read.required(pose, "position", "goal.pose.position"), "goal.pose.position", 3));
         if (pose["rpy"]) {
@@ -213,8 +240,7 @@ PlannerTask load_task(const std::string& path) {
     task.position_upper = model.position_upper();
     task.velocity_limit = model.velocity_limits();
     task.torque_limit = model.effort_limits();
-    if (root["limits"]) {
-        const YAML::Node limits = root["limits"];
+    if (const YAML::Node limits = read.section(root, "limits", "limits")) {
         if (limits["position_lower"]) {
             task.position_lower =
                 read.vector(limits["position_lower"], "limits.position_lower", n, true);
@@ -249,6 +275,9 @@ PlannerTask load_task(const std::string& path) {
         for (size_t k = 0; k < obstacles.size(); k++) {
             const std::string field = "obstacles[" + std::to_string(k) + "]";
             const YAML::Node o = obstacles[k];
+            if (!o.IsMap()) {
+                read.fail(field, "expected a map with box or sphere");
+            }
             const std::string name =
                 o["name"] ? read.text(o["name"], field + ".name") : "obstacle_" + std::to_string(k);
             if (o["box"]) {
@@ -259,7 +288,7 @@ PlannerTask load_task(const std::string& path) {
                 box.half_sizes =
                     read.vector(read.required(o["box"], "half_sizes", field + ".box.half_sizes"),
                                 field + ".box.half_sizes", 3);
-                if (o["box"]["rpy"]) {
+                if (read.section(o, "box", field + ".box")["rpy"]) {
                     box.rotation = read.rotation(o["box"]["rpy"], field + ".box.rpy");
                 }
                 if (!(box.half_sizes.minCoeff() > 0)) {
@@ -275,6 +304,9 @@ PlannerTask load_task(const std::string& path) {
                 s.radius =
                     read.number(read.required(o["sphere"], "radius", field + ".sphere.radius"),
                                 field + ".sphere.radius");
+                if (!(s.radius > 0)) {
+                    read.fail(field + ".sphere.radius", "must be > 0");
+                }
                 task.sphere_obstacles.push_back(s);
             } else {
                 read.fail(field, "needs box or sphere");
@@ -308,25 +340,44 @@ PlannerTask load_task(const std::string& path) {
                 s.radius = read.number(read.required(cs[k], "radius", field + ".radius"),
                                        field + ".radius");
                 s.name = s.frame + "#" + std::to_string(k);
+                if (!(s.radius > 0)) {
+                    read.fail(field + ".radius", "must be > 0");
+                }
                 task.spheres.push_back(s);
             }
         } else {
             read.fail("collision_spheres", "expected {radius, spacing} or a list of spheres");
         }
     }
-    if (!(radius > 0) || !(spacing > 0)) {
-        read.fail("collision_spheres", "radius and spacing must be > 0");
+    if (!(radius > 0) || !(spacing >= 1e-3)) {
+        read.fail("collision_spheres", "radius must be > 0 and spacing >= 0.001 m");
     }
     if (task.spheres.empty()) {
         task.spheres = automatic_spheres(model, radius, spacing);
     }
     if (root["safety_margin"]) {
         task.safety_margin = read.number(root["safety_margin"], "safety_margin");
+        if (task.safety_margin < 0) {
+            read.fail("safety_margin", "must be >= 0");
+        }
     }
     if (root["output"]) {
         task.output = read.text(root["output"], "output");
     }
     return task;
+}
+
+}  // namespace
+
+PlannerTask load_task(const std::string& path) {
+    // Every check above names its field; what yaml-cpp itself throws past them (a conversion,
+    // an access it refuses) is still a RaptorError naming the file and the place.
+    try {
+        return read_task(path);
+    } catch (const YAML::Exception& e) {
+        throw RaptorError(path + ": line " + std::to_string(e.mark.line + 1) + ", column " +
+                          std::to_string(e.mark.column + 1) + ": " + e.msg);
+    }
 }
 
 }  // namespace planner

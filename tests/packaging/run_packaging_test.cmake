@@ -1,5 +1,6 @@
 # cmake -DRAPTOR_BINARY_DIR=... -DCONSUMER_SOURCE_DIR=... -DWORK_DIR=... [-DCONSUMER_FLAGS=...]
-#   -P run_packaging_test.cmake
+#   -DCONSUMER_CXX_COMPILER=... -P run_packaging_test.cmake (the library's own compiler: a
+#   sanitizer build's runtime must match)
 # Installs RAPTOR from its build tree into WORK_DIR/prefix, then configures, builds and runs the
 # consumer project in CONSUMER_SOURCE_DIR against that prefix only.
 file(REMOVE_RECURSE ${WORK_DIR})
@@ -13,6 +14,7 @@ endfunction()
 run(${CMAKE_COMMAND} --install ${RAPTOR_BINARY_DIR} --prefix ${WORK_DIR}/prefix)
 run(${CMAKE_COMMAND} -S ${CONSUMER_SOURCE_DIR} -B ${WORK_DIR}/build
     -DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix -DCMAKE_BUILD_TYPE=Release
+    -DCMAKE_CXX_COMPILER=${CONSUMER_CXX_COMPILER}
     "-DCMAKE_CXX_FLAGS=${CONSUMER_FLAGS}" "-DCMAKE_EXE_LINKER_FLAGS=${CONSUMER_FLAGS}")
 run(${CMAKE_COMMAND} --build ${WORK_DIR}/build)
 run(${WORK_DIR}/build/consumer)
