@@ -16,12 +16,6 @@ using namespace RAPTOR;
 
 namespace {
 
-std::shared_ptr<const Model> kinova() {
-    static const auto model = std::make_shared<const Model>(
-        Model::from_urdf(std::string(RAPTOR_ROBOTS_DIR) + "/kinova-gen3/gen3.urdf"));
-    return model;
-}
-
 struct States {
     std::vector<VecX> q, v, a, lambda;
     explicit States(int n, int count = 16) {
@@ -37,7 +31,7 @@ struct States {
 };
 
 void BM_Rnea(benchmark::State& state) {
-    Rnea solver(kinova());
+    Rnea solver(bench::kinova());
     States s(7);
     int k = 0;
     for (auto _ : state) {
@@ -49,7 +43,7 @@ void BM_Rnea(benchmark::State& state) {
 BENCHMARK(BM_Rnea);
 
 void BM_RneaDerivatives(benchmark::State& state) {
-    RneaDerivatives solver(kinova());
+    RneaDerivatives solver(bench::kinova());
     States s(7);
     int k = 0;
     for (auto _ : state) {
@@ -61,7 +55,7 @@ void BM_RneaDerivatives(benchmark::State& state) {
 BENCHMARK(BM_RneaDerivatives);
 
 void BM_RneaWeightedHessian(benchmark::State& state) {
-    RneaSecondDerivatives solver(kinova());
+    RneaSecondDerivatives solver(bench::kinova());
     States s(7);
     int k = 0;
     for (auto _ : state) {
@@ -73,7 +67,7 @@ void BM_RneaWeightedHessian(benchmark::State& state) {
 BENCHMARK(BM_RneaWeightedHessian);
 
 void BM_RneaSecondOrderTensors(benchmark::State& state) {
-    RneaSecondDerivatives solver(kinova());
+    RneaSecondDerivatives solver(bench::kinova());
     States s(7);
     int k = 0;
     for (auto _ : state) {
@@ -85,7 +79,7 @@ void BM_RneaSecondOrderTensors(benchmark::State& state) {
 BENCHMARK(BM_RneaSecondOrderTensors);
 
 void BM_FrameJacobian(benchmark::State& state) {
-    FrameKinematics fk(kinova(), "end_effector_link");
+    FrameKinematics fk(bench::kinova(), "end_effector_link");
     States s(7);
     int k = 0;
     for (auto _ : state) {
@@ -99,7 +93,7 @@ BENCHMARK(BM_FrameJacobian);
 /// Trajectory-level inverse dynamics with Hessian, N = 16: a fresh z each call.
 void BM_InverseDynamicsHessianN16(benchmark::State& state) {
     auto traj = std::make_shared<Polynomial>(1.0, 16, 7, Chebyshev, 5);
-    InverseDynamics id(kinova(), traj);
+    InverseDynamics id(bench::kinova(), traj);
     States s(traj->varLength);
     int k = 0;
     for (auto _ : state) {
@@ -113,7 +107,7 @@ BENCHMARK(BM_InverseDynamicsHessianN16)->Unit(benchmark::kMillisecond);
 /// What eval_h asks of the torque block: sum_i lambda(i)^T d2 tau(t_i) / dz2, N = 16.
 void BM_InverseDynamicsWeightedHessianN16(benchmark::State& state) {
     auto traj = std::make_shared<Polynomial>(1.0, 16, 7, Chebyshev, 5);
-    InverseDynamics id(kinova(), traj);
+    InverseDynamics id(bench::kinova(), traj);
     States s(traj->varLength);
     States multipliers(7);
     Eigen::Array<VecX, 1, Eigen::Dynamic> lambda(16);
@@ -135,7 +129,7 @@ BENCHMARK(BM_InverseDynamicsWeightedHessianN16)->Unit(benchmark::kMicrosecond);
 /// weighted Hessian, at a fresh z each call.
 void BM_ConstraintBlock(benchmark::State& state) {
     Kinova::TrajectoryOptimizer problem;
-    problem.set_parameters(kinova(), Kinova::TrajectoryTask::default_scene());
+    problem.set_parameters(bench::kinova(), Kinova::TrajectoryTask::default_scene());
     Constraints& block = *problem.constraints[state.range(0)];
     state.SetLabel(block.name);
     block.compute_bounds();
@@ -158,7 +152,7 @@ BENCHMARK(BM_ConstraintBlock)->DenseRange(0, 3)->Unit(benchmark::kMicrosecond);
 void BM_SolveKinova(benchmark::State& state, const std::string& which) {
     for (auto _ : state) {
         double tol = 0.0;
-        Ipopt::SmartPtr<Optimizer> problem = bench::kinova_problem(which, kinova(), tol);
+        Ipopt::SmartPtr<Optimizer> problem = bench::kinova_problem(which, bench::kinova(), tol);
         bench::solve(problem, tol);
         double callbacks = 0.0;
         for (const auto& entry : problem->timing) {

@@ -7,6 +7,7 @@
 
 #include <string>
 
+#include "BenchmarkHelpers.h"
 #include "InverseKinematicsProblem.h"
 #include "KinovaTrajectoryOptimizer.h"
 #include "MinimumTorqueProblem.h"

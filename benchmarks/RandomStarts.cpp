@@ -21,6 +21,7 @@
 #include <random>
 #include <sstream>
 
+#include "BenchmarkHelpers.h"
 #include "KinovaCollisionSpheres.h"
 #include "KinovaConstants.h"
 #include "KinovaTrajectoryOptimizer.h"
@@ -30,12 +31,6 @@
 using namespace RAPTOR;
 
 namespace {
-
-std::shared_ptr<const Model> kinova() {
-    static const auto model = std::make_shared<const Model>(
-        Model::from_urdf(std::string(RAPTOR_ROBOTS_DIR) + "/kinova-gen3/gen3.urdf"));
-    return model;
-}
 
 VecX from_array(const double* values) {
     return Eigen::Map<const VecX>(values, 7);
@@ -51,15 +46,9 @@ struct Outcome {
 /// The examples' independent check: joint, velocity, torque limits and clearances on 1000 samples.
 bool independent_check(std::shared_ptr<Trajectories> fine, const VecX& z,
                        const std::vector<BoxObstacle>& boxes) {
-    examples::FineGridLimits limits;
-    limits.q_lower = from_array(Kinova::JOINT_LIMITS_LOWER);
-    limits.q_upper = from_array(Kinova::JOINT_LIMITS_UPPER);
-    limits.velocity = from_array(Kinova::VELOCITY_LIMITS);
-    limits.torque = from_array(Kinova::TORQUE_LIMITS);
-    limits.spheres = Kinova::collision_spheres();
-    limits.boxes = boxes;
+    const examples::FineGridLimits limits = Kinova::fine_grid_limits(boxes);
     const examples::FineGridReport r =
-        examples::evaluate_on_fine_grid(kinova(), fine, z, limits, "");
+        examples::evaluate_on_fine_grid(bench::kinova(), fine, z, limits, "");
     return r.position_margin >= -1e-6 && r.velocity_margin >= -1e-6 && r.torque_margin >= -1e-6 &&
            r.min_clearance >= 0.0;
 }
@@ -84,14 +73,14 @@ Outcome run(const std::string& scene, const std::string& setup, const VecX& star
     std::vector<BoxObstacle> boxes;
     if (scene == "main") {
         Ipopt::SmartPtr<Kinova::TrajectoryOptimizer> p = new Kinova::TrajectoryOptimizer();
-        p->set_parameters(kinova(), Kinova::TrajectoryTask::default_scene());
+        p->set_parameters(bench::kinova(), Kinova::TrajectoryTask::default_scene());
         fine = Kinova::make_trajectory(p->task, 1000, Uniform);
         boxes = p->task.boxes;
         settings.quiet = true;
         problem = GetRawPtr(p);
     } else {
         Ipopt::SmartPtr<bench::ReferenceScene> p = new bench::ReferenceScene();
-        p->set_parameters(kinova());
+        p->set_parameters(bench::kinova());
         fine = std::make_shared<ArmourBezierCurves>(1.0, 1000, 7, Uniform, VecX::Zero(7),
                                                     VecX::Zero(7), VecX::Zero(7));
         boxes = bench::ReferenceScene::boxes();
@@ -115,16 +104,6 @@ Outcome run(const std::string& scene, const std::string& setup, const VecX& star
     out.objective = problem->obj_value;
     out.fine_ok =
         problem->solution.size() == 7 && independent_check(fine, problem->solution, boxes);
-    return out;
-}
-
-std::vector<std::string> split(const std::string& list) {
-    std::vector<std::string> out;
-    std::stringstream in(list);
-    std::string item;
-    while (std::getline(in, item, ',')) {
-        out.push_back(item);
-    }
     return out;
 }
 
@@ -183,7 +162,7 @@ int main(int argc, char** argv) {
     const int starts = argc > 1 ? std::max(1, std::atoi(argv[1])) : 100;
     const std::string which = argc > 2 ? argv[2] : "both";
     const std::vector<std::string> setups =
-        split(argc > 3 ? argv[3] : "before,defaults,repair,projected");
+        bench::split(argc > 3 ? argv[3] : "before,defaults,repair,projected");
     try {
         for (const std::string scene : {"main", "reference"}) {
             if (which != "both" && which != scene) {

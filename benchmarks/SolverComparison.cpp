@@ -18,7 +18,7 @@
 #include <sstream>
 
 #include "KinovaProblems.h"
-#include "Planner.h"
+#include "PlannerProblems.h"
 #include "ReferenceScene.h"
 
 using namespace RAPTOR;
@@ -48,32 +48,21 @@ struct Result {
     int dense_max = 0;
 };
 
-std::shared_ptr<const Model> kinova() {
-    static const auto model = std::make_shared<const Model>(
-        Model::from_urdf(std::string(RAPTOR_ROBOTS_DIR) + "/kinova-gen3/gen3.urdf"));
-    return model;
-}
-
 /// Builds the named problem and its settings (the example's own tolerance and options).
 Ipopt::SmartPtr<Optimizer> build(const std::string& which, SolverSettings& settings, int N) {
     if (which == "panda_task" || which == "kinova_task") {
-        planner::PlannerTask task =
-            planner::load_task(std::string(RAPTOR_EXAMPLES_DIR) + "/URDF/tasks/" +
-                               (which == "panda_task" ? "franka_panda.yaml" : "kinova_gen3.yaml"));
-        Ipopt::SmartPtr<planner::Planner> problem = new planner::Planner();
-        problem->set_parameters(task);
-        return Ipopt::SmartPtr<Optimizer>(GetRawPtr(problem));
+        return bench::planner_problem(which);
     }
     if (which == "polynomial" && N != 16) {
         Kinova::TrajectoryTask task = Kinova::TrajectoryTask::default_scene();
         task.polynomial = true;
         task.N = N;
         Ipopt::SmartPtr<Kinova::TrajectoryOptimizer> problem = new Kinova::TrajectoryOptimizer();
-        problem->set_parameters(kinova(), task);
+        problem->set_parameters(bench::kinova(), task);
         return Ipopt::SmartPtr<Optimizer>(GetRawPtr(problem));
     }
     double tol = 1e-6;
-    Ipopt::SmartPtr<Optimizer> problem = bench::kinova_problem(which, kinova(), tol);
+    Ipopt::SmartPtr<Optimizer> problem = bench::kinova_problem(which, bench::kinova(), tol);
     settings.tol = tol;
     return problem;
 }
@@ -94,7 +83,7 @@ Result solve_once(const std::string& which, const std::string& solver, int N,
     Ipopt::SmartPtr<Ipopt::IpoptApplication> app;
     if (which == "reference_scene") {
         Ipopt::SmartPtr<bench::ReferenceScene> scene = new bench::ReferenceScene();
-        scene->set_parameters(kinova());
+        scene->set_parameters(bench::kinova());
         problem = GetRawPtr(scene);
         app = bench::reference_scene_ipopt(settings.linear_solver);
     } else {
@@ -157,16 +146,6 @@ void print_row(const std::string& which, const std::string& solver, const Result
     std::cout << "\n";
 }
 
-std::vector<std::string> split(const std::string& list) {
-    std::vector<std::string> out;
-    std::stringstream in(list);
-    std::string item;
-    while (std::getline(in, item, ',')) {
-        out.push_back(item);
-    }
-    return out;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -180,7 +159,7 @@ int main(int argc, char** argv) {
         if (arg == "--repeats" && k + 1 < argc) {
             repeats = std::max(1, std::atoi(argv[++k]));
         } else if (arg == "--problems" && k + 1 < argc) {
-            problems = split(argv[++k]);
+            problems = bench::split(argv[++k]);
         } else if (arg == "--scaling") {
             scaling = true;
         } else if (arg == "--options") {

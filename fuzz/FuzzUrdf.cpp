@@ -2,35 +2,18 @@
 // loaded. A loaded model is then used (RNEA with derivatives, the pose of every frame), so that
 // what the validation lets through is exercised too. Any exception other than RaptorError, a
 // crash, a hang or a sanitizer report is a finding.
-#include <unistd.h>
-
 #include <cstdint>
-#include <cstdio>
-#include <fstream>
 #include <string>
 
 #include "FrameKinematics.h"
+#include "FuzzInput.h"
 #include "Model.h"
 #include "RneaDerivatives.h"
 
-namespace {
-
-const std::string& input_path() {
-    static const std::string path =
-        "/tmp/raptor_fuzz_urdf_" + std::to_string(static_cast<long>(getpid())) + ".urdf";
-    return path;
-}
-
-}  // namespace
-
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-    {
-        std::ofstream out(input_path(), std::ios::binary | std::ios::trunc);
-        out.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
-    }
+    const std::string& input = write_fuzz_input(data, size, ".urdf");
     try {
-        const auto model =
-            std::make_shared<const RAPTOR::Model>(RAPTOR::Model::from_urdf(input_path()));
+        const auto model = std::make_shared<const RAPTOR::Model>(RAPTOR::Model::from_urdf(input));
         const int n = model->nv();
         if (n > 0 && n <= 64) {
             const RAPTOR::VecX q = RAPTOR::VecX::Constant(n, 0.3);

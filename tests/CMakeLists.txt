@@ -163,6 +163,10 @@ if(TARGET raptor_solver_comparison)
     --problems reference_scene,minimum_torque)
   set_tests_properties(benchmark_smoke_solver_comparison PROPERTIES PASS_REGULAR_EXPRESSION "raptor vs mumps")
 endif()
+if(TARGET raptor_random_starts)
+  add_test(NAME benchmark_smoke_random_starts COMMAND raptor_random_starts 2 reference repair)
+  set_tests_properties(benchmark_smoke_random_starts PROPERTIES PASS_REGULAR_EXPRESSION "solved 2 ")
+endif()
 # Ipopt's setup failures are reported as such (not as an error of a later component).
 add_test(NAME example_reports_ipopt_setup_failure COMMAND kinova_collision_avoidance_trajectory
   --quiet --linear-solver ma57)

@@ -6,17 +6,11 @@
 #include <thread>
 
 #include "KinovaProblems.h"
-#include "Planner.h"
+#include "PlannerProblems.h"
 
 using namespace RAPTOR;
 
 namespace {
-
-std::shared_ptr<const Model> kinova() {
-    static const auto model = std::make_shared<const Model>(
-        Model::from_urdf(std::string(RAPTOR_ROBOTS_DIR) + "/kinova-gen3/gen3.urdf"));
-    return model;
-}
 
 struct Outcome {
     Ipopt::ApplicationReturnStatus status = Ipopt::Internal_Error;
@@ -28,14 +22,9 @@ struct Outcome {
 Ipopt::SmartPtr<Optimizer> example_problem(const std::string& which, double& tol) {
     if (which == "panda_task" || which == "kinova_task") {
         tol = 1e-6;
-        planner::PlannerTask task =
-            planner::load_task(std::string(RAPTOR_EXAMPLES_DIR) + "/URDF/tasks/" +
-                               (which == "panda_task" ? "franka_panda.yaml" : "kinova_gen3.yaml"));
-        Ipopt::SmartPtr<planner::Planner> problem = new planner::Planner();
-        problem->set_parameters(task);
-        return Ipopt::SmartPtr<Optimizer>(GetRawPtr(problem));
+        return bench::planner_problem(which);
     }
-    return bench::kinova_problem(which, kinova(), tol);
+    return bench::kinova_problem(which, bench::kinova(), tol);
 }
 
 Outcome solve(const std::string& which, const std::string& linear_solver) {

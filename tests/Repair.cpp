@@ -32,13 +32,7 @@ Kinova::TrajectoryTask polynomial_task(int N) {
 
 /// The examples' independent check of a solution: margins on 1000 uniform samples.
 examples::FineGridReport independent_check(const Kinova::TrajectoryOptimizer& problem) {
-    examples::FineGridLimits limits;
-    limits.q_lower = Eigen::Map<const VecX>(Kinova::JOINT_LIMITS_LOWER, 7);
-    limits.q_upper = Eigen::Map<const VecX>(Kinova::JOINT_LIMITS_UPPER, 7);
-    limits.velocity = Eigen::Map<const VecX>(Kinova::VELOCITY_LIMITS, 7);
-    limits.torque = Eigen::Map<const VecX>(Kinova::TORQUE_LIMITS, 7);
-    limits.spheres = Kinova::collision_spheres();
-    limits.boxes = problem.task.boxes;
+    const examples::FineGridLimits limits = Kinova::fine_grid_limits(problem.task.boxes);
     return examples::evaluate_on_fine_grid(problem.model,
                                            Kinova::make_trajectory(problem.task, 1000, Uniform),
                                            problem.solution, limits, "");

@@ -56,6 +56,17 @@ std::shared_ptr<Trajectories> make_trajectory(const TrajectoryTask& task, const 
     return std::make_shared<ArmourBezierCurves>(tspan, NUM_JOINTS, task.q0, task.q_d0, task.q_dd0);
 }
 
+examples::FineGridLimits fine_grid_limits(const std::vector<BoxObstacle>& boxes) {
+    examples::FineGridLimits limits;
+    limits.q_lower = from_array(JOINT_LIMITS_LOWER);
+    limits.q_upper = from_array(JOINT_LIMITS_UPPER);
+    limits.velocity = from_array(VELOCITY_LIMITS);
+    limits.torque = from_array(TORQUE_LIMITS);
+    limits.spheres = collision_spheres();
+    limits.boxes = boxes;
+    return limits;
+}
+
 bool TrajectoryOptimizer::build_on_grid(const VecX& tspan) {
     TrajectoryTask on_grid = task;
     on_grid.tspan = tspan;

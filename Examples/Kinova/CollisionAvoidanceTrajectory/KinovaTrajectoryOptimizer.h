@@ -15,6 +15,7 @@
 #include <memory>
 
 #include "RAPTOR.h"
+#include "TrajectoryReport.h"
 
 namespace RAPTOR {
 namespace Kinova {
@@ -59,6 +60,9 @@ class TrajectoryOptimizer : public Optimizer {
 /// A trajectory of the same family as `task` on another grid (for the fine-grid check).
 std::shared_ptr<Trajectories> make_trajectory(const TrajectoryTask& task, int N,
                                               TimeDiscretization grid);
+/// The fine-grid check's limits: the user-guide joint, velocity and torque limits, the
+/// project's collision spheres against these boxes.
+examples::FineGridLimits fine_grid_limits(const std::vector<BoxObstacle>& boxes);
 /// ... on the given instances.
 std::shared_ptr<Trajectories> make_trajectory(const TrajectoryTask& task, const VecX& tspan);
 

@@ -108,13 +108,7 @@ int main(int argc, char** argv) {
 
         std::filesystem::create_directories(output);
         const std::string csv = output + "/trajectory.csv";
-        examples::FineGridLimits limits;
-        limits.q_lower = Eigen::Map<const VecX>(Kinova::JOINT_LIMITS_LOWER, 7);
-        limits.q_upper = Eigen::Map<const VecX>(Kinova::JOINT_LIMITS_UPPER, 7);
-        limits.velocity = Eigen::Map<const VecX>(Kinova::VELOCITY_LIMITS, 7);
-        limits.torque = Eigen::Map<const VecX>(Kinova::TORQUE_LIMITS, 7);
-        limits.spheres = Kinova::collision_spheres();
-        limits.boxes = task.boxes;
+        const examples::FineGridLimits limits = Kinova::fine_grid_limits(task.boxes);
         const auto fine = Kinova::make_trajectory(task, 1000, Uniform);
         std::cout << "\n";
         const examples::FineGridReport report =
