@@ -42,6 +42,8 @@
 #include "TrajectorySquares.h"
 
 #include "IpoptSetup.h"
+#include "MeshFiles.h"
+#include "TrajectoryViewer.h"
 #include "KktSolver.h"
 #include "Ma27Adapter.h"
 #include "Optimizer.h"

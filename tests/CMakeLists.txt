@@ -185,6 +185,17 @@ target_include_directories(test_KktSolverInIpopt PRIVATE ${PROJECT_SOURCE_DIR}/b
   ${PROJECT_SOURCE_DIR}/Examples/Kinova/CollisionAvoidanceInverseKinematics
   ${PROJECT_SOURCE_DIR}/Examples/Kinova/MinimumTorqueTrajectory)
 
+# The trajectory viewer in headless Chromium (Debian chromium; the browser cases pass with a
+# message where it is absent).
+find_program(RAPTOR_CHROMIUM_EXECUTABLE NAMES chromium chromium-browser PATHS /usr/bin)
+if(NOT RAPTOR_CHROMIUM_EXECUTABLE)
+  set(RAPTOR_CHROMIUM_EXECUTABLE "")
+  message(STATUS "Chromium not found: the viewer test checks the page without a browser")
+endif()
+raptor_add_test(Viewer)
+target_compile_definitions(test_Viewer PRIVATE RAPTOR_CHROMIUM="${RAPTOR_CHROMIUM_EXECUTABLE}"
+  RAPTOR_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}" RAPTOR_TEST_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+
 if(RAPTOR_SANITIZE)
   # A report fails a test even where the test passes on a regular expression (which would
   # otherwise ignore the exit code).

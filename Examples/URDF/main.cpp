@@ -132,6 +132,11 @@ int main(int argc, char** argv) {
         if (!png.empty()) {
             std::cout << "wrote " << png << "\n";
         }
+        const auto fine = problem->make_trajectory(1000, Uniform);
+        examples::write_viewer(
+            folder + "/trajectory.html", task.model, sample_trajectory(*fine, problem->solution),
+            limits, task.end_effector,
+            model.name() + ": " + std::filesystem::path(task.file).filename().string());
         return status == Ipopt::Solve_Succeeded && problem->ifFeasible && fine_grid_ok ? 0 : 1;
     } catch (const RaptorError& e) {
         std::cerr << "error: " << e.what() << "\n";

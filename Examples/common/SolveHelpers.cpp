@@ -14,6 +14,28 @@ bool parse_linear_solver_flag(int argc, char** argv, int& k, SolverSettings& set
     return true;
 }
 
+void write_viewer(const std::string& path, std::shared_ptr<const Model> model,
+                  const ViewerSamples& samples, const FineGridLimits& limits,
+                  const std::string& end_effector, const std::string& title) {
+    ViewerScene scene;
+    scene.model = std::move(model);
+    scene.spheres = limits.spheres;
+    scene.boxes = limits.boxes;
+    scene.sphere_obstacles = limits.sphere_obstacles;
+    scene.q_lower = limits.q_lower;
+    scene.q_upper = limits.q_upper;
+    scene.velocity = limits.velocity;
+    scene.torque = limits.torque;
+    scene.end_effector = end_effector;
+    scene.title = title;
+    const ViewerResult result = write_trajectory_html(path, scene, samples);
+    if (result.written) {
+        std::cout << "wrote " << path << " (open it in a browser: 3D view, time slider, curves)\n";
+    } else {
+        std::cout << "viewer skipped: " << result.skipped << "\n";
+    }
+}
+
 bool report_setup_failure(Ipopt::ApplicationReturnStatus status) {
     if (!is_setup_failure(status)) {
         return false;

@@ -9,6 +9,7 @@
 #include "IpoptSetup.h"
 #include "Optimizer.h"
 #include "TrajectoryReport.h"
+#include "TrajectoryViewer.h"
 
 namespace RAPTOR {
 namespace examples {
@@ -24,6 +25,12 @@ bool parse_linear_solver_flag(int argc, char** argv, int& k, SolverSettings& set
 /// not load, a refused problem), prints its status and reason and returns true: the caller
 /// stops there instead of reporting on a solution that does not exist.
 bool report_setup_failure(Ipopt::ApplicationReturnStatus status);
+
+/// Writes the 3D viewer page (Visualization/TrajectoryViewer.h) with the limits, spheres and
+/// obstacles of `limits`, and prints "wrote PATH" (open it in any browser) or why it was skipped.
+void write_viewer(const std::string& path, std::shared_ptr<const Model> model,
+                  const ViewerSamples& samples, const FineGridLimits& limits,
+                  const std::string& end_effector, const std::string& title);
 
 /// Status, iterations, time, objective, largest violation and where, feasibility.
 void print_solve_summary(const Optimizer& problem, Ipopt::ApplicationReturnStatus status);

@@ -1,7 +1,8 @@
 // Kinova Gen3 inverse kinematics: a configuration whose end effector reaches a given pose
 // (position and orientation), inside the joint limits and clear of box obstacles.
 //
-//   kinova_collision_avoidance_inverse_kinematics [--urdf PATH] [--derivative-test] [--quiet]
+//   kinova_collision_avoidance_inverse_kinematics [--urdf PATH] [--output DIR] [--derivative-test]
+//   [--quiet]
 //   [--linear-solver raptor|mumps] [--no-repair]
 //
 // The decision vector is the configuration itself (Plain trajectory, one instance). Rows:
@@ -10,6 +11,7 @@
 // rotation's logarithm, all equal to zero within 1e-6). Cost: stay near the start
 // configuration, |q - q_start|^2. Prints the solve summary, the pose error and the clearance.
 #include <IpIpoptApplication.hpp>
+#include <filesystem>
 #include <iostream>
 
 #include "InverseKinematicsProblem.h"
@@ -24,6 +26,7 @@ using Kinova::InverseKinematicsProblem;
 
 int main(int argc, char** argv) {
     std::string urdf = std::string(RAPTOR_ROBOTS_DIR) + "/kinova-gen3/gen3.urdf";
+    std::string output = ".";
     bool derivative_test = false, quiet = false;
     examples::SolverSettings settings;
     RepairSettings repair;
@@ -36,6 +39,10 @@ int main(int argc, char** argv) {
             repair.enabled = false;
             continue;
         }
+        if (arg == "--output" && k + 1 < argc) {
+            output = argv[++k];
+            continue;
+        }
         if (arg == "--derivative-test") {
             derivative_test = true;
         } else if (arg == "--quiet") {
@@ -43,9 +50,10 @@ int main(int argc, char** argv) {
         } else if (arg == "--urdf" && k + 1 < argc) {
             urdf = argv[++k];
         } else {
-            std::cerr << "usage: " << argv[0]
-                      << " [--urdf PATH] [--derivative-test] [--quiet] [--linear-solver "
-                         "raptor|mumps] [--no-repair]\n";
+            std::cerr
+                << "usage: " << argv[0]
+                << " [--urdf PATH] [--output DIR] [--derivative-test] [--quiet] [--linear-solver "
+                   "raptor|mumps] [--no-repair]\n";
             return 2;
         }
     }
@@ -82,6 +90,16 @@ int main(int argc, char** argv) {
                   << " rad, smallest clearance " << problem->collision->g.minCoeff()
                   << " m (safety margin 0.01 m)\n";
         problem->summarize_constraints();
+
+        // The start and the solution, one second apart, in the viewer.
+        std::filesystem::create_directories(output);
+        ViewerSamples samples;
+        samples.t = Eigen::Vector2d(0.0, 1.0);
+        samples.q = {scene.q0, problem->solution};
+        const examples::FineGridLimits limits = Kinova::fine_grid_limits(scene.boxes);
+        examples::write_viewer(
+            output + "/inverse_kinematics.html", model, samples, limits, "end_effector_link",
+            "Kinova Gen3 inverse kinematics: start (t = 0) and solution (t = 1)");
         return status == Ipopt::Solve_Succeeded && problem->ifFeasible ? 0 : 1;
     } catch (const RaptorError& e) {
         std::cerr << "error: " << e.what() << "\n";

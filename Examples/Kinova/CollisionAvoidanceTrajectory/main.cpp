@@ -121,6 +121,11 @@ int main(int argc, char** argv) {
         if (!png.empty()) {
             std::cout << "wrote " << png << "\n";
         }
+        examples::write_viewer(
+            output + "/trajectory.html", model, sample_trajectory(*fine, problem->solution), limits,
+            "end_effector_link",
+            std::string("Kinova Gen3, ") + (polynomial ? "Polynomial" : "ArmourBezierCurves") +
+                " trajectory around the boxes");
         return status == Ipopt::Solve_Succeeded && problem->ifFeasible && fine_grid_ok ? 0 : 1;
     } catch (const RaptorError& e) {
         std::cerr << "error: " << e.what() << "\n";

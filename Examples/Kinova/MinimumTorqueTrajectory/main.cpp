@@ -104,6 +104,9 @@ int main(int argc, char** argv) {
         const bool fine_grid_ok = examples::fine_grid_ok(report);
         std::cout << "wrote " << csv << "\n";
         examples::plot_with_gnuplot(csv, output + "/minimum_torque.png", 7, limits);
+        examples::write_viewer(output + "/minimum_torque.html", model,
+                               sample_trajectory(*fine, problem->solution), limits,
+                               "end_effector_link", "Kinova Gen3, minimum-torque motion");
         return status == Ipopt::Solve_Succeeded && problem->ifFeasible && fine_grid_ok ? 0 : 1;
     } catch (const RaptorError& e) {
         std::cerr << "error: " << e.what() << "\n";
