@@ -250,3 +250,34 @@ BOOST_AUTO_TEST_CASE(meshes_are_drawn_or_replaced_with_a_warning) {
         BOOST_TEST(dom.find("cannot be resolved") != std::string::npos);  // shown in the page
     }
 }
+
+BOOST_AUTO_TEST_CASE(urdf_visual_primitives_are_drawn) {
+    if (!trajectory_viewer_available()) {
+        return;
+    }
+    fs::create_directories(kWork);
+    ViewerScene scene;
+    scene.model = std::make_shared<const Model>(
+        Model::from_urdf(std::string(RAPTOR_TEST_DATA_DIR) + "/with_visuals.urdf"));
+    scene.title = "visuals";
+    ViewerSamples samples;
+    samples.t = Eigen::Vector3d(0.0, 0.5, 1.0);
+    samples.q = {VecX::Zero(2), VecX::Constant(2, 0.4), VecX::Constant(2, 0.8)};
+    const std::string page = (kWork / "visuals.html").string();
+    const ViewerResult result = write_trajectory_html(page, scene, samples);
+    BOOST_REQUIRE(result.written);
+    BOOST_TEST(result.warnings.empty());
+    std::ifstream in(page);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    for (const char* kind : {"box", "cylinder", "sphere"}) {
+        BOOST_TEST(text.find(std::string("\"kind\":\"") + kind + "\"") != std::string::npos, kind);
+    }
+    BOOST_TEST(text.find("\"kind\":\"capsule\"") == std::string::npos);  // every link has visuals
+    BOOST_TEST(text.find("\"color\":[0.10000000149011612,0.30000001192092896") !=
+               std::string::npos);  // the arm's colour (urdfdom keeps floats)
+    if (have_chromium()) {
+        const std::string dom = chromium("--dump-dom \"file://" + page + "#probe=2\"");
+        BOOST_TEST(dom.find("<title>ready: visuals</title>") != std::string::npos);
+        BOOST_TEST(probe_block(dom).find("hand ") != std::string::npos);
+    }
+}
