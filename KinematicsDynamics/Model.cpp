@@ -456,6 +456,25 @@ int Model::joint_id(const std::string& joint_name) const {
                       "'");
 }
 
+std::vector<Eigen::Vector3d> Model::segment_ends(int body) const {
+    if (body < -1 || body >= nv_) {
+        throw RaptorError(name_ + ": segment_ends: body " + std::to_string(body) +
+                          " is not -1 (the base) or a joint index below " + std::to_string(nv_));
+    }
+    std::vector<Eigen::Vector3d> ends;
+    for (int child = 0; child < nv_; child++) {
+        if (parents_[child] == body) {
+            ends.push_back(joint_placements_[child].p);
+        }
+    }
+    for (const Frame& frame : frames_) {
+        if (frame.joint == body) {
+            ends.push_back(frame.placement.p);
+        }
+    }
+    return ends;
+}
+
 double Model::total_mass() const {
     double mass = base_inertia_.mass;
     for (const auto& inertia : inertias_) {

@@ -93,6 +93,12 @@ class Model {
     /// Total mass of all bodies, the base included.
     double total_mass() const;
 
+    /// Where body `body` (a joint index, -1 for the base) reaches, in its joint's frame: the
+    /// origins of its child joints and of the frames welded to it, in that order (the body's
+    /// segments run from its origin to each; the viewer's capsules and the planner's automatic
+    /// collision spheres follow them).
+    std::vector<Eigen::Vector3d> segment_ends(int body) const;
+
     /// A copy with the given armature (dim nv, each >= 0).
     Model with_armature(const VecX& armature) const;
     /// A copy with another gravity vector.

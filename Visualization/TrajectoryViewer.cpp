@@ -234,17 +234,7 @@ void add_capsules(const Model& model, const std::vector<bool>& has_visual,
         if (drawn || body_frame < 0) {
             continue;
         }
-        std::vector<Eigen::Vector3d> ends;
-        for (int child = 0; child < model.nv(); child++) {
-            if (model.parents()[child] == body) {
-                ends.push_back(model.joint_placements()[child].p);
-            }
-        }
-        for (const Frame& frame : model.frames()) {
-            if (frame.joint == body) {
-                ends.push_back(frame.placement.p);
-            }
-        }
+        const std::vector<Eigen::Vector3d> ends = model.segment_ends(body);
         // The capsule is given in the body frame's own coordinates.
         const Transform to_frame = model.frames()[body_frame].placement.inverse();
         bool any = false;

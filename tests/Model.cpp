@@ -212,3 +212,20 @@ BOOST_AUTO_TEST_CASE(franka_panda_matches_published_figures) {
         (model.frame("panda_hand_tcp").placement.p - Eigen::Vector3d(0, 0, 0.107 + 0.1034)).norm() <
         1e-15);
 }
+
+BOOST_AUTO_TEST_CASE(segment_ends_are_child_joints_then_welded_frames) {
+    const Model model = Model::from_urdf(kData + "tree_robot.urdf");
+    for (int body = -1; body < model.nv(); body++) {
+        const auto ends = model.segment_ends(body);
+        size_t expected = 0;
+        for (int child = 0; child < model.nv(); child++) {
+            expected += model.parents()[child] == body;
+        }
+        for (const Frame& frame : model.frames()) {
+            expected += frame.joint == body;
+        }
+        BOOST_TEST(ends.size() == expected);
+    }
+    BOOST_CHECK_THROW(model.segment_ends(model.nv()), RaptorError);
+    BOOST_CHECK_THROW(model.segment_ends(-2), RaptorError);
+}

@@ -104,17 +104,7 @@ class Reader {
 std::vector<CollisionSphere> automatic_spheres(const Model& model, double radius, double spacing) {
     std::vector<CollisionSphere> spheres;
     for (int body = 0; body < model.nv(); body++) {
-        std::vector<Eigen::Vector3d> ends;
-        for (int child = 0; child < model.nv(); child++) {
-            if (model.parents()[child] == body) {
-                ends.push_back(model.joint_placements()[child].p);
-            }
-        }
-        for (const Frame& frame : model.frames()) {
-            if (frame.joint == body) {
-                ends.push_back(frame.placement.p);
-            }
-        }
+        const std::vector<Eigen::Vector3d> ends = model.segment_ends(body);
         const std::string& link = model.body_names()[body];
         int count = 0;
         for (const Eigen::Vector3d& end : ends) {
