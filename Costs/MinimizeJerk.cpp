@@ -10,6 +10,12 @@ std::vector<TrajectorySquares::Residual> MinimizeJerk::residuals_of(
     if (!traj) {
         throw RaptorError("MinimizeJerk: trajectory is null");
     }
+    if (traj->duration_index() >= 0) {
+        // Its residuals divide by time steps fixed here; with T free they would be wrong.
+        throw RaptorError("MinimizeJerk: the trajectory " + traj->name() +
+                          " has a free duration, and the jerk's time steps are fixed at "
+                          "construction; use MinimizeDurationAndEffort (or a cost on q_dd)");
+    }
     std::vector<Residual> out;
     if (traj->N < 2) {
         throw RaptorError("MinimizeJerk: needs N >= 2 time instances, got " +

@@ -412,6 +412,11 @@ bool Optimizer::rebuild(const VecX& tspan) {
     for (size_t b = 0; b < constraints.size() && b < repair_margins_.size(); b++) {
         constraints[b]->repair_margin = repair_margins_[b];
     }
+    // The new blocks' bounds, so that their violations (the constraint table after solve) are
+    // measured against them and not against zeros.
+    for (const auto& block : constraints) {
+        block->compute_bounds();
+    }
     return true;
 }
 

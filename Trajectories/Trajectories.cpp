@@ -35,6 +35,9 @@ Eigen::VectorXd make_time_grid(double T, int N, TimeDiscretization discretizatio
         for (int i = 0; i < N; i++) {
             tspan(i) = N == 1 ? 0.0 : T * i / (N - 1);
         }
+        if (N > 1) {
+            tspan(N - 1) = T;  // T (N-1)/(N-1) can round above T (0.4 * 3 / 3)
+        }
         return tspan;
     }
     if (discretization != Chebyshev) {

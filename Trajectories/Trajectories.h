@@ -69,6 +69,10 @@ class Trajectories {
     /// order: the structural nonzeros of row j of every Jacobian. Derived from the class's
     /// layout, never from values; constraints build their sparsity patterns from it.
     virtual std::vector<int> joint_dependencies(int j) const;
+    /// The entry of z that is the duration T when T is a decision variable (TimeScaled), -1
+    /// when T is fixed. Blocks whose values depend on T other than through q, q_d, q_dd (a time
+    /// step fixed at construction) check it.
+    virtual int duration_index() const { return -1; }
 
     /// Chain rule through instance i with the block structure of the Jacobians:
     ///   out = dy_dq pq_pz(i) + dy_dv pq_d_pz(i) + dy_da pq_dd_pz(i)   (rows x varLength),

@@ -15,6 +15,12 @@ const std::vector<std::shared_ptr<Trajectories>>& checked(
         if (!members[m]) {
             throw RaptorError("TrajectoryGroup: member " + std::to_string(m) + " is null");
         }
+        if (members[m]->duration_index() >= 0) {
+            throw RaptorError("TrajectoryGroup: member " + std::to_string(m) + " (" +
+                              members[m]->name() +
+                              ") has a free duration; the group's time offsets are fixed (wrap "
+                              "the whole group in TimeScaled instead)");
+        }
         if (members[m]->Nact != members[0]->Nact) {
             throw RaptorError("TrajectoryGroup: member " + std::to_string(m) +
                               " has Nact = " + std::to_string(members[m]->Nact) +

@@ -37,7 +37,7 @@ add_test(NAME packaging
 set_tests_properties(packaging PROPERTIES PASS_REGULAR_EXPRESSION "consumer: kinova_gen3 has 7 joints")
 
 foreach(trajectory_test Trajectories Polynomial BezierCurves ArmourBezierCurves FourierCurves Plain
-        TrajectoryGroup)
+        TrajectoryGroup TimeScaled)
   raptor_add_test(${trajectory_test})
 endforeach()
 raptor_add_test(RneaDerivatives)
@@ -75,6 +75,7 @@ raptor_add_test(UserBlocks)
 
 raptor_add_test(KktSolver)
 raptor_add_test(Optimizer)
+raptor_add_test(MinimumTime)
 target_link_libraries(test_Optimizer PRIVATE kinova_trajectory_problem urdf_planner_problem)
 if(NOT RAPTOR_SANITIZE)
   # It replaces malloc to count calls, which AddressSanitizer's own malloc rules out.
@@ -125,6 +126,14 @@ add_test(NAME example_kinova_collision_avoidance_inverse_kinematics
   COMMAND kinova_collision_avoidance_inverse_kinematics --quiet)
 add_test(NAME example_kinova_minimum_torque_trajectory
   COMMAND kinova_minimum_torque_trajectory --quiet --output ${CMAKE_CURRENT_BINARY_DIR}/out_minimum_torque)
+# The fastest motion of the main scene (T free): it must solve, be feasible and pass the
+# 1000-sample check (the exit code says so); the derivative checker on a coarse grid.
+add_test(NAME example_kinova_fastest_trajectory
+  COMMAND kinova_fastest_trajectory --quiet --output ${CMAKE_CURRENT_BINARY_DIR}/out_fastest)
+add_test(NAME example_kinova_fastest_trajectory_derivatives
+  COMMAND kinova_fastest_trajectory --derivative-test --N 8 --output ${CMAKE_CURRENT_BINARY_DIR}/out_fastest_derivatives)
+set_tests_properties(example_kinova_fastest_trajectory_derivatives PROPERTIES
+  PASS_REGULAR_EXPRESSION "No errors detected by derivative checker")
 
 # The URDF planner: both task files solve (Kinova Gen3, Franka Panda), the derivative checker
 # passes on the Panda task, and bad task files give a message naming the field.
@@ -137,6 +146,14 @@ set_tests_properties(example_urdf_planner_panda PROPERTIES FIXTURES_SETUP panda_
 add_test(NAME example_urdf_planner_panda_threads
   COMMAND sh -c "$<TARGET_FILE:urdf_planner> ${TASKS}/franka_panda.yaml --quiet --threads 2 --output ${CMAKE_CURRENT_BINARY_DIR}/out_urdf_panda_threads && cmp ${CMAKE_CURRENT_BINARY_DIR}/out_urdf_panda_threads/trajectory.csv ${CMAKE_CURRENT_BINARY_DIR}/out_urdf_panda/trajectory.csv")
 set_tests_properties(example_urdf_planner_panda_threads PROPERTIES FIXTURES_REQUIRED panda_serial)
+# The fastest Panda motion (duration: free) solves and passes the 1000-sample check; the
+# derivative checker passes on it.
+add_test(NAME example_urdf_planner_panda_fastest COMMAND urdf_planner ${TASKS}/franka_panda_fastest.yaml
+  --quiet --output ${CMAKE_CURRENT_BINARY_DIR}/out_urdf_panda_fastest)
+add_test(NAME example_urdf_planner_panda_fastest_derivatives COMMAND urdf_planner
+  ${TASKS}/franka_panda_fastest.yaml --derivative-test --N 4)
+set_tests_properties(example_urdf_planner_panda_fastest_derivatives PROPERTIES
+  PASS_REGULAR_EXPRESSION "No errors detected by derivative checker")
 add_test(NAME example_urdf_planner_panda_derivatives COMMAND urdf_planner ${TASKS}/franka_panda.yaml
   --derivative-test --N 4)
 set_tests_properties(example_urdf_planner_panda_derivatives PROPERTIES
@@ -144,7 +161,9 @@ set_tests_properties(example_urdf_planner_panda_derivatives PROPERTIES
 foreach(case "missing_goal:missing_goal.yaml: goal: missing" "unknown_frame:robot.end_effector: unknown frame 'gripper_tip'"
         "wrong_size:start.q: has 6 values, expected 7" "missing_urdf:robot.urdf: missing"
         "bad_obstacle:obstacles.0..box.half_sizes: missing" "bad_trajectory_type:trajectory.type: 'spline'"
-        "goal_not_a_map:goal: expected a map" "bad_instances:trajectory.instances: 1e.300, expected a whole number")
+        "goal_not_a_map:goal: expected a map" "bad_instances:trajectory.instances: 1e.300, expected a whole number"
+        "free_duration_armour:trajectory.duration: free needs type: polynomial"
+        "bad_duration_bounds:trajectory.duration_bounds: expected .lo, hi. with 0 < lo < hi, got .2, 0.5.")
   string(REPLACE ":" ";" parts "${case}")
   list(GET parts 0 name)
   list(SUBLIST parts 1 -1 message_parts)

@@ -117,6 +117,11 @@ BOOST_AUTO_TEST_CASE(a_velocity_excess_between_instances_is_repaired) {
     BOOST_TEST(problem->fine_grid.ok);
     BOOST_TEST(problem->repair_rounds >= 1);
     BOOST_TEST(independent_ok(report));
+    // The problem is left on its last grid with every block evaluated at the solution against
+    // its bounds: the constraint table printed after a repaired solve agrees with the solve.
+    for (const auto& block : problem->constraints) {
+        BOOST_TEST(block->max_violation() <= problem->feasibility_tolerance, block->name);
+    }
 }
 
 BOOST_AUTO_TEST_CASE(where_the_grid_cannot_grow_the_bounds_are_tightened) {

@@ -5,6 +5,10 @@ namespace planner {
 
 std::shared_ptr<Trajectories> Planner::make_trajectory(int N, TimeDiscretization grid) const {
     const int n = task.model->nv();
+    if (task.free_duration) {
+        return std::make_shared<TimeScaled>(
+            std::make_shared<Polynomial>(1.0, N, n, grid, task.degree), task.duration);
+    }
     if (task.trajectory == "polynomial") {
         return std::make_shared<Polynomial>(task.duration, N, n, grid, task.degree);
     }
@@ -14,6 +18,12 @@ std::shared_ptr<Trajectories> Planner::make_trajectory(int N, TimeDiscretization
 
 std::shared_ptr<Trajectories> Planner::make_trajectory(const VecX& tspan) const {
     const int n = task.model->nv();
+    if (task.free_duration) {
+        // tspan spans [0, T] of the solution being refined: its normalized instants.
+        return std::make_shared<TimeScaled>(
+            std::make_shared<Polynomial>(TimeScaled::normalized(tspan), n, task.degree),
+            task.duration);
+    }
     if (task.trajectory == "polynomial") {
         return std::make_shared<Polynomial>(tspan, n, task.degree);
     }
@@ -35,7 +45,8 @@ VecX Planner::straight_motion() const {
         return *task.goal_q;
     }
     const int n = task.model->nv(), nb = task.degree + 1;
-    const double T = task.duration;
+    // With a free duration the path lives on [0, 1] (T = 1 in its coefficients), then T joins.
+    const double T = task.free_duration ? 1.0 : task.duration;
     VecX z = VecX::Zero(n * nb);
     for (int j = 0; j < n; j++) {
         const double d = (*task.goal_q)(j)-task.q0(j);
@@ -43,6 +54,9 @@ VecX Planner::straight_motion() const {
         z(j * nb + 3) = 10 * d / std::pow(T, 3);
         z(j * nb + 4) = -15 * d / std::pow(T, 4);
         z(j * nb + 5) = 6 * d / std::pow(T, 5);
+    }
+    if (task.free_duration) {
+        return std::static_pointer_cast<TimeScaled>(traj)->join(z, task.duration);
     }
     return z;
 }
@@ -74,20 +88,34 @@ void Planner::set_parameters(const PlannerTask& task_in) {
             add_constraint(std::make_shared<KinematicsConstraints>(
                 model, traj, task.end_effector, std::vector<int>{last}, task.goal_position,
                 task.goal_rotation, task.position_tolerance, task.rotation_tolerance));
-            // At rest at the end: q_d(T) = q_dd(T) = 0 is linear in the coefficients.
-            traj->compute(VecX::Zero(traj->varLength), true, false);
-            MatX A(2 * n, traj->varLength);
-            A << traj->pq_d_pz(last), traj->pq_dd_pz(last);
+            // At rest at the end: q_d(T) = q_dd(T) = 0 is linear in the coefficients (with a
+            // free duration: p'(1) = p''(1) = 0 in the path's, since q_d = p'/T).
+            Trajectories& path =
+                task.free_duration ? *std::static_pointer_cast<TimeScaled>(traj)->path : *traj;
+            path.compute(VecX::Zero(path.varLength), true, false);
+            MatX A = MatX::Zero(2 * n, traj->varLength);
+            A.leftCols(path.varLength) << path.pq_d_pz(last), path.pq_dd_pz(last);
             add_constraint(std::make_shared<LinearConstraints>(A, VecX::Zero(2 * n),
                                                                VecX::Zero(2 * n), "FinalRest"));
         }
-        add_cost(std::make_shared<MinimizeJerk>(traj), 1e-4);
+        if (task.free_duration) {
+            add_cost(std::make_shared<MinimizeDurationAndEffort>(dynamics, task.effort_weight));
+            z_lower = VecX::Constant(traj->varLength, -1e19);
+            z_upper = VecX::Constant(traj->varLength, 1e19);
+            z_lower(traj->duration_index()) = task.duration_lower;
+            z_upper(traj->duration_index()) = task.duration_upper;
+        } else {
+            add_cost(std::make_shared<MinimizeJerk>(traj), 1e-4);
+        }
         if (task.goal_q) {
             initial_guess = straight_motion();
         } else {
             initial_guess = VecX::Zero(traj->varLength);
             for (int j = 0; j < n; j++) {
                 initial_guess(j * (task.degree + 1)) = task.q0(j);
+            }
+            if (task.free_duration) {
+                initial_guess(traj->duration_index()) = task.duration;
             }
         }
     } else {

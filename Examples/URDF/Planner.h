@@ -13,6 +13,8 @@ namespace planner {
 ///  - polynomial: Polynomial of the task's degree; the start state as TrajectoryInitialConstraints;
 ///    the goal as TrajectoryTerminalConstraints at rest (goal q) or as KinematicsConstraints at
 ///    the last instance plus zero final velocity and acceleration (goal pose); cost 1e-4 jerk.
+///  - polynomial with duration: free: the same on TimeScaled(Polynomial on [0, 1]), T bounded by
+///    duration_bounds, cost T + effort_weight * integral |tau|^2 dt (MinimizeDurationAndEffort).
 /// Always: joint position, velocity and torque limits, and collision avoidance of the task's
 /// spheres against its obstacles with its safety margin.
 class Planner : public Optimizer {

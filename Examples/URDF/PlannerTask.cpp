@@ -1,5 +1,7 @@
 #include "PlannerTask.h"
 
+#include <algorithm>
+
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
@@ -177,10 +179,47 @@ PlannerTask read_task(const std::string& path) {
                           "'" + task.trajectory + "', expected armour or polynomial");
             }
         }
-        if (t["duration"]) {
+        if (t["duration"] && t["duration"].IsScalar() && t["duration"].Scalar() == "free") {
+            task.free_duration = true;
+            if (task.trajectory != "polynomial") {
+                read.fail("trajectory.duration",
+                          "free needs type: polynomial (ARMOUR's cost is the distance to the "
+                          "goal, not the time)");
+            }
+            if (t["duration_bounds"]) {
+                const VecX bounds =
+                    read.vector(t["duration_bounds"], "trajectory.duration_bounds", 2);
+                if (!(bounds(0) > 0) || !(bounds(1) > bounds(0))) {
+                    read.fail("trajectory.duration_bounds",
+                              "expected [lo, hi] with 0 < lo < hi, got [" + to_string(bounds(0)) +
+                                  ", " + to_string(bounds(1)) + "]");
+                }
+                task.duration_lower = bounds(0);
+                task.duration_upper = bounds(1);
+            }
+            task.duration = std::clamp(1.0, task.duration_lower, task.duration_upper);
+            if (t["duration_guess"]) {
+                task.duration = read.number(t["duration_guess"], "trajectory.duration_guess");
+                if (!(task.duration >= task.duration_lower &&
+                      task.duration <= task.duration_upper)) {
+                    read.fail("trajectory.duration_guess", "must lie within duration_bounds");
+                }
+            }
+            if (t["effort_weight"]) {
+                task.effort_weight = read.number(t["effort_weight"], "trajectory.effort_weight");
+                if (!(task.effort_weight >= 0)) {
+                    read.fail("trajectory.effort_weight", "must be >= 0");
+                }
+            }
+        } else if (t["duration"]) {
             task.duration = read.number(t["duration"], "trajectory.duration");
             if (!(task.duration > 0)) {
-                read.fail("trajectory.duration", "must be > 0");
+                read.fail("trajectory.duration", "must be > 0 (or free)");
+            }
+        }
+        for (const char* key : {"duration_bounds", "duration_guess", "effort_weight"}) {
+            if (t[key] && !task.free_duration) {
+                read.fail(std::string("trajectory.") + key, "needs duration: free");
             }
         }
         if (t["instances"]) {

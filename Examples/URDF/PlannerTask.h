@@ -21,7 +21,11 @@ struct PlannerTask {
     std::string end_effector;
 
     std::string trajectory = "armour";  // "armour" or "polynomial"
-    double duration = 1.0;
+    double duration = 1.0;              // with free_duration: the initial guess of T
+    /// trajectory.duration: free (polynomial only): T is a decision variable in
+    /// [duration_lower, duration_upper] and the cost is T + effort_weight * integral |tau|^2 dt.
+    bool free_duration = false;
+    double duration_lower = 0.1, duration_upper = 10.0, effort_weight = 0.0;
     int instances = 16;
     int degree = 7;
 

@@ -85,7 +85,10 @@ int main(int argc, char** argv) {
         const Model& model = *task.model;
         std::cout << "robot " << model.name() << " (" << task.urdf << "): " << model.nv()
                   << " joints, end effector " << task.end_effector << "\n"
-                  << task.trajectory << " trajectory, T = " << task.duration
+                  << task.trajectory << " trajectory, T = "
+                  << (task.free_duration ? "free in [" + to_string(task.duration_lower) + ", " +
+                                               to_string(task.duration_upper) + "]"
+                                         : to_string(task.duration))
                   << " s, N = " << task.instances << ", " << problem->traj->varLength
                   << " variables, " << problem->num_constraints() << " constraints, "
                   << task.spheres.size() << " collision spheres, "
@@ -100,6 +103,11 @@ int main(int argc, char** argv) {
         settings.derivative_test_perturbation = perturbation;
         // Solve, verify on a 1000-sample grid and repair (RepairSettings; --no-repair: off).
         repair.enabled = repair.enabled && !derivative_test;
+        if (task.free_duration) {
+            // A minimum-time motion rides its limits over whole stretches: the fine-grid repair
+            // needs more rounds than for a fixed duration.
+            repair.max_rounds = std::max(repair.max_rounds, 10);
+        }
         const Ipopt::ApplicationReturnStatus status = problem->solve(settings, repair);
         if (examples::report_setup_failure(status)) {
             return 1;
@@ -108,7 +116,15 @@ int main(int argc, char** argv) {
             return 0;
         }
         examples::print_solve_summary(*problem, status);
+        if (task.free_duration) {
+            std::cout << "duration T = " << problem->solution(problem->traj->duration_index())
+                      << " s\n";
+        }
         problem->summarize_constraints();
+        if (task.free_duration) {
+            std::cout << "active limits (the rows that set T):\n";
+            examples::print_active_rows(*problem);
+        }
         problem->print_fine_grid_verdict();
 
         const std::string folder = output.empty() ? task.output : output;

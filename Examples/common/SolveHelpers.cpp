@@ -66,6 +66,41 @@ double print_clearance(CollisionAvoidance& collision, const VecX& z, const std::
     return clearance;
 }
 
+int print_active_rows(const Optimizer& problem, double tolerance, int shown) {
+    int total = 0;
+    for (const auto& block : problem.constraints) {
+        std::vector<std::string> active;
+        for (int k = 0; k < block->m; k++) {
+            const double lb = block->g_lb(k), ub = block->g_ub(k), g = block->g(k);
+            if (lb == ub) {
+                continue;  // an equality row is always at its bound
+            }
+            const bool at_lower = std::isfinite(lb) && g - lb <= tolerance * (1 + std::abs(lb));
+            const bool at_upper = std::isfinite(ub) && ub - g <= tolerance * (1 + std::abs(ub));
+            if (at_lower || at_upper) {
+                active.push_back(block->row_description(k) +
+                                 (at_upper ? " at upper" : " at lower"));
+            }
+        }
+        if (active.empty()) {
+            continue;
+        }
+        total += static_cast<int>(active.size());
+        std::cout << "  " << block->name << ": " << active.size() << " of " << block->m
+                  << " rows at a bound\n";
+        for (int r = 0; r < static_cast<int>(active.size()) && r < shown; r++) {
+            std::cout << "    " << active[r] << "\n";
+        }
+        if (static_cast<int>(active.size()) > shown) {
+            std::cout << "    ... and " << active.size() - shown << " more\n";
+        }
+    }
+    if (total == 0) {
+        std::cout << "  no inequality row at a bound\n";
+    }
+    return total;
+}
+
 bool fine_grid_ok(const FineGridReport& report) {
     // Between the optimization's instances the spheres may come closer than the safety margin,
     // but must not touch an obstacle; limits must hold to the solver's tolerance.

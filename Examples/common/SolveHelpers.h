@@ -38,6 +38,11 @@ void print_solve_summary(const Optimizer& problem, Ipopt::ApplicationReturnStatu
 /// Prints and returns the smallest sphere clearance of a motion z (negative: it collides).
 double print_clearance(CollisionAvoidance& collision, const VecX& z, const std::string& what);
 
+/// The inequality rows that sit at a bound at the problem's last evaluation (within
+/// tolerance (1 + |bound|)), block by block: how many, and the first `shown` of them (which
+/// limit is active where). Equality blocks are skipped. Returns the number of active rows.
+int print_active_rows(const Optimizer& problem, double tolerance = 1e-4, int shown = 6);
+
 /// Limits hold to 1e-6 on the fine grid and, when obstacles were checked, every clearance is
 /// >= 0. Prints the verdict.
 bool fine_grid_ok(const FineGridReport& report);

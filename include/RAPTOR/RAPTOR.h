@@ -31,6 +31,7 @@
 #include "VelocityLimits.h"
 
 #include "Costs.h"
+#include "MinimizeDuration.h"
 #include "MinimizeInitialAcceleration.h"
 #include "MinimizeInitialVelocity.h"
 #include "MinimizeJerk.h"
@@ -42,17 +43,18 @@
 #include "TrajectorySquares.h"
 
 #include "IpoptSetup.h"
-#include "MeshFiles.h"
-#include "TrajectoryViewer.h"
 #include "KktSolver.h"
 #include "Ma27Adapter.h"
+#include "MeshFiles.h"
 #include "Optimizer.h"
+#include "TrajectoryViewer.h"
 
 #include "ArmourBezierCurves.h"
 #include "BezierCurves.h"
 #include "FourierCurves.h"
 #include "Plain.h"
 #include "Polynomial.h"
+#include "TimeScaled.h"
 #include "Trajectories.h"
 #include "TrajectoryGroup.h"
 
