@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <iostream>
 #include <limits>
 #include <map>
 #include <mutex>
@@ -96,7 +97,8 @@ class UrdfModel {
 /// Walks the urdfdom tree, validates it and fills a Model.
 class ModelBuilder {
   public:
-    explicit ModelBuilder(const std::string& path) : path_(path) {}
+    ModelBuilder(const std::string& path, const ModelOptions& options)
+        : path_(path), options_(options) {}
 
     Model build() {
         UrdfModel urdf;
@@ -107,6 +109,7 @@ class ModelBuilder {
         for (const auto& [name, link] : urdf->links_) {
             check_inertial(*link);
         }
+        resolve_locks(*urdf);
         for (const auto& [name, joint] : urdf->joints_) {
             check_joint(*joint);
         }
@@ -118,6 +121,141 @@ class ModelBuilder {
   private:
     [[noreturn]] void fail(const std::string& reason) const {
         throw RaptorError(path_ + ": " + reason);
+    }
+
+    void warn(const std::string& message) {
+        model_.warnings_.push_back(message);
+        std::cerr << "RAPTOR warning: " << path_ << ": " << message << "\n";
+    }
+
+    /// The values of the locked joints: the options' (checked), then the mimics of locked
+    /// joints, through chains (a mimic of a mimic), until nothing changes.
+    void resolve_locks(const urdf::ModelInterface& urdf) {
+        for (const auto& [name, value] : options_.locked_joints) {
+            const auto it = urdf.joints_.find(name);
+            if (it == urdf.joints_.end()) {
+                fail("locked_joints: unknown joint '" + name + "'");
+            }
+            if (it->second->type == urdf::Joint::FIXED) {
+                fail("locked_joints: joint '" + name + "' is fixed already");
+            }
+            check_lock_value(*it->second, value, "locked_joints");
+            locked_[name] = value;
+        }
+        for (bool changed = true; changed;) {
+            changed = false;
+            for (const auto& [name, joint] : urdf.joints_) {
+                if (!joint->mimic || joint->type == urdf::Joint::FIXED) {
+                    continue;
+                }
+                const auto master = locked_.find(joint->mimic->joint_name);
+                if (master == locked_.end() || locked_.count(name) > 0) {
+                    continue;
+                }
+                const double value =
+                    joint->mimic->multiplier * master->second + joint->mimic->offset;
+                check_lock_value(*joint, value,
+                                 "locked_joints: '" + name + "' mimics '" + master->first +
+                                     "' (q = " + to_string(joint->mimic->multiplier) + " * " +
+                                     to_string(master->second) + " + " +
+                                     to_string(joint->mimic->offset) + ")");
+                locked_[name] = value;
+                changed = true;
+            }
+        }
+        for (const auto& [name, value] : locked_) {
+            const urdf::Joint& joint = *urdf.joints_.at(name);
+            if (joint.mimic && locked_.count(joint.mimic->joint_name) == 0) {
+                fail("locked_joints: '" + name + "' mimics '" + joint.mimic->joint_name +
+                     "', which is not locked: lock '" + joint.mimic->joint_name +
+                     "' instead (its mimics follow)");
+            }
+        }
+        model_.locked_joints_ = locked_;
+    }
+
+    void check_lock_value(const urdf::Joint& joint, double value, const std::string& where) const {
+        if (!std::isfinite(value)) {
+            fail(where + ": joint '" + joint.name + "' locked at a non-finite value");
+        }
+        if (joint.type != urdf::Joint::CONTINUOUS && joint.limits &&
+            (value < joint.limits->lower || value > joint.limits->upper)) {
+            fail(where + ": joint '" + joint.name + "' locked at " + to_string(value) +
+                 ", outside its limits [" + to_string(joint.limits->lower) + ", " +
+                 to_string(joint.limits->upper) + "]");
+        }
+    }
+
+    /// The pose a locked joint welds its child at: the joint's motion by `value` after its
+    /// origin.
+    static Transform locked_motion(const urdf::Joint& joint, double value) {
+        const Eigen::Vector3d axis =
+            Eigen::Vector3d(joint.axis.x, joint.axis.y, joint.axis.z).normalized();
+        if (joint.type == urdf::Joint::PRISMATIC) {
+            return Transform(Eigen::Matrix3d::Identity(), axis * value);
+        }
+        return Transform(Eigen::AngleAxisd(value, axis).toRotationMatrix(),
+                         Eigen::Vector3d::Zero());
+    }
+
+    /// The link's <collision> elements, on frame `frame`.
+    void add_collisions(const urdf::Link& link, int frame) {
+        std::vector<urdf::CollisionSharedPtr> elements = link.collision_array;
+        if (elements.empty() && link.collision) {
+            elements.push_back(link.collision);
+        }
+        for (const auto& element : elements) {
+            if (!element || !element->geometry) {
+                continue;
+            }
+            const std::string where = "link '" + link.name + "': collision ";
+            if (!finite_pose(element->origin)) {
+                fail(where + "origin holds a non-finite value");
+            }
+            CollisionShape shape;
+            shape.frame = frame;
+            shape.origin = to_transform(element->origin);
+            const urdf::Geometry& g = *element->geometry;
+            switch (g.type) {
+                case urdf::Geometry::SPHERE:
+                    shape.type = CollisionShape::Type::Sphere;
+                    shape.size.x() = static_cast<const urdf::Sphere&>(g).radius;
+                    break;
+                case urdf::Geometry::BOX: {
+                    const urdf::Vector3& d = static_cast<const urdf::Box&>(g).dim;
+                    shape.type = CollisionShape::Type::Box;
+                    shape.size = Eigen::Vector3d(d.x, d.y, d.z);
+                    break;
+                }
+                case urdf::Geometry::CYLINDER: {
+                    const auto& c = static_cast<const urdf::Cylinder&>(g);
+                    shape.type = CollisionShape::Type::Cylinder;
+                    shape.size = Eigen::Vector3d(c.radius, c.length, 0.0);
+                    break;
+                }
+                case urdf::Geometry::MESH: {
+                    const auto& m = static_cast<const urdf::Mesh&>(g);
+                    shape.type = CollisionShape::Type::Mesh;
+                    shape.size = Eigen::Vector3d(m.scale.x, m.scale.y, m.scale.z);
+                    shape.mesh_uri = m.filename;
+                    break;
+                }
+                default:
+                    fail(where + "has an unknown geometry type");
+            }
+            const int dims = shape.type == CollisionShape::Type::Sphere     ? 1
+                             : shape.type == CollisionShape::Type::Cylinder ? 2
+                                                                            : 3;
+            for (int k = 0; k < dims; k++) {
+                if (!std::isfinite(shape.size(k)) ||
+                    (shape.type != CollisionShape::Type::Mesh && !(shape.size(k) > 0.0))) {
+                    fail(where + "geometry needs finite sizes > 0, got (" +
+                         to_string(shape.size(0)) + ", " + to_string(shape.size(1)) + ", " +
+                         to_string(shape.size(2)) + ")");
+                }
+            }
+            model_.collision_shapes_.push_back(shape);
+        }
     }
 
     void parse(UrdfModel& urdf) {
@@ -232,7 +370,7 @@ class ModelBuilder {
         }
     }
 
-    void check_inertial(const urdf::Link& link) const {
+    void check_inertial(const urdf::Link& link) {
         if (!link.inertial) {
             return;
         }
@@ -259,20 +397,40 @@ class ModelBuilder {
         const Eigen::Vector3d moments =
             Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(I).eigenvalues();
         const double tol = 1e-9 * scale;
-        if (moments.minCoeff() < -tol) {
-            fail(where + "inertia is not positive semi-definite (smallest principal moment " +
-                 RAPTOR::to_string(moments.minCoeff()) + ")");
-        }
-        for (int k = 0; k < 3; k++) {
-            if (moments(k) > moments((k + 1) % 3) + moments((k + 2) % 3) + tol) {
-                fail(where + "inertia breaks the triangle inequality (principal moments " +
-                     RAPTOR::to_string(moments(0)) + ", " + RAPTOR::to_string(moments(1)) + ", " +
-                     RAPTOR::to_string(moments(2)) + ")");
+        // With accept_inconsistent_inertia, violations up to inertia_tolerance of the largest
+        // moment are warnings; larger ones are refused as in the strict mode.
+        const double lenient = options_.accept_inconsistent_inertia
+                                   ? options_.inertia_tolerance * moments.cwiseAbs().maxCoeff()
+                                   : 0.0;
+        const auto report = [&](double violation, const std::string& what) {
+            if (violation <= tol) {
+                return;
             }
+            if (violation <= lenient + tol) {
+                warn(where + what + " by " + RAPTOR::to_string(violation) +
+                     ", accepted (ModelOptions::accept_inconsistent_inertia)");
+                return;
+            }
+            fail(where + what +
+                 (options_.accept_inconsistent_inertia
+                      ? " by " + RAPTOR::to_string(violation) +
+                            ", more than inertia_tolerance allows"
+                      : std::string(" (ModelOptions::accept_inconsistent_inertia accepts small "
+                                    "violations with a warning)")));
+        };
+        report(-moments.minCoeff(),
+               "inertia is not positive semi-definite (smallest principal "
+               "moment " +
+                   RAPTOR::to_string(moments.minCoeff()) + ")");
+        for (int k = 0; k < 3; k++) {
+            report(moments(k) - moments((k + 1) % 3) - moments((k + 2) % 3),
+                   "inertia breaks the triangle inequality (principal moments " +
+                       RAPTOR::to_string(moments(0)) + ", " + RAPTOR::to_string(moments(1)) + ", " +
+                       RAPTOR::to_string(moments(2)) + ")");
         }
     }
 
-    void check_joint(const urdf::Joint& joint) const {
+    void check_joint(const urdf::Joint& joint) {
         const std::string where = "joint '" + joint.name + "': ";
         switch (joint.type) {
             case urdf::Joint::REVOLUTE:
@@ -291,8 +449,14 @@ class ModelBuilder {
             default:
                 fail(where + "unknown joint type");
         }
-        if (joint.mimic) {
-            fail(where + "mimic joints are not supported");
+        if (joint.mimic && joint.type == urdf::Joint::FIXED) {
+            warn(where + "<mimic> on a fixed joint means nothing; ignored");
+        } else if (joint.mimic && locked_.count(joint.name) == 0) {
+            fail(where + "mimics '" + joint.mimic->joint_name +
+                 "': mimic joints are not supported as degrees of freedom yet; lock '" +
+                 joint.mimic->joint_name +
+                 "' (ModelOptions::locked_joints, robot.locked_joints in a planner task) and "
+                 "its mimics are locked with it");
         }
         if (!finite_pose(joint.parent_to_joint_origin_transform)) {
             fail(where + "origin holds a non-finite value");
@@ -340,6 +504,7 @@ class ModelBuilder {
     void add_link(const urdf::ModelInterface& urdf, const urdf::Link& link, int body,
                   const Transform& X_body_link) {
         model_.frames_.push_back(Frame{link.name, body, X_body_link});
+        add_collisions(link, static_cast<int>(model_.frames_.size()) - 1);
         if (link.inertial && link.inertial->mass > 0.0) {
             const urdf::Inertial& in = *link.inertial;
             RigidBodyInertia local;
@@ -362,6 +527,11 @@ class ModelBuilder {
                 X_body_link * to_transform(joint->parent_to_joint_origin_transform);
             if (joint->type == urdf::Joint::FIXED) {
                 add_link(urdf, *child, body, X_body_joint);
+                continue;
+            }
+            const auto locked = locked_.find(joint->name);
+            if (locked != locked_.end()) {
+                add_link(urdf, *child, body, X_body_joint * locked_motion(*joint, locked->second));
                 continue;
             }
             const int index = static_cast<int>(joint_names_.size());
@@ -422,6 +592,8 @@ class ModelBuilder {
     }
 
     std::string path_;
+    ModelOptions options_;
+    std::map<std::string, double> locked_;
     Model model_;
     std::vector<std::string> joint_names_, body_names_;
     std::vector<int> parents_;
@@ -433,7 +605,16 @@ class ModelBuilder {
 };
 
 Model Model::from_urdf(const std::string& path) {
-    return ModelBuilder(path).build();
+    return ModelBuilder(path, ModelOptions()).build();
+}
+
+Model Model::from_urdf(const std::string& path, const ModelOptions& options) {
+    if (!(options.inertia_tolerance >= 0.0) || !std::isfinite(options.inertia_tolerance)) {
+        throw RaptorError(path + ": ModelOptions::inertia_tolerance = " +
+                          RAPTOR::to_string(options.inertia_tolerance) +
+                          ", expected a finite value >= 0");
+    }
+    return ModelBuilder(path, options).build();
 }
 
 int Model::frame_id(const std::string& frame_name) const {

@@ -2,6 +2,7 @@
 #define RAPTOR_MODEL_H
 
 #include <Eigen/Dense>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,36 @@ struct Frame {
     Transform placement;
 };
 
+/// How Model::from_urdf reads a file (the one-argument call uses the defaults).
+struct ModelOptions {
+    /// Movable joints welded at a value (rad or m), like fixed joints: the body's inertia is
+    /// merged into its parent, its frames are kept, it is no longer a degree of freedom
+    /// ({"panda_finger_joint1": 0.04} plans the arm alone). Locking a joint also locks every
+    /// joint that mimics it (q = multiplier * value + offset, through chains of mimics). An
+    /// unknown or fixed joint, a non-finite value or one outside the joint's limits is a
+    /// RaptorError naming the joint and the file.
+    std::map<std::string, double> locked_joints;
+    /// Accept inertias that are physically inconsistent by at most inertia_tolerance (a
+    /// principal moment above the sum of the other two, or below zero, by up to that fraction of
+    /// the largest moment), with a warning naming the link (printed on stderr and kept in
+    /// Model::warnings()), instead of refusing them. KDL and Pinocchio accept such files; strict
+    /// is the default. Negative masses and larger violations are refused either way.
+    bool accept_inconsistent_inertia = false;
+    double inertia_tolerance = 0.1;
+};
+
+/// A <collision> element of the URDF, on the frame of its link (Model::frames()).
+struct CollisionShape {
+    enum class Type { Sphere, Box, Cylinder, Mesh };
+    Type type = Type::Sphere;
+    int frame = 0;     // index into Model::frames()
+    Transform origin;  // the element's <origin> in the link frame
+    /// Sphere: (radius, 0, 0); Box: the full sizes (x, y, z); Cylinder: (radius, length, 0),
+    /// its axis along the origin's z; Mesh: the <mesh scale> (1, 1, 1 when absent).
+    Eigen::Vector3d size = Eigen::Vector3d::Zero();
+    std::string mesh_uri;  // Mesh only: the filename attribute as written
+};
+
 /// An immutable kinematic-tree description of a robot arm, read from a URDF.
 ///
 /// Joint i (0 <= i < nv) is the i-th movable joint in depth-first tree order (siblings in
@@ -43,6 +74,10 @@ class Model {
     /// holds physically impossible values (negative mass, inertia that is not positive
     /// semi-definite or breaks the triangle inequality, lower limit above upper, NaN).
     static Model from_urdf(const std::string& path);
+    /// ... with locked joints and the inertia check's leniency (ModelOptions). A joint with a
+    /// <mimic> tag is refused unless it is locked (mimic joints are not degrees of freedom
+    /// RAPTOR models yet); on a fixed joint the tag means nothing and is ignored with a warning.
+    static Model from_urdf(const std::string& path, const ModelOptions& options);
 
     int nq() const { return nv_; }
     int nv() const { return nv_; }
@@ -90,6 +125,16 @@ class Model {
     /// Index of a movable joint by name; throws RaptorError when unknown.
     int joint_id(const std::string& joint_name) const;
 
+    /// The URDF's <collision> elements, link by link in tree order (Constraints'
+    /// collision_spheres_from_urdf covers them with spheres).
+    const std::vector<CollisionShape>& collision_shapes() const { return collision_shapes_; }
+    /// The joints welded at load (ModelOptions::locked_joints and the mimics they locked), with
+    /// their values.
+    const std::map<std::string, double>& locked_joints() const { return locked_joints_; }
+    /// What the load accepted but a user should know (an ignored mimic tag on a fixed joint, an
+    /// inconsistent inertia accepted by ModelOptions); each was also printed on stderr.
+    const std::vector<std::string>& warnings() const { return warnings_; }
+
     /// Total mass of all bodies, the base included.
     double total_mass() const;
 
@@ -125,6 +170,9 @@ class Model {
     VecX damping_, friction_, armature_;
     Eigen::Vector3d gravity_ = Eigen::Vector3d(0.0, 0.0, -9.81);
     std::vector<Frame> frames_;
+    std::vector<CollisionShape> collision_shapes_;
+    std::map<std::string, double> locked_joints_;
+    std::vector<std::string> warnings_;
 
     friend class ModelBuilder;
 };

@@ -16,6 +16,7 @@ function(raptor_add_test name)
 endfunction()
 
 raptor_add_test(Model)
+raptor_add_test(ModelOptions)
 raptor_add_test(Spatial)
 
 # The example must keep running: it is the README's first command until the optimizer lands.
@@ -70,6 +71,7 @@ foreach(constraint_test KinematicsConstraints CollisionAvoidance TrajectoryTermi
   raptor_add_test(${constraint_test})
 endforeach()
 raptor_add_test(KinovaCollisionSpheres)
+raptor_add_test(CollisionGeometry)
 raptor_add_test(Costs)
 raptor_add_test(UserBlocks)
 
@@ -154,6 +156,10 @@ add_test(NAME example_urdf_planner_panda_fastest_derivatives COMMAND urdf_planne
   ${TASKS}/franka_panda_fastest.yaml --derivative-test --N 4)
 set_tests_properties(example_urdf_planner_panda_fastest_derivatives PROPERTIES
   PASS_REGULAR_EXPRESSION "No errors detected by derivative checker")
+# The Panda described with a mimic gripper and collision primitives: fingers locked, spheres from
+# the URDF's <collision> elements; it solves and passes the 1000-sample check.
+add_test(NAME example_urdf_planner_panda_gripper COMMAND urdf_planner ${TASKS}/franka_panda_gripper.yaml
+  --quiet --output ${CMAKE_CURRENT_BINARY_DIR}/out_urdf_panda_gripper)
 add_test(NAME example_urdf_planner_panda_derivatives COMMAND urdf_planner ${TASKS}/franka_panda.yaml
   --derivative-test --N 4)
 set_tests_properties(example_urdf_planner_panda_derivatives PROPERTIES
@@ -163,7 +169,9 @@ foreach(case "missing_goal:missing_goal.yaml: goal: missing" "unknown_frame:robo
         "bad_obstacle:obstacles.0..box.half_sizes: missing" "bad_trajectory_type:trajectory.type: 'spline'"
         "goal_not_a_map:goal: expected a map" "bad_instances:trajectory.instances: 1e.300, expected a whole number"
         "free_duration_armour:trajectory.duration: free needs type: polynomial"
-        "bad_duration_bounds:trajectory.duration_bounds: expected .lo, hi. with 0 < lo < hi, got .2, 0.5.")
+        "bad_duration_bounds:trajectory.duration_bounds: expected .lo, hi. with 0 < lo < hi, got .2, 0.5."
+        "unknown_locked_joint:robot.locked_joints: .*panda_mimic.urdf: locked_joints: unknown joint 'panda_finger_joint3'"
+        "mimic_not_locked:robot.urdf: .*joint 'panda_finger_joint2': mimics 'panda_finger_joint1': mimic joints are not supported as degrees of freedom yet. lock 'panda_finger_joint1'")
   string(REPLACE ":" ";" parts "${case}")
   list(GET parts 0 name)
   list(SUBLIST parts 1 -1 message_parts)

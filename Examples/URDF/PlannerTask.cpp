@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "CollisionGeometry.h"
 #include "Spatial.h"
 
 namespace RAPTOR {
@@ -104,26 +105,7 @@ class Reader {
 }  // namespace
 
 std::vector<CollisionSphere> automatic_spheres(const Model& model, double radius, double spacing) {
-    std::vector<CollisionSphere> spheres;
-    for (int body = 0; body < model.nv(); body++) {
-        const std::vector<Eigen::Vector3d> ends = model.segment_ends(body);
-        const std::string& link = model.body_names()[body];
-        int count = 0;
-        for (const Eigen::Vector3d& end : ends) {
-            if (end.norm() < 1e-6) {
-                continue;
-            }
-            const int n = static_cast<int>(std::ceil(end.norm() / spacing)) + 1;
-            for (int k = count == 0 ? 0 : 1; k < n; k++) {  // the origin sphere once per body
-                spheres.push_back({link, end * (static_cast<double>(k) / (n - 1)), radius,
-                                   link + "_" + std::to_string(count++)});
-            }
-        }
-        if (count == 0) {
-            spheres.push_back({link, Eigen::Vector3d::Zero(), radius, link + "_0"});
-        }
-    }
-    return spheres;
+    return segment_spheres(model, radius, spacing);
 }
 
 namespace {
@@ -155,10 +137,31 @@ PlannerTask read_task(const std::string& path) {
     } else {
         task.urdf = (std::filesystem::path(path).parent_path() / urdf).string();
     }
+    ModelOptions options;
+    if (const YAML::Node locked = read.section(robot, "locked_joints", "robot.locked_joints")) {
+        for (const auto& entry : locked) {
+            const std::string name = read.text(entry.first, "robot.locked_joints");
+            options.locked_joints[name] = read.number(entry.second, "robot.locked_joints." + name);
+        }
+    }
+    if (robot.IsMap() && robot["accept_inconsistent_inertia"]) {
+        try {
+            options.accept_inconsistent_inertia = robot["accept_inconsistent_inertia"].as<bool>();
+        } catch (const YAML::Exception&) {
+            read.fail("robot.accept_inconsistent_inertia", "expected true or false");
+        }
+    }
+    if (robot.IsMap() && robot["inertia_tolerance"]) {
+        options.inertia_tolerance =
+            read.number(robot["inertia_tolerance"], "robot.inertia_tolerance");
+    }
     try {
-        task.model = std::make_shared<const Model>(Model::from_urdf(task.urdf));
+        task.model = std::make_shared<const Model>(Model::from_urdf(task.urdf, options));
     } catch (const RaptorError& e) {
-        read.fail("robot.urdf", e.what());
+        const std::string message = e.what();
+        read.fail(message.find("locked_joints:") != std::string::npos ? "robot.locked_joints"
+                                                                      : "robot.urdf",
+                  message);
     }
     const Model& model = *task.model;
     const int n = model.nv();
@@ -346,7 +349,54 @@ PlannerTask read_task(const std::string& path) {
     double radius = 0.06, spacing = 0.08;
     if (root["collision_spheres"]) {
         const YAML::Node cs = root["collision_spheres"];
-        if (cs.IsMap()) {
+        const bool from_urdf =
+            (cs.IsScalar() && cs.Scalar() == "from_urdf") || (cs.IsMap() && cs["from_urdf"]);
+        if (from_urdf) {
+            SphereCoverSettings settings;
+            const YAML::Node options_node = cs.IsMap() ? cs["from_urdf"] : YAML::Node();
+            if (options_node && !options_node.IsNull() && !options_node.IsMap()) {
+                read.fail("collision_spheres.from_urdf",
+                          "expected a map {max_excess, max_spheres, package_dirs}");
+            }
+            if (options_node && options_node.IsMap()) {
+                if (options_node["max_excess"]) {
+                    settings.max_excess = read.number(options_node["max_excess"],
+                                                      "collision_spheres.from_urdf.max_excess");
+                    if (!(settings.max_excess > 0)) {
+                        read.fail("collision_spheres.from_urdf.max_excess", "must be > 0");
+                    }
+                }
+                if (options_node["max_spheres"]) {
+                    settings.max_spheres_per_shape =
+                        read.integer(options_node["max_spheres"],
+                                     "collision_spheres.from_urdf.max_spheres", 1, 100000);
+                }
+                if (const YAML::Node dirs = options_node["package_dirs"]) {
+                    if (!dirs.IsSequence()) {
+                        read.fail("collision_spheres.from_urdf.package_dirs",
+                                  "expected a list of folders");
+                    }
+                    for (size_t k = 0; k < dirs.size(); k++) {
+                        const std::string dir =
+                            read.text(dirs[k], "collision_spheres.from_urdf.package_dirs[" +
+                                                   std::to_string(k) + "]");
+                        // Relative folders are relative to the task file.
+                        settings.package_dirs.push_back(
+                            std::filesystem::path(dir).is_absolute()
+                                ? dir
+                                : (std::filesystem::path(path).parent_path() / dir).string());
+                    }
+                }
+            }
+            settings.fallback_radius = radius;
+            settings.fallback_spacing = spacing;
+            task.spheres = collision_spheres_from_urdf(model, settings).spheres;
+            if (task.spheres.empty()) {
+                read.fail("collision_spheres", "from_urdf: " + task.urdf +
+                                                   " has no <collision> element on a moving "
+                                                   "link");
+            }
+        } else if (cs.IsMap()) {
             if (cs["radius"]) {
                 radius = read.number(cs["radius"], "collision_spheres.radius");
             }
@@ -375,7 +425,8 @@ PlannerTask read_task(const std::string& path) {
                 task.spheres.push_back(s);
             }
         } else {
-            read.fail("collision_spheres", "expected {radius, spacing} or a list of spheres");
+            read.fail("collision_spheres",
+                      "expected {radius, spacing}, a list of spheres or from_urdf");
         }
     }
     if (!(radius > 0) || !(spacing >= 1e-3)) {

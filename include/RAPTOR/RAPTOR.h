@@ -20,6 +20,7 @@
 
 #include "AccelerationLimits.h"
 #include "CollisionAvoidance.h"
+#include "CollisionGeometry.h"
 #include "Constraints.h"
 #include "JointLimits.h"
 #include "KinematicsConstraints.h"

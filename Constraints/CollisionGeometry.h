@@ -1,0 +1,78 @@
+#ifndef RAPTOR_COLLISION_GEOMETRY_H
+#define RAPTOR_COLLISION_GEOMETRY_H
+
+#include <string>
+#include <vector>
+
+#include "CollisionAvoidance.h"
+#include "Model.h"
+
+namespace RAPTOR {
+
+/// A sphere in a shape's own coordinates.
+struct LocalSphere {
+    Eigen::Vector3d center = Eigen::Vector3d::Zero();
+    double radius = 0.0;
+};
+
+/// Spheres whose union contains the box of the given full sizes (centred at the origin, axes
+/// along x, y, z): the box is cut into n_x n_y n_z equal cells and each cell gets its
+/// circumscribed sphere (radius |h|, h the cell's half sizes). The union reaches at most
+/// |h| - min(h) beyond the box (*excess; the farthest point is along the thinnest cell axis).
+/// The cells are refined along the longest cell side until the excess is <= max_excess or
+/// max_count spheres are used (then the excess is what that many achieve).
+std::vector<LocalSphere> cover_box(const Eigen::Vector3d& size, double max_excess, int max_count,
+                                   double* excess);
+
+/// Spheres along the axis (z) of a cylinder of the given radius r and length L (centred at the
+/// origin): n spheres at the centres of n equal slices of length d = L / n, radius
+/// R = sqrt(r^2 + d^2 / 4), which contain their slice. The union reaches R - r beyond the side
+/// and R - d/2 beyond the end caps: *excess = max of the two, which is smallest (r (sqrt 2 - 1),
+/// 0.414 r) at d = 2 r. n is the smallest count with excess <= max_excess, else the count
+/// (<= max_count) with the smallest excess.
+std::vector<LocalSphere> cover_cylinder(double radius, double length, double max_excess,
+                                        int max_count, double* excess);
+
+/// Spheres along each body's segments, as the planner's automatic spheres: from the body's
+/// frame origin to each child joint and welded frame origin (Model::segment_ends), at most
+/// `spacing` apart, all of `radius`; a body with no segment gets one sphere at its origin.
+/// body = -2: every moving body; otherwise that body (a joint index) only.
+std::vector<CollisionSphere> segment_spheres(const Model& model, double radius, double spacing,
+                                             int body = -2);
+
+struct SphereCoverSettings {
+    /// m: how far the spheres may reach beyond a primitive (spheres are exact).
+    double max_excess = 0.03;
+    /// At most this many spheres per shape; when more would be needed the excess grows (and is
+    /// reported in SphereCover::shape_excess and a warning).
+    int max_spheres_per_shape = 32;
+    /// Folders for package://NAME/... mesh URIs, before ROS_PACKAGE_PATH (resolve_mesh_uri).
+    std::vector<std::string> package_dirs;
+    /// Shapes on the fixed base give constant rows; they are skipped unless asked for.
+    bool include_base = false;
+    /// Segment spheres (segment_spheres) for a body one of whose meshes cannot be read.
+    double fallback_radius = 0.05, fallback_spacing = 0.08;
+};
+
+struct SphereCover {
+    std::vector<CollisionSphere> spheres;
+    /// Per Model::collision_shapes() entry: how far its spheres reach beyond it at most (0 for
+    /// a sphere, the AABB's excess for a mesh: relative to its bounding box); -1 when it got
+    /// no spheres (on the base, or a mesh that could not be read).
+    std::vector<double> shape_excess;
+    std::vector<std::string> warnings;
+};
+
+/// The collision spheres of a model from its URDF <collision> elements
+/// (Model::collision_shapes()): <sphere> exactly; <box> and <cylinder> by cover_box and
+/// cover_cylinder; <mesh> by cover_box of the axis-aligned bounding box of its vertices (binary
+/// or ASCII STL, with the URDF's scale) when the URI resolves and the file reads, otherwise a
+/// warning naming the link and the URI and the body's segment spheres. Each sphere sits on the
+/// frame of its link; names are "<link>_c<k>". A moving body without any <collision> gets no
+/// sphere (the warnings list them). Warnings are also printed on stderr.
+SphereCover collision_spheres_from_urdf(
+    const Model& model, const SphereCoverSettings& settings = SphereCoverSettings());
+
+}  // namespace RAPTOR
+
+#endif
