@@ -130,7 +130,9 @@ SphereCover collision_spheres_from_urdf(const Model& model, const SphereCoverSet
     SphereCover cover;
     const auto warn = [&](const std::string& message) {
         cover.warnings.push_back(message);
-        std::cerr << "RAPTOR warning: " << model.source() << ": " << message << "\n";
+        if (settings.print_warnings) {
+            std::cerr << "RAPTOR warning: " << model.source() << ": " << message << "\n";
+        }
     };
     std::set<int> fallback_bodies, covered_bodies;
     std::vector<int> counts(model.frames().size(), 0);

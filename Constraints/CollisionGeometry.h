@@ -52,6 +52,8 @@ struct SphereCoverSettings {
     bool include_base = false;
     /// Segment spheres (segment_spheres) for a body one of whose meshes cannot be read.
     double fallback_radius = 0.05, fallback_spacing = 0.08;
+    /// Print each warning on stderr as well (they are always in SphereCover::warnings).
+    bool print_warnings = true;
 };
 
 struct SphereCover {

@@ -125,7 +125,9 @@ class ModelBuilder {
 
     void warn(const std::string& message) {
         model_.warnings_.push_back(message);
-        std::cerr << "RAPTOR warning: " << path_ << ": " << message << "\n";
+        if (options_.print_warnings) {
+            std::cerr << "RAPTOR warning: " << path_ << ": " << message << "\n";
+        }
     }
 
     /// The values of the locked joints: the options' (checked), then the mimics of locked

@@ -43,6 +43,8 @@ struct ModelOptions {
     /// is the default. Negative masses and larger violations are refused either way.
     bool accept_inconsistent_inertia = false;
     double inertia_tolerance = 0.1;
+    /// Print each warning on stderr as well (they are always kept in Model::warnings()).
+    bool print_warnings = true;
 };
 
 /// A <collision> element of the URDF, on the frame of its link (Model::frames()).

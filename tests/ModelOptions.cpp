@@ -296,3 +296,15 @@ BOOST_AUTO_TEST_CASE(the_project_panda_with_a_mimic_gripper_is_panda_urdf_with_c
                17u);  // 8 joint spheres, 6 segments, hand, fingers
     check_locked_against_full(Model::from_urdf(kPanda), model, 4);
 }
+
+BOOST_AUTO_TEST_CASE(warnings_are_kept_whether_or_not_they_are_printed) {
+    const std::string path = test::write_urdf(
+        "fixed_mimic_quiet",
+        replaced(read(kPanda),
+                 "<parent link=\"panda_link8\"/>\n    <child link=\"panda_hand\"/>\n  </joint>",
+                 "<parent link=\"panda_link8\"/>\n    <child link=\"panda_hand\"/>\n    <mimic "
+                 "joint=\"panda_joint7\"/>\n  </joint>"));
+    ModelOptions quiet;
+    quiet.print_warnings = false;
+    BOOST_TEST(Model::from_urdf(path, quiet).warnings().size() == 1u);
+}

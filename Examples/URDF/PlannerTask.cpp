@@ -138,6 +138,7 @@ PlannerTask read_task(const std::string& path) {
         task.urdf = (std::filesystem::path(path).parent_path() / urdf).string();
     }
     ModelOptions options;
+    options.print_warnings = false;  // kept in task.warnings, printed by the planner
     if (const YAML::Node locked = read.section(robot, "locked_joints", "robot.locked_joints")) {
         for (const auto& entry : locked) {
             const std::string name = read.text(entry.first, "robot.locked_joints");
@@ -164,6 +165,7 @@ PlannerTask read_task(const std::string& path) {
                   message);
     }
     const Model& model = *task.model;
+    task.warnings = model.warnings();
     const int n = model.nv();
     task.end_effector =
         read.text(read.required(robot, "end_effector", "robot.end_effector"), "robot.end_effector");
@@ -390,7 +392,10 @@ PlannerTask read_task(const std::string& path) {
             }
             settings.fallback_radius = radius;
             settings.fallback_spacing = spacing;
-            task.spheres = collision_spheres_from_urdf(model, settings).spheres;
+            settings.print_warnings = false;
+            const SphereCover cover = collision_spheres_from_urdf(model, settings);
+            task.spheres = cover.spheres;
+            task.warnings.insert(task.warnings.end(), cover.warnings.begin(), cover.warnings.end());
             if (task.spheres.empty()) {
                 read.fail("collision_spheres", "from_urdf: " + task.urdf +
                                                    " has no <collision> element on a moving "

@@ -41,6 +41,8 @@ struct PlannerTask {
     std::vector<CollisionSphere> spheres;
     double safety_margin = 0.02;
     std::string output = ".";
+    /// What loading the robot and its collision spheres warned about (urdf_planner prints them).
+    std::vector<std::string> warnings;
 };
 
 /// Reads and checks a task file: every problem raises RaptorError "<file>: <field>: <reason>"

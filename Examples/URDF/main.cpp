@@ -67,6 +67,9 @@ int main(int argc, char** argv) {
     }
     try {
         planner::PlannerTask task = planner::load_task(task_path);
+        for (const std::string& warning : task.warnings) {
+            std::cerr << "warning: " << task.urdf << ": " << warning << "\n";
+        }
         if (instances >= 2) {
             task.instances = instances;
         }
