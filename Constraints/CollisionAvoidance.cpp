@@ -198,7 +198,7 @@ void CollisionAvoidance::compute_centers(const VecX& z, bool compute_derivatives
                                          bool compute_hessian) {
     // The trajectory first, on this thread: the centres then only read its cached results.
     traj->compute(z, compute_derivatives || compute_hessian,
-                  compute_hessian && !traj->hessian_is_zero());
+                  compute_hessian && !traj->position_hessian_is_zero());
     pool_->run(static_cast<int>(spheres_with_rows_.size()), [&](int index, int) {
         centers[spheres_with_rows_[index]]->compute(z, compute_derivatives, compute_hessian);
     });
@@ -317,7 +317,7 @@ void CollisionAvoidance::weighted_instance(int i, const VecX& lambda, Workspace&
     }
     MatX& C = contributions_[i];
     traj->hessian_chain_rule(i, ws.Hq, C, ws.scratch);
-    if (!traj->hessian_is_zero()) {
+    if (!traj->position_hessian_is_zero()) {  // the centres depend on q only
         for (int j = 0; j < model->nv(); j++) {
             if (ws.gq(j) != 0.0) {
                 C += ws.gq(j) * traj->pq_pz_pz(j, i);
@@ -332,7 +332,7 @@ void CollisionAvoidance::weighted_hessian(const VecX& z, const VecX& lambda, Mat
     }
     // Joint space first: per instance, the rows' weighted Hessian in q (nv x nv), then one
     // chain rule through the trajectory. The centres' z-space Hessians are never formed.
-    traj->compute(z, true, !traj->hessian_is_zero());
+    traj->compute(z, true, !traj->position_hessian_is_zero());
     compute_centers(z, true, false);
     const int N = traj->N;
     if (static_cast<int>(contributions_.size()) != N) {

@@ -73,8 +73,13 @@ const Eigen::Array<MatX, Eigen::Dynamic, Eigen::Dynamic>& TrajectoryLimits::hess
                                                    : traj->pq_dd_pz_pz;
 }
 
+bool TrajectoryLimits::hessians_are_zero() const {
+    return quantity == LimitedQuantity::Position ? traj->position_hessian_is_zero()
+                                                 : traj->hessian_is_zero();
+}
+
 void TrajectoryLimits::evaluate(const VecX& z, bool compute_derivatives, bool compute_hessian) {
-    const bool hessian = compute_hessian && !traj->hessian_is_zero();
+    const bool hessian = compute_hessian && !hessians_are_zero();
     traj->compute(z, compute_derivatives, hessian);
     for (int k = 0; k < m; k++) {
         const auto [i, j] = rows[k];
@@ -92,7 +97,7 @@ void TrajectoryLimits::weighted_hessian(const VecX& z, const VecX& lambda, MatX&
     if (lambda.size() != m) {
         check_size(name + "::weighted_hessian", "lambda", lambda.size(), m);
     }
-    if (traj->hessian_is_zero()) {
+    if (hessians_are_zero()) {
         return;
     }
     traj->compute(z, true, true);

@@ -42,6 +42,9 @@ class TrajectoryLimits : public Constraints {
     const Eigen::Array<VecX, 1, Eigen::Dynamic>& values() const;
     const Eigen::Array<MatX, 1, Eigen::Dynamic>& jacobians() const;
     const Eigen::Array<MatX, Eigen::Dynamic, Eigen::Dynamic>& hessians() const;
+    /// The limited quantity's Hessians are identically zero (positions: the trajectory's
+    /// position_hessian_is_zero, which TimeScaled keeps for a linear path).
+    bool hessians_are_zero() const;
 };
 
 }  // namespace RAPTOR

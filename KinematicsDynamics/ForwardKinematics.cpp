@@ -34,7 +34,7 @@ void ForwardKinematics::compute(const VecX& z, bool compute_derivatives, bool co
     compute_derivatives = compute_derivatives || compute_hessian;
     const int level = EvaluationCache::order(compute_derivatives, compute_hessian);
     // Linear trajectories have zero Hessians: never ask for (or store) them.
-    traj->compute(z, compute_derivatives, compute_hessian && !traj->hessian_is_zero());
+    traj->compute(z, compute_derivatives, compute_hessian && !traj->position_hessian_is_zero());
     if (cache_.up_to_date(z, level)) {
         return;
     }
@@ -85,7 +85,7 @@ void ForwardKinematics::compute(const VecX& z, bool compute_derivatives, bool co
 
 void ForwardKinematics::chain_hessians(int i, int count) {
     // d2x/dz2 = pq^T (d2x/dq2) pq + sum_j dx/dq_j d2q_j/dz2, for x = p_r (r < 3), then R entries.
-    const bool traj_linear = traj->hessian_is_zero();
+    const bool traj_linear = traj->position_hessian_is_zero();  // only q enters
     for (int r = 0; r < count; r++) {
         const MatX& H = r < 3 ? frame.hessian_position[r] : frame.hessian_rotation[r - 3];
         MatX& out = r < 3 ? pp_pz_pz(r, i) : pR_pz_pz(r - 3, i);

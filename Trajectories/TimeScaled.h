@@ -33,6 +33,8 @@ class TimeScaled : public Trajectories {
 
     std::string name() const override { return "TimeScaled(" + path->name() + ")"; }
     bool hessian_is_zero() const override { return false; }
+    /// q = p(s) does not depend on T: its Hessian is the path's.
+    bool position_hessian_is_zero() const override { return path->position_hessian_is_zero(); }
     std::vector<int> joint_dependencies(int j) const override;
     int duration_index() const override { return path->varLength; }
 

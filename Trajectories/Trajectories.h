@@ -65,6 +65,10 @@ class Trajectories {
     virtual std::string name() const = 0;
     /// True when q, q_d, q_dd are affine in z: every Hessian is identically zero.
     virtual bool hessian_is_zero() const = 0;
+    /// True when q alone is affine in z (its Hessians pq_pz_pz are zero) even if q_d, q_dd are
+    /// not: TimeScaled around a linear path. Blocks that read only q (kinematics, collision
+    /// avoidance, position limits) skip the trajectory's Hessians then.
+    virtual bool position_hessian_is_zero() const { return hessian_is_zero(); }
     /// The entries of z that joint j's q, q_d, q_dd can depend on, at any time, in increasing
     /// order: the structural nonzeros of row j of every Jacobian. Derived from the class's
     /// layout, never from values; constraints build their sparsity patterns from it.

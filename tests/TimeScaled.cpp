@@ -61,6 +61,17 @@ BOOST_AUTO_TEST_CASE(derivatives_match_finite_differences_for_every_class) {
         }
         BOOST_TEST_MESSAGE(traj.name());
         test::check_trajectory(traj, z);
+        // q = p(s) ignores T: its Hessians are the path's, zero for a linear path, which
+        // position_hessian_is_zero() says (kinematics and collision blocks then skip them).
+        BOOST_TEST(traj.position_hessian_is_zero() == path->hessian_is_zero());
+        if (traj.position_hessian_is_zero()) {
+            traj.compute(z, true, true);
+            for (int i = 0; i < traj.N; i++) {
+                for (int j = 0; j < traj.Nact; j++) {
+                    BOOST_TEST(traj.pq_pz_pz(j, i).cwiseAbs().maxCoeff() == 0.0);
+                }
+            }
+        }
     }
 }
 
