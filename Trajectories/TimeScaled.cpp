@@ -49,6 +49,10 @@ std::vector<int> TimeScaled::joint_dependencies(int j) const {
 
 double TimeScaled::duration(const VecX& z) const {
     check_decision_vector(z, "compute");
+    return positive_duration(z);
+}
+
+double TimeScaled::positive_duration(const VecX& z) const {
     const double duration = z(path->varLength);
     if (!(duration > 0.0)) {
         throw RaptorError(name() + "::compute: the duration z(" + std::to_string(path->varLength) +
@@ -74,7 +78,7 @@ VecX TimeScaled::join(const VecX& z_path, double duration) const {
 
 void TimeScaled::compute_grid(const VecX& z, bool compute_derivatives, bool compute_hessian) {
     const int n = path->varLength;
-    const double duration_now = duration(z);
+    const double duration_now = positive_duration(z);  // compute() has checked z
     path_z_ = z.head(n);
     try {
         path->compute(path_z_, compute_derivatives, compute_hessian);

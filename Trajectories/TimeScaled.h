@@ -55,6 +55,9 @@ class TimeScaled : public Trajectories {
                   MatX* pq_dd, MatX* hq, MatX* hq_d, MatX* hq_dd) const override;
 
   private:
+    /// z(duration_index()), RaptorError unless > 0 (z's size and finiteness already checked).
+    double positive_duration(const VecX& z) const;
+
     VecX path_z_;
     VecX normalized_tspan_;
 };

@@ -50,6 +50,16 @@ std::string panda_with_mimic(double multiplier, double offset) {
         replaced(read(kPanda), "</joint>\n  <link name=\"panda_rightfinger\">", mimic.str()));
 }
 
+/// The Panda with a (meaningless) <mimic> tag on its fixed hand joint.
+std::string panda_with_fixed_mimic(const std::string& name) {
+    return test::write_urdf(
+        name,
+        replaced(read(kPanda),
+                 "<parent link=\"panda_link8\"/>\n    <child link=\"panda_hand\"/>\n  </joint>",
+                 "<parent link=\"panda_link8\"/>\n    <child link=\"panda_hand\"/>\n    "
+                 "<mimic joint=\"panda_joint7\"/>\n  </joint>"));
+}
+
 /// RNEA of the locked model equals RNEA of the full model with the locked joints held at their
 /// values (at rest there), on the remaining joints; FK of every frame agrees.
 void check_locked_against_full(const Model& full_model, const Model& locked_model, unsigned seed) {
@@ -149,8 +159,12 @@ BOOST_AUTO_TEST_CASE(a_mimic_joint_is_refused_unless_locked_and_follows_its_mast
     ModelOptions by_hand;
     by_hand.locked_joints = {{"panda_finger_joint1", 0.03}, {"panda_finger_joint2", 0.01}};
     check_locked_against_full(Model::from_urdf(kPanda), locked, 3);
+    // The mimic finger sits where the hand-locked one does (0.04 - 0.03 = 0.01 m out).
     const Model reference = Model::from_urdf(kPanda, by_hand);
-    BOOST_TEST(reference.inertias().back().mass == locked.inertias().back().mass);
+    BOOST_TEST((reference.frame("panda_rightfinger").placement.p -
+                locked.frame("panda_rightfinger").placement.p)
+                   .norm() < 1e-15);
+    BOOST_TEST((reference.inertias().back().com - locked.inertias().back().com).norm() < 1e-15);
 
     // The mimic locked alone, while its master moves, would break the coupling.
     ModelOptions mimic_only;
@@ -199,13 +213,7 @@ BOOST_AUTO_TEST_CASE(a_mimic_of_a_mimic_is_locked_through_the_chain) {
 }
 
 BOOST_AUTO_TEST_CASE(a_mimic_tag_on_a_fixed_joint_is_ignored_with_a_warning) {
-    const std::string path = test::write_urdf(
-        "fixed_mimic",
-        replaced(read(kPanda),
-                 "<parent link=\"panda_link8\"/>\n    <child link=\"panda_hand\"/>\n  </joint>",
-                 "<parent link=\"panda_link8\"/>\n    <child link=\"panda_hand\"/>\n    <mimic "
-                 "joint=\"panda_joint7\"/>\n  </joint>"));
-    const Model model = Model::from_urdf(path);
+    const Model model = Model::from_urdf(panda_with_fixed_mimic("fixed_mimic"));
     BOOST_TEST(model.nv() == 9);
     BOOST_REQUIRE(model.warnings().size() == 1u);
     BOOST_TEST(model.warnings()[0].find("joint 'panda_hand_joint': <mimic> on a fixed joint") !=
@@ -298,13 +306,9 @@ BOOST_AUTO_TEST_CASE(the_project_panda_with_a_mimic_gripper_is_panda_urdf_with_c
 }
 
 BOOST_AUTO_TEST_CASE(warnings_are_kept_whether_or_not_they_are_printed) {
-    const std::string path = test::write_urdf(
-        "fixed_mimic_quiet",
-        replaced(read(kPanda),
-                 "<parent link=\"panda_link8\"/>\n    <child link=\"panda_hand\"/>\n  </joint>",
-                 "<parent link=\"panda_link8\"/>\n    <child link=\"panda_hand\"/>\n    <mimic "
-                 "joint=\"panda_joint7\"/>\n  </joint>"));
     ModelOptions quiet;
     quiet.print_warnings = false;
-    BOOST_TEST(Model::from_urdf(path, quiet).warnings().size() == 1u);
+    BOOST_TEST(
+        Model::from_urdf(panda_with_fixed_mimic("fixed_mimic_quiet"), quiet).warnings().size() ==
+        1u);
 }

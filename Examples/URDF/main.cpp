@@ -131,7 +131,6 @@ int main(int argc, char** argv) {
         problem->print_fine_grid_verdict();
 
         const std::string folder = output.empty() ? task.output : output;
-        std::filesystem::create_directories(folder);
         examples::FineGridLimits limits;
         limits.q_lower = task.position_lower;
         limits.q_upper = task.position_upper;
@@ -140,21 +139,9 @@ int main(int argc, char** argv) {
         limits.spheres = task.spheres;
         limits.boxes = task.boxes;
         limits.sphere_obstacles = task.sphere_obstacles;
-        const std::string csv = folder + "/trajectory.csv";
-        const examples::FineGridReport report = examples::evaluate_on_fine_grid(
-            task.model, problem->make_trajectory(1000, Uniform), problem->solution, limits, csv);
-        examples::print_report(report);
-        const bool fine_grid_ok = examples::fine_grid_ok(report);
-        std::cout << "wrote " << csv << "\n";
-        const std::string png =
-            examples::plot_with_gnuplot(csv, folder + "/trajectory.png", model.nv(), limits);
-        if (!png.empty()) {
-            std::cout << "wrote " << png << "\n";
-        }
-        const auto fine = problem->make_trajectory(1000, Uniform);
-        examples::write_viewer(
-            folder + "/trajectory.html", task.model, sample_trajectory(*fine, problem->solution),
-            limits, task.end_effector,
+        const bool fine_grid_ok = examples::write_solution_files(
+            folder, "trajectory", task.model, problem->make_trajectory(1000, Uniform),
+            problem->solution, limits, task.end_effector,
             model.name() + ": " + std::filesystem::path(task.file).filename().string());
         return status == Ipopt::Solve_Succeeded && problem->ifFeasible && fine_grid_ok ? 0 : 1;
     } catch (const RaptorError& e) {

@@ -1,6 +1,7 @@
 #include "SolveHelpers.h"
 
 #include <cmath>
+#include <filesystem>
 #include <iostream>
 
 namespace RAPTOR {
@@ -64,6 +65,25 @@ double print_clearance(CollisionAvoidance& collision, const VecX& z, const std::
               << collision.row_description(row)
               << "): " << (clearance < 0.0 ? "it collides" : "collision-free") << "\n";
     return clearance;
+}
+
+bool write_solution_files(const std::string& folder, const std::string& name,
+                          std::shared_ptr<const Model> model, std::shared_ptr<Trajectories> fine,
+                          const VecX& z, const FineGridLimits& limits,
+                          const std::string& end_effector, const std::string& title) {
+    std::filesystem::create_directories(folder);
+    const std::string base = folder + "/" + name;
+    const FineGridReport report = evaluate_on_fine_grid(model, fine, z, limits, base + ".csv");
+    print_report(report);
+    const bool ok = fine_grid_ok(report);
+    std::cout << "wrote " << base << ".csv\n";
+    const std::string png = plot_with_gnuplot(base + ".csv", base + ".png", model->nv(), limits);
+    if (!png.empty()) {
+        std::cout << "wrote " << png << "\n";
+    }
+    // The fine trajectory was evaluated at z above: its samples are ready for the page.
+    write_viewer(base + ".html", model, sample_trajectory(*fine, z), limits, end_effector, title);
+    return ok;
 }
 
 int print_active_rows(const Optimizer& problem, double tolerance, int shown) {

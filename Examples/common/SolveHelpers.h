@@ -32,6 +32,15 @@ void write_viewer(const std::string& path, std::shared_ptr<const Model> model,
                   const ViewerSamples& samples, const FineGridLimits& limits,
                   const std::string& end_effector, const std::string& title);
 
+/// What every planning example does after its solve, in one place: in `folder` (created),
+/// `<name>.csv` from the fine-grid evaluation of `fine` at z (evaluate_on_fine_grid, with its
+/// report printed), `<name>.png` when gnuplot is installed, and the viewer `<name>.html`.
+/// Prints what it wrote; returns the fine-grid verdict (fine_grid_ok).
+bool write_solution_files(const std::string& folder, const std::string& name,
+                          std::shared_ptr<const Model> model, std::shared_ptr<Trajectories> fine,
+                          const VecX& z, const FineGridLimits& limits,
+                          const std::string& end_effector, const std::string& title);
+
 /// Status, iterations, time, objective, largest violation and where, feasibility.
 void print_solve_summary(const Optimizer& problem, Ipopt::ApplicationReturnStatus status);
 

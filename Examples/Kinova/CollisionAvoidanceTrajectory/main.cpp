@@ -106,24 +106,10 @@ int main(int argc, char** argv) {
             problem->print_timing_table();
         }
 
-        std::filesystem::create_directories(output);
-        const std::string csv = output + "/trajectory.csv";
-        const examples::FineGridLimits limits = Kinova::fine_grid_limits(task.boxes);
-        const auto fine = Kinova::make_trajectory(task, 1000, Uniform);
         std::cout << "\n";
-        const examples::FineGridReport report =
-            examples::evaluate_on_fine_grid(model, fine, problem->solution, limits, csv);
-        examples::print_report(report);
-        const bool fine_grid_ok = examples::fine_grid_ok(report);
-        std::cout << "wrote " << csv << "\n";
-        const std::string png =
-            examples::plot_with_gnuplot(csv, output + "/trajectory.png", 7, limits);
-        if (!png.empty()) {
-            std::cout << "wrote " << png << "\n";
-        }
-        examples::write_viewer(
-            output + "/trajectory.html", model, sample_trajectory(*fine, problem->solution), limits,
-            "end_effector_link",
+        const bool fine_grid_ok = examples::write_solution_files(
+            output, "trajectory", model, Kinova::make_trajectory(task, 1000, Uniform),
+            problem->solution, Kinova::fine_grid_limits(task.boxes), "end_effector_link",
             std::string("Kinova Gen3, ") + (polynomial ? "Polynomial" : "ArmourBezierCurves") +
                 " trajectory around the boxes");
         return status == Ipopt::Solve_Succeeded && problem->ifFeasible && fine_grid_ok ? 0 : 1;

@@ -35,8 +35,7 @@ struct FastestTask {
 class FastestTrajectoryProblem : public Optimizer {
   public:
     void set_parameters(std::shared_ptr<const Model> model_in, const FastestTask& task_in) {
-        const Polynomial chebyshev(1.0, task_in.N, NUM_JOINTS, task_in.grid, 0);
-        set_parameters(model_in, task_in, chebyshev.tspan);
+        set_parameters(model_in, task_in, make_time_grid(1.0, task_in.N, task_in.grid));
     }
 
     /// ... on the given normalized instances s in [0, 1] (t = T s).

@@ -114,25 +114,12 @@ int main(int argc, char** argv) {
             problem->print_timing_table();
         }
 
-        std::filesystem::create_directories(output);
-        const std::string csv = output + "/trajectory.csv";
-        const examples::FineGridLimits limits = Kinova::fine_grid_limits(task.scene.boxes);
-        const auto fine = std::make_shared<TimeScaled>(
-            std::make_shared<Polynomial>(1.0, 1000, 7, Uniform, task.degree), T);
         std::cout << "\n";
-        const examples::FineGridReport report =
-            examples::evaluate_on_fine_grid(model, fine, problem->solution, limits, csv);
-        examples::print_report(report);
-        const bool fine_grid_ok = examples::fine_grid_ok(report);
-        std::cout << "wrote " << csv << "\n";
-        const std::string png =
-            examples::plot_with_gnuplot(csv, output + "/trajectory.png", 7, limits);
-        if (!png.empty()) {
-            std::cout << "wrote " << png << "\n";
-        }
-        examples::write_viewer(
-            output + "/trajectory.html", model, sample_trajectory(*fine, problem->solution), limits,
-            "end_effector_link",
+        const bool fine_grid_ok = examples::write_solution_files(
+            output, "trajectory", model,
+            std::make_shared<TimeScaled>(
+                std::make_shared<Polynomial>(1.0, 1000, 7, Uniform, task.degree), T),
+            problem->solution, Kinova::fine_grid_limits(task.scene.boxes), "end_effector_link",
             "Kinova Gen3, the fastest motion around the boxes (T = " + to_string(T) + " s)");
         return status == Ipopt::Solve_Succeeded && problem->ifFeasible && fine_grid_ok ? 0 : 1;
     } catch (const RaptorError& e) {

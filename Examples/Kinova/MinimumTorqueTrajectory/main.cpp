@@ -89,24 +89,16 @@ int main(int argc, char** argv) {
         problem->summarize_constraints();
         problem->print_fine_grid_verdict();
 
-        std::filesystem::create_directories(output);
         examples::FineGridLimits limits;
         limits.q_lower = Eigen::Map<const VecX>(Kinova::JOINT_LIMITS_LOWER, 7);
         limits.q_upper = Eigen::Map<const VecX>(Kinova::JOINT_LIMITS_UPPER, 7);
         limits.velocity = Eigen::Map<const VecX>(Kinova::VELOCITY_LIMITS, 7);
         limits.torque = Eigen::Map<const VecX>(Kinova::TORQUE_LIMITS, 7);
-        const std::string csv = output + "/minimum_torque.csv";
         const auto fine = std::make_shared<Polynomial>(MINIMUM_TORQUE_DURATION, 1000, 7, Uniform,
                                                        MINIMUM_TORQUE_DEGREE);
-        const examples::FineGridReport report =
-            examples::evaluate_on_fine_grid(model, fine, problem->solution, limits, csv);
-        examples::print_report(report);
-        const bool fine_grid_ok = examples::fine_grid_ok(report);
-        std::cout << "wrote " << csv << "\n";
-        examples::plot_with_gnuplot(csv, output + "/minimum_torque.png", 7, limits);
-        examples::write_viewer(output + "/minimum_torque.html", model,
-                               sample_trajectory(*fine, problem->solution), limits,
-                               "end_effector_link", "Kinova Gen3, minimum-torque motion");
+        const bool fine_grid_ok = examples::write_solution_files(
+            output, "minimum_torque", model, fine, problem->solution, limits, "end_effector_link",
+            "Kinova Gen3, minimum-torque motion");
         return status == Ipopt::Solve_Succeeded && problem->ifFeasible && fine_grid_ok ? 0 : 1;
     } catch (const RaptorError& e) {
         std::cerr << "error: " << e.what() << "\n";
