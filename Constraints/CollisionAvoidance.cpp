@@ -8,7 +8,7 @@ namespace RAPTOR {
 namespace {
 
 int body_of(const Model& model, const CollisionSphere& sphere) {
-    return model.frames()[model.frame_id(sphere.frame)].joint;
+    return model.frames()[model.frame_id(sphere.frame)].body;
 }
 
 bool adjacent(const Model& model, int a, int b) {
@@ -34,7 +34,7 @@ std::vector<std::pair<int, int>> self_pairs(const Model& model,
 double reach(const Model& model, const CollisionSphere& sphere) {
     const Frame& frame = model.frames()[model.frame_id(sphere.frame)];
     double length = sphere.center.norm() + frame.placement.p.norm();
-    for (int k = frame.joint; k >= 0; k = model.parents()[k]) {
+    for (int k = frame.body; k >= 0; k = model.parents()[k]) {
         if (model.joint_types()[k] == JointType::Prismatic) {
             return std::numeric_limits<double>::infinity();
         }
@@ -141,7 +141,7 @@ CollisionAvoidance::CollisionAvoidance(std::shared_ptr<const Model> model_in,
         centers.push_back(std::make_shared<ForwardKinematics>(
             model, traj, spheres[s].frame,
             Transform(Eigen::Matrix3d::Identity(), spheres[s].center), true));
-        for (int joint : centers.back()->frame.chain) {
+        for (int joint : centers.back()->frame.dofs) {
             const std::vector<int> deps = traj->joint_dependencies(joint);
             columns[s].insert(columns[s].end(), deps.begin(), deps.end());
         }
@@ -260,7 +260,8 @@ void CollisionAvoidance::add_sphere_terms(int sphere, int i, const Eigen::Matrix
     const MatX& J = A.pp_pq(i);
     ws.WJ.noalias() = W * J;
     ws.Hq.noalias() += J.transpose() * ws.WJ;
-    add_weighted_position_hessian(*model, A.frame.chain, J, A.pw_pq(i), gamma, ws.Hq);
+    add_weighted_position_hessian(*model, A.frame.chain, A.body_pp_pq(i), A.body_pw_pq(i), gamma,
+                                  ws.Hq);
     ws.gq.noalias() += J.transpose() * gamma;
 }
 
@@ -283,10 +284,10 @@ void CollisionAvoidance::weighted_instance(int i, const VecX& lambda, Workspace&
                 ws.D_q = A.pp_pq(i) - B.pp_pq(i);
                 ws.WJ.noalias() = (w * Hd) * ws.D_q;
                 ws.Hq.noalias() += ws.D_q.transpose() * ws.WJ;
-                add_weighted_position_hessian(*model, A.frame.chain, A.pp_pq(i), A.pw_pq(i), w * n,
-                                              ws.Hq);
-                add_weighted_position_hessian(*model, B.frame.chain, B.pp_pq(i), B.pw_pq(i), -w * n,
-                                              ws.Hq);
+                add_weighted_position_hessian(*model, A.frame.chain, A.body_pp_pq(i),
+                                              A.body_pw_pq(i), w * n, ws.Hq);
+                add_weighted_position_hessian(*model, B.frame.chain, B.body_pp_pq(i),
+                                              B.body_pw_pq(i), -w * n, ws.Hq);
                 ws.gq.noalias() += ws.D_q.transpose() * (w * n);
                 active = true;
             }

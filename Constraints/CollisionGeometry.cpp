@@ -101,7 +101,7 @@ std::vector<CollisionSphere> segment_spheres(const Model& model, double radius, 
                           to_string(spacing) + " must be > 0");
     }
     std::vector<CollisionSphere> spheres;
-    for (int body = 0; body < model.nv(); body++) {
+    for (int body = 0; body < model.nb(); body++) {
         if (only_body != -2 && body != only_body) {
             continue;
         }
@@ -139,7 +139,7 @@ SphereCover collision_spheres_from_urdf(const Model& model, const SphereCoverSet
     for (const CollisionShape& shape : model.collision_shapes()) {
         const Frame& frame = model.frames()[shape.frame];
         cover.shape_excess.push_back(-1.0);
-        if (frame.joint < 0 && !settings.include_base) {
+        if (frame.body < 0 && !settings.include_base) {
             continue;
         }
         std::vector<LocalSphere> local;
@@ -178,8 +178,8 @@ SphereCover collision_spheres_from_urdf(const Model& model, const SphereCoverSet
                 if (!problem.empty()) {
                     warn("link '" + frame.name + "': collision mesh '" + shape.mesh_uri + "' " +
                          problem + "; its body gets segment spheres instead");
-                    if (frame.joint >= 0) {
-                        fallback_bodies.insert(frame.joint);
+                    if (frame.body >= 0) {
+                        fallback_bodies.insert(frame.body);
                     }
                     continue;
                 }
@@ -213,8 +213,8 @@ SphereCover collision_spheres_from_urdf(const Model& model, const SphereCoverSet
             cover.spheres.push_back({frame.name, placement.act(sphere.center), sphere.radius,
                                      frame.name + "_c" + std::to_string(counts[shape.frame]++)});
         }
-        if (frame.joint >= 0) {
-            covered_bodies.insert(frame.joint);
+        if (frame.body >= 0) {
+            covered_bodies.insert(frame.body);
         }
     }
     for (int body : fallback_bodies) {
@@ -224,7 +224,7 @@ SphereCover collision_spheres_from_urdf(const Model& model, const SphereCoverSet
             cover.spheres.push_back(sphere);
         }
     }
-    for (int body = 0; body < model.nv(); body++) {
+    for (int body = 0; body < model.nb(); body++) {
         if (covered_bodies.count(body) == 0 && fallback_bodies.count(body) == 0) {
             warn("body of joint '" + model.joint_names()[body] + "' (link '" +
                  model.body_names()[body] + "') has no <collision> element: no spheres");

@@ -66,7 +66,7 @@ KinematicsConstraints::KinematicsConstraints(std::shared_ptr<const Model> model,
         }
     }
     std::vector<int> columns;
-    for (int joint : fk.frame.chain) {
+    for (int joint : fk.frame.dofs) {
         const std::vector<int> deps = traj->joint_dependencies(joint);
         columns.insert(columns.end(), deps.begin(), deps.end());
     }

@@ -6,15 +6,6 @@ namespace RAPTOR {
 
 namespace {
 
-bool is_ancestor_or_self(const Model& model, int a, int b) {
-    for (int k = b; k >= 0; k = model.parents()[k]) {
-        if (k == a) {
-            return true;
-        }
-    }
-    return false;
-}
-
 int torque_rows(const std::shared_ptr<InverseDynamics>& dynamics, const VecX& lower,
                 const VecX& upper) {
     if (!dynamics) {
@@ -32,16 +23,6 @@ int torque_rows(const std::shared_ptr<InverseDynamics>& dynamics, const VecX& lo
 
 }  // namespace
 
-std::vector<int> torque_support(const Model& model, int j) {
-    std::vector<int> out;
-    for (int k = 0; k < model.nv(); k++) {
-        if (is_ancestor_or_self(model, k, j) || is_ancestor_or_self(model, j, k)) {
-            out.push_back(k);
-        }
-    }
-    return out;
-}
-
 TorqueLimits::TorqueLimits(std::shared_ptr<InverseDynamics> dynamics_in, const VecX& lower_in,
                            const VecX& upper_in)
     : Constraints("TorqueLimits", torque_rows(dynamics_in, lower_in, upper_in),
@@ -53,7 +34,7 @@ TorqueLimits::TorqueLimits(std::shared_ptr<InverseDynamics> dynamics_in, const V
     const Trajectories& traj = *dynamics->traj;
     std::vector<std::vector<int>> columns(model.nv());
     for (int j = 0; j < model.nv(); j++) {
-        for (int k : torque_support(model, j)) {
+        for (int k : model.coupled_dofs(j)) {
             const std::vector<int> deps = traj.joint_dependencies(k);
             columns[j].insert(columns[j].end(), deps.begin(), deps.end());
         }

@@ -36,9 +36,6 @@ class TorqueLimits : public Constraints {
     Eigen::Array<VecX, 1, Eigen::Dynamic> lambda_per_instance_;
 };
 
-/// The joints whose motion can change joint j's torque: its ancestors, itself, its subtree.
-std::vector<int> torque_support(const Model& model, int j);
-
 }  // namespace RAPTOR
 
 #endif

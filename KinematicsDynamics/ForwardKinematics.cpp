@@ -26,6 +26,14 @@ ForwardKinematics::ForwardKinematics(std::shared_ptr<const Model> model_in,
         pw_pz(i) = MatX::Zero(3, L);
         pR_pz(i) = MatX::Zero(9, L);
     }
+    if (model->has_mimic_joints()) {
+        body_pp_pq_.resize(N);
+        body_pw_pq_.resize(N);
+        for (int i = 0; i < N; i++) {
+            body_pp_pq_(i) = MatX::Zero(3, model->nb());
+            body_pw_pq_(i) = MatX::Zero(3, model->nb());
+        }
+    }
     jacobian_entries_ = MatX::Zero(9, n);
     scratch_ = traj->hessian_chain_rule_scratch();
 }
@@ -60,6 +68,10 @@ void ForwardKinematics::compute(const VecX& z, bool compute_derivatives, bool co
         }
         pp_pq(i) = frame.jacobian_position;
         pw_pq(i) = frame.jacobian_rotation;
+        if (body_pp_pq_.size() > 0) {
+            body_pp_pq_(i) = frame.body_jacobian_position();
+            body_pw_pq_(i) = frame.body_jacobian_rotation();
+        }
         traj->chain_rule(i, frame.jacobian_position, nullptr, nullptr, pp_pz(i));
         if (position_only) {
             if (compute_hessian) {

@@ -51,13 +51,24 @@ class ForwardKinematics {
     Eigen::Array<MatX, 1, Eigen::Dynamic> pp_pq, pw_pq;
     Eigen::Array<MatX, Eigen::Dynamic, Eigen::Dynamic> pp_pz_pz, pR_pz_pz;
 
+    /// 3 x nb: the body-level joint Jacobians at instance i (FrameKinematics'
+    /// body_jacobian_position / rotation, for add_weighted_position_hessian): pp_pq(i) and
+    /// pw_pq(i) themselves when the model has no mimic joints.
+    const MatX& body_pp_pq(int i) const {
+        return body_pp_pq_.size() > 0 ? body_pp_pq_(i) : pp_pq(i);
+    }
+    const MatX& body_pw_pq(int i) const {
+        return body_pw_pq_.size() > 0 ? body_pw_pq_(i) : pw_pq(i);
+    }
+
   private:
     /// The Hessians of the first `count` of (p_x, p_y, p_z, R entries) at instance i.
     void chain_hessians(int i, int count);
 
     EvaluationCache cache_;
-    MatX jacobian_entries_;  // 9 x nv
-    MatX scratch_;           // for the block-structured chain rule
+    Eigen::Array<MatX, 1, Eigen::Dynamic> body_pp_pq_, body_pw_pq_;  // with mimic joints only
+    MatX jacobian_entries_;                                          // 9 x nv
+    MatX scratch_;  // for the block-structured chain rule
 };
 
 }  // namespace RAPTOR

@@ -1,5 +1,6 @@
 #include "FrameKinematics.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "JointTransforms.h"
@@ -13,12 +14,18 @@ FrameKinematics::FrameKinematics(std::shared_ptr<const Model> model_in,
         throw RaptorError("FrameKinematics: model is null");
     }
     frame_id = model->frame_id(frame_name);
-    frame_joint_ = model->frames()[frame_id].joint;
+    frame_joint_ = model->frames()[frame_id].body;
     frame_in_body_ = model->frames()[frame_id].placement * offset;
-    for (int k = model->frames()[frame_id].joint; k >= 0; k = model->parents()[k]) {
+    for (int k = frame_joint_; k >= 0; k = model->parents()[k]) {
         chain.insert(chain.begin(), k);
     }
-    const int n = model->nv();
+    for (int k : chain) {
+        dofs.push_back(model->body_dofs()[k]);
+    }
+    std::sort(dofs.begin(), dofs.end());
+    dofs.erase(std::unique(dofs.begin(), dofs.end()), dofs.end());
+    mimic_ = model->has_mimic_joints();
+    const int n = model->nv(), nb = model->nb();
     jacobian_position = MatX::Zero(3, n);
     jacobian_rotation = MatX::Zero(3, n);
     jacobian_rpy = MatX::Zero(3, n);
@@ -28,8 +35,18 @@ FrameKinematics::FrameKinematics(std::shared_ptr<const Model> model_in,
     for (auto& H : hessian_rotation) {
         H = MatX::Zero(n, n);
     }
-    X_world_.resize(n);
-    axis_world_.assign(n, Eigen::Vector3d::Zero());
+    if (mimic_) {
+        body_jacobian_position_ = MatX::Zero(3, nb);
+        body_jacobian_rotation_ = MatX::Zero(3, nb);
+        for (auto& H : body_hessian_position_) {
+            H = MatX::Zero(nb, nb);
+        }
+        for (auto& H : body_hessian_rotation_) {
+            H = MatX::Zero(nb, nb);
+        }
+    }
+    X_world_.resize(nb);
+    axis_world_.assign(nb, Eigen::Vector3d::Zero());
 }
 
 void FrameKinematics::compute(const VecX& q, bool compute_derivatives, bool compute_hessian) {
@@ -37,8 +54,11 @@ void FrameKinematics::compute(const VecX& q, bool compute_derivatives, bool comp
     compute_derivatives = compute_derivatives || compute_hessian;
     // Only the chain matters: walk it from the base.
     int parent = -1;
+    const std::vector<int>& dof = model->body_dofs();
+    const VecX &multiplier = model->body_multipliers(), &offset = model->body_offsets();
     for (int k : chain) {
-        const Transform X = joint_transform(*model, k, q(k));
+        const double q_k = mimic_ ? multiplier(k) * q(dof[k]) + offset(k) : q(k);
+        const Transform X = joint_transform(*model, k, q_k);
         X_world_[k] = parent < 0 ? X : X_world_[parent] * X;
         const Eigen::Vector3d& axis = model->joint_axes()[k];
         axis_world_[k] = axis == Eigen::Vector3d::UnitZ() ? Eigen::Vector3d(X_world_[k].R.col(2))
@@ -52,19 +72,27 @@ void FrameKinematics::compute(const VecX& q, bool compute_derivatives, bool comp
     if (!compute_derivatives) {
         return;
     }
+    MatX& Jp = mimic_ ? body_jacobian_position_ : jacobian_position;
+    MatX& Jw = mimic_ ? body_jacobian_rotation_ : jacobian_rotation;
     for (int k : chain) {
         const Eigen::Vector3d& w = axis_world_[k];
         if (model->joint_types()[k] == JointType::Prismatic) {
-            jacobian_position.col(k) = w;
-            jacobian_rotation.col(k).setZero();
+            Jp.col(k) = w;
+            Jw.col(k).setZero();
         } else {
-            jacobian_position.col(k) = w.cross(position - X_world_[k].p);
-            jacobian_rotation.col(k) = w;
+            Jp.col(k) = w.cross(position - X_world_[k].p);
+            Jw.col(k) = w;
         }
+    }
+    if (mimic_) {
+        dof_columns(*model, body_jacobian_position_, jacobian_position);
+        dof_columns(*model, body_jacobian_rotation_, jacobian_rotation);
     }
     if (!compute_hessian) {
         return;
     }
+    std::array<MatX, 3>& Hp = mimic_ ? body_hessian_position_ : hessian_position;
+    std::array<MatX, 9>& HR = mimic_ ? body_hessian_rotation_ : hessian_rotation;
     for (size_t a = 0; a < chain.size(); a++) {
         const int k = chain[a];
         const bool revolute = model->joint_types()[k] != JointType::Prismatic;
@@ -73,17 +101,25 @@ void FrameKinematics::compute(const VecX& q, bool compute_derivatives, bool comp
             Eigen::Vector3d d2p = Eigen::Vector3d::Zero();
             Eigen::Matrix3d d2R = Eigen::Matrix3d::Zero();
             if (revolute) {
-                d2p = axis_world_[k].cross(Eigen::Vector3d(jacobian_position.col(m)));
+                d2p = axis_world_[k].cross(Eigen::Vector3d(Jp.col(m)));
                 if (model->joint_types()[m] != JointType::Prismatic) {
                     d2R = skew(axis_world_[k]) * skew(axis_world_[m]) * rotation;
                 }
             }
             for (int r = 0; r < 3; r++) {
-                hessian_position[r](k, m) = hessian_position[r](m, k) = d2p(r);
+                Hp[r](k, m) = Hp[r](m, k) = d2p(r);
             }
             for (int e = 0; e < 9; e++) {
-                hessian_rotation[e](k, m) = hessian_rotation[e](m, k) = d2R(e % 3, e / 3);
+                HR[e](k, m) = HR[e](m, k) = d2R(e % 3, e / 3);
             }
+        }
+    }
+    if (mimic_) {
+        for (int r = 0; r < 3; r++) {
+            dof_matrix(*model, body_hessian_position_[r], hessian_position[r]);
+        }
+        for (int e = 0; e < 9; e++) {
+            dof_matrix(*model, body_hessian_rotation_[e], hessian_rotation[e]);
         }
     }
 }
@@ -105,6 +141,8 @@ void FrameKinematics::compute_rpy() {
 void add_weighted_position_hessian(const Model& model, const std::vector<int>& chain,
                                    const MatX& jacobian_position, const MatX& jacobian_rotation,
                                    const Eigen::Vector3d& gamma, MatX& H) {
+    const std::vector<int>& dof = model.body_dofs();
+    const VecX& multiplier = model.body_multipliers();  // all 1 without mimic joints
     for (size_t a = 0; a < chain.size(); a++) {
         const int k = chain[a];
         if (model.joint_types()[k] == JointType::Prismatic) {
@@ -113,12 +151,12 @@ void add_weighted_position_hessian(const Model& model, const std::vector<int>& c
         // gamma . (w_k x J_m) = (gamma x w_k) . J_m
         const Eigen::Vector3d gw = gamma.cross(Eigen::Vector3d(jacobian_rotation.col(k)));
         const double diagonal = gw.dot(jacobian_position.col(k));
-        H(k, k) += diagonal;
+        H(dof[k], dof[k]) += multiplier(k) * multiplier(k) * diagonal;
         for (size_t b = a + 1; b < chain.size(); b++) {
             const int m = chain[b];
-            const double value = gw.dot(jacobian_position.col(m));
-            H(k, m) += value;
-            H(m, k) += value;
+            const double value = multiplier(k) * multiplier(m) * gw.dot(jacobian_position.col(m));
+            H(dof[k], dof[m]) += value;
+            H(dof[m], dof[k]) += value;
         }
     }
 }

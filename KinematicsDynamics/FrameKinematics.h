@@ -18,7 +18,9 @@ namespace RAPTOR {
 ///   prismatic k: dp/dq_k = w_k,              dR/dq_k = 0.
 /// For joints k before m on the frame's chain (k = m included), everything past k turns with
 /// it: d2p/dq_k dq_m = w_k x dp/dq_m and d2R/dq_k dq_m = skew(w_k) skew(w_m) R when k is
-/// revolute, 0 when prismatic. Joints off the chain give zero columns.
+/// revolute, 0 when prismatic. Joints off the chain give zero columns. With mimic joints these
+/// are body-level columns (one per moving body, the joints above), mapped to the DOFs by
+/// J = J_body G and H = G^T H_body G (Model, JointTransforms.h).
 class FrameKinematics {
   public:
     FrameKinematics(std::shared_ptr<const Model> model, const std::string& frame_name,
@@ -36,8 +38,12 @@ class FrameKinematics {
     std::shared_ptr<const Model> model;
     int frame_id = -1;
     Transform offset;
-    /// Joints on the path from the base to the frame's body, in tree order.
+    /// Bodies on the path from the base to the frame's body, in tree order (their joints move
+    /// the frame).
     std::vector<int> chain;
+    /// The DOFs that move the frame (those of the chain's bodies), in increasing order: the
+    /// nonzero columns of the Jacobians.
+    std::vector<int> dofs;
 
     Eigen::Vector3d position = Eigen::Vector3d::Zero();      // in the base frame
     Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();  // frame axes in the base frame
@@ -50,17 +56,34 @@ class FrameKinematics {
     Eigen::Vector3d rpy = Eigen::Vector3d::Zero();
     MatX jacobian_rpy;  // 3 x nv
 
+    /// 3 x nb: the Jacobians' body-level columns (column b: the motion of body b's joint), what
+    /// add_weighted_position_hessian takes; the same matrices as jacobian_position and
+    /// jacobian_rotation when the model has no mimic joints.
+    const MatX& body_jacobian_position() const {
+        return mimic_ ? body_jacobian_position_ : jacobian_position;
+    }
+    const MatX& body_jacobian_rotation() const {
+        return mimic_ ? body_jacobian_rotation_ : jacobian_rotation;
+    }
+
   private:
+    bool mimic_ = false;
     int frame_joint_ = -1;     // the body carrying the frame
     Transform frame_in_body_;  // frame placement times offset, composed once
     std::vector<Transform> X_world_;
     std::vector<Eigen::Vector3d> axis_world_;
+    // With mimic joints only: body-level Jacobians (3 x nb) and Hessians (nb x nb).
+    MatX body_jacobian_position_, body_jacobian_rotation_;
+    std::array<MatX, 3> body_hessian_position_;
+    std::array<MatX, 9> body_hessian_rotation_;
 };
 
-/// H += sum_r gamma_r d2 p_r / dq dq (nv x nv) for a frame on `chain`, from its joint-space
-/// Jacobians (jacobian_position, jacobian_rotation: 3 x nv each, as FrameKinematics fills them),
-/// without forming the three Hessians: entry (k, m), k before m on the chain or k = m, is
-/// gamma . (w_k x dp/dq_m) for revolute k and 0 for prismatic k.
+/// H += sum_r gamma_r d2 p_r / dq dq (nv x nv) for a frame on `chain` (bodies), from its
+/// body-level Jacobians (3 x nb each: FrameKinematics::body_jacobian_position() and
+/// body_jacobian_rotation(), which are the joint-space Jacobians without mimic joints),
+/// without forming the three Hessians: body entry (k, m), k before m on the chain or k = m, is
+/// gamma . (w_k x dp/dq_m) for revolute k and 0 for prismatic k; it is added at the bodies'
+/// DOFs times their multipliers.
 void add_weighted_position_hessian(const Model& model, const std::vector<int>& chain,
                                    const MatX& jacobian_position, const MatX& jacobian_rotation,
                                    const Eigen::Vector3d& gamma, MatX& H);

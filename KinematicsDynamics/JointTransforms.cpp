@@ -46,20 +46,67 @@ Transform joint_transform(const Model& model, int i, double q_i) {
 void compute_joint_transforms(const Model& model, const Eigen::VectorXd& q,
                               std::vector<Transform>& X) {
     check_size("compute_joint_transforms", "q", q.size(), model.nq());
-    X.resize(model.nv());
-    for (int i = 0; i < model.nv(); i++) {
-        X[i] = joint_transform(model, i, q(i));
+    VecX q_body;
+    body_positions(model, q, q_body);
+    X.resize(model.nb());
+    for (int i = 0; i < model.nb(); i++) {
+        X[i] = joint_transform(model, i, q_body(i));
     }
 }
 
 void compute_body_poses(const Model& model, const Eigen::VectorXd& q,
                         std::vector<Transform>& X_world) {
     check_size("compute_body_poses", "q", q.size(), model.nq());
-    X_world.resize(model.nv());
-    for (int i = 0; i < model.nv(); i++) {
+    VecX q_body;
+    body_positions(model, q, q_body);
+    X_world.resize(model.nb());
+    for (int i = 0; i < model.nb(); i++) {
         const int parent = model.parents()[i];
-        const Transform X = joint_transform(model, i, q(i));
+        const Transform X = joint_transform(model, i, q_body(i));
         X_world[i] = parent < 0 ? X : X_world[parent] * X;
+    }
+}
+
+void body_positions(const Model& model, const VecX& q, VecX& q_body) {
+    body_rates(model, q, q_body);
+    q_body += model.body_offsets();
+}
+
+void body_rates(const Model& model, const VecX& v, VecX& v_body) {
+    const std::vector<int>& dof = model.body_dofs();
+    const VecX& k = model.body_multipliers();
+    v_body.resize(model.nb());
+    for (int b = 0; b < model.nb(); b++) {
+        v_body(b) = k(b) * v(dof[b]);
+    }
+}
+
+void dof_vector(const Model& model, const VecX& x, VecX& out) {
+    const std::vector<int>& dof = model.body_dofs();
+    const VecX& k = model.body_multipliers();
+    out.setZero(model.nv());
+    for (int b = 0; b < model.nb(); b++) {
+        out(dof[b]) += k(b) * x(b);
+    }
+}
+
+void dof_matrix(const Model& model, const MatX& X, MatX& out) {
+    const std::vector<int>& dof = model.body_dofs();
+    const VecX& k = model.body_multipliers();
+    out.setZero(model.nv(), model.nv());
+    for (int c = 0; c < model.nb(); c++) {
+        for (int r = 0; r < model.nb(); r++) {
+            out(dof[r], dof[c]) += k(r) * k(c) * X(r, c);
+        }
+    }
+}
+
+void dof_columns(const Model& model, const MatX& X, MatX& out) {
+    const std::vector<int>& dof = model.body_dofs();
+    const VecX& k = model.body_multipliers();
+    out.setZero(X.rows(), model.nv());
+    for (int b = 0; b < model.nb(); b++) {
+        out.col(dof[b]) += k(b) * X.col(b);
     }
 }
 

@@ -109,6 +109,7 @@ class ModelBuilder {
         for (const auto& [name, link] : urdf->links_) {
             check_inertial(*link);
         }
+        check_mimics(*urdf);
         resolve_locks(*urdf);
         for (const auto& [name, joint] : urdf->joints_) {
             check_joint(*joint);
@@ -127,6 +128,45 @@ class ModelBuilder {
         model_.warnings_.push_back(message);
         if (options_.print_warnings) {
             std::cerr << "RAPTOR warning: " << path_ << ": " << message << "\n";
+        }
+    }
+
+    /// Every movable joint's <mimic> names a movable joint, with finite numbers, and following
+    /// the masters never comes back (a mimic of a mimic is fine, a loop is not).
+    void check_mimics(const urdf::ModelInterface& urdf) const {
+        for (const auto& [name, joint] : urdf.joints_) {
+            if (!joint->mimic || joint->type == urdf::Joint::FIXED) {
+                continue;
+            }
+            const std::string where =
+                "joint '" + name + "': <mimic joint=\"" + joint->mimic->joint_name + "\">: ";
+            const auto master = urdf.joints_.find(joint->mimic->joint_name);
+            if (master == urdf.joints_.end()) {
+                fail(where + "no joint of that name in the file");
+            }
+            if (master->second->type == urdf::Joint::FIXED) {
+                fail(where + "that joint is fixed; a mimic needs a movable joint to follow");
+            }
+            if (!std::isfinite(joint->mimic->multiplier) || !std::isfinite(joint->mimic->offset)) {
+                fail(where + "multiplier and offset must be finite, got " +
+                     to_string(joint->mimic->multiplier) + " and " +
+                     to_string(joint->mimic->offset));
+            }
+            std::string path = name;
+            const urdf::Joint* at = joint.get();
+            for (size_t steps = 0; at->mimic; steps++) {
+                at = urdf.joints_.at(at->mimic->joint_name).get();
+                path += " -> " + at->name;
+                if (at->name == name || steps > urdf.joints_.size()) {
+                    fail("mimic loop: " + path +
+                         " (a mimic chain must end at a joint without "
+                         "<mimic>)");
+                }
+                if (at->type == urdf::Joint::FIXED || !at->mimic ||
+                    urdf.joints_.count(at->mimic->joint_name) == 0) {
+                    break;  // reported for that joint itself
+                }
+            }
         }
     }
 
@@ -453,12 +493,6 @@ class ModelBuilder {
         }
         if (joint.mimic && joint.type == urdf::Joint::FIXED) {
             warn(where + "<mimic> on a fixed joint means nothing; ignored");
-        } else if (joint.mimic && locked_.count(joint.name) == 0) {
-            fail(where + "mimics '" + joint.mimic->joint_name +
-                 "': mimic joints are not supported as degrees of freedom yet; lock '" +
-                 joint.mimic->joint_name +
-                 "' (ModelOptions::locked_joints, robot.locked_joints in a planner task) and "
-                 "its mimics are locked with it");
         }
         if (!finite_pose(joint.parent_to_joint_origin_transform)) {
             fail(where + "origin holds a non-finite value");
@@ -536,8 +570,11 @@ class ModelBuilder {
                 add_link(urdf, *child, body, X_body_joint * locked_motion(*joint, locked->second));
                 continue;
             }
-            const int index = static_cast<int>(joint_names_.size());
-            joint_names_.push_back(joint->name);
+            const int index = static_cast<int>(body_joint_names_.size());
+            body_joint_names_.push_back(joint->name);
+            mimic_of_.push_back(joint->mimic ? joint->mimic->joint_name : std::string());
+            mimic_multiplier_.push_back(joint->mimic ? joint->mimic->multiplier : 1.0);
+            mimic_offset_.push_back(joint->mimic ? joint->mimic->offset : 0.0);
             body_names_.push_back(child->name);
             parents_.push_back(body);
             placements_.push_back(X_body_joint);
@@ -561,12 +598,12 @@ class ModelBuilder {
                 effort = joint->limits->effort;
             }
             types_.push_back(type);
-            lower_.push_back(lower);
-            upper_.push_back(upper);
-            velocity_.push_back(velocity);
-            effort_.push_back(effort);
-            damping_.push_back(joint->dynamics ? joint->dynamics->damping : 0.0);
-            friction_.push_back(joint->dynamics ? joint->dynamics->friction : 0.0);
+            body_lower_.push_back(lower);
+            body_upper_.push_back(upper);
+            body_velocity_.push_back(velocity);
+            body_effort_.push_back(effort);
+            body_damping_.push_back(joint->dynamics ? joint->dynamics->damping : 0.0);
+            body_friction_.push_back(joint->dynamics ? joint->dynamics->friction : 0.0);
             add_link(urdf, *child, index, Transform());
         }
     }
@@ -575,15 +612,110 @@ class ModelBuilder {
         return Eigen::Map<const VecX>(v.data(), static_cast<Eigen::Index>(v.size()));
     }
 
+    /// Body b's DOF, multiplier and offset, following its chain of masters (a mimic of a
+    /// mimic composes: k2 (k1 q + c1) + c2). Masters are movable and unlocked here: a locked
+    /// master locked its mimics (resolve_locks), loops were refused (check_mimics).
+    void resolve_body(int b, const std::map<std::string, int>& body_of, std::vector<int>& dof,
+                      std::vector<double>& k, std::vector<double>& c) const {
+        if (dof[b] >= 0 || mimic_of_[b].empty()) {
+            return;
+        }
+        const int master = body_of.at(mimic_of_[b]);
+        resolve_body(master, body_of, dof, k, c);
+        dof[b] = dof[master];
+        k[b] = mimic_multiplier_[b] * k[master];
+        c[b] = mimic_multiplier_[b] * c[master] + mimic_offset_[b];
+    }
+
+    /// Narrows DOF d's limits so that its mimic body b (q_b = k q + c) stays inside its own,
+    /// and folds b's damping and friction into d (exact: the mimic's forces k^2 d v and
+    /// |k| f sign(v) seen by the DOF).
+    void fold_mimic_into_dof(int b, int d, double k, double c) {
+        const std::string& name = body_joint_names_[b];
+        const std::string& master = joint_names_[d];
+        const double old_lower = lower_[d], old_upper = upper_[d], old_velocity = velocity_[d];
+        if (types_[b] != JointType::Continuous) {
+            if (k == 0.0) {
+                if (c < body_lower_[b] || c > body_upper_[b]) {
+                    fail("joint '" + name + "' mimics '" + master + "' with multiplier 0: its " +
+                         "offset " + to_string(c) + " is outside its limits [" +
+                         to_string(body_lower_[b]) + ", " + to_string(body_upper_[b]) + "]");
+                }
+            } else {
+                double lo = (body_lower_[b] - c) / k, hi = (body_upper_[b] - c) / k;
+                if (k < 0.0) {
+                    std::swap(lo, hi);
+                }
+                lower_[d] = std::max(lower_[d], lo);
+                upper_[d] = std::min(upper_[d], hi);
+                if (lower_[d] > upper_[d]) {
+                    fail("joint '" + name + "' mimics '" + master + "' (q = " + to_string(k) +
+                         " * q_" + master + " + " + to_string(c) + "): no value of '" + master +
+                         "' in [" + to_string(old_lower) + ", " + to_string(old_upper) +
+                         "] keeps it inside its limits [" + to_string(body_lower_[b]) + ", " +
+                         to_string(body_upper_[b]) + "]");
+                }
+            }
+        }
+        if (k != 0.0) {
+            velocity_[d] = std::min(velocity_[d], body_velocity_[b] / std::abs(k));
+        }
+        damping_[d] += k * k * body_damping_[b];
+        friction_[d] += std::abs(k) * body_friction_[b];
+        const auto changed = [](double a, double b) {
+            return std::abs(a - b) > 1e-12 * std::max(1.0, std::abs(a));
+        };
+        if (changed(old_lower, lower_[d]) || changed(old_upper, upper_[d]) ||
+            changed(old_velocity, velocity_[d])) {
+            warn("joint '" + master + "': position limits [" + to_string(old_lower) + ", " +
+                 to_string(old_upper) + "] and velocity limit " + to_string(old_velocity) +
+                 " narrowed to [" + to_string(lower_[d]) + ", " + to_string(upper_[d]) + "] and " +
+                 to_string(velocity_[d]) + " so that its mimic '" + name +
+                 "' stays within its own limits");
+        }
+    }
+
     void finish() {
+        const int nb = static_cast<int>(body_joint_names_.size());
+        std::map<std::string, int> body_of;
+        for (int b = 0; b < nb; b++) {
+            body_of[body_joint_names_[b]] = b;
+        }
+        std::vector<int> dof(nb, -1);
+        std::vector<double> k(nb, 1.0), c(nb, 0.0);
+        for (int b = 0; b < nb; b++) {
+            if (mimic_of_[b].empty()) {
+                dof[b] = static_cast<int>(joint_names_.size());
+                joint_names_.push_back(body_joint_names_[b]);
+                model_.dof_bodies_.push_back(b);
+                lower_.push_back(body_lower_[b]);
+                upper_.push_back(body_upper_[b]);
+                velocity_.push_back(body_velocity_[b]);
+                effort_.push_back(body_effort_[b]);
+                damping_.push_back(body_damping_[b]);
+                friction_.push_back(body_friction_[b]);
+            }
+        }
+        for (int b = 0; b < nb; b++) {
+            resolve_body(b, body_of, dof, k, c);
+        }
+        for (int b = 0; b < nb; b++) {
+            if (!mimic_of_[b].empty()) {
+                fold_mimic_into_dof(b, dof[b], k[b], c[b]);
+            }
+        }
         model_.nv_ = static_cast<int>(joint_names_.size());
         model_.joint_names_ = joint_names_;
+        model_.body_joint_names_ = body_joint_names_;
         model_.body_names_ = body_names_;
         model_.parents_ = parents_;
         model_.joint_placements_ = placements_;
         model_.joint_axes_ = axes_;
         model_.joint_types_ = types_;
         model_.inertias_ = inertias_;
+        model_.body_dofs_ = dof;
+        model_.body_multipliers_ = to_vec(k);
+        model_.body_offsets_ = to_vec(c);
         model_.position_lower_ = to_vec(lower_);
         model_.position_upper_ = to_vec(upper_);
         model_.velocity_limits_ = to_vec(velocity_);
@@ -597,12 +729,19 @@ class ModelBuilder {
     ModelOptions options_;
     std::map<std::string, double> locked_;
     Model model_;
-    std::vector<std::string> joint_names_, body_names_;
+    // Per body (movable joint, mimics included), in tree order:
+    std::vector<std::string> body_joint_names_, body_names_;
+    std::vector<std::string> mimic_of_;  // the master joint's name, empty for a DOF
+    std::vector<double> mimic_multiplier_, mimic_offset_;
+    std::vector<double> body_lower_, body_upper_, body_velocity_, body_effort_, body_damping_,
+        body_friction_;
     std::vector<int> parents_;
     std::vector<Transform> placements_;
     std::vector<Eigen::Vector3d> axes_;
     std::vector<JointType> types_;
     std::vector<RigidBodyInertia> inertias_;
+    // Per DOF:
+    std::vector<std::string> joint_names_;
     std::vector<double> lower_, upper_, velocity_, effort_, damping_, friction_;
 };
 
@@ -635,23 +774,73 @@ int Model::joint_id(const std::string& joint_name) const {
             return i;
         }
     }
+    for (int b = 0; b < nb(); b++) {
+        if (body_joint_names_[b] == joint_name) {
+            throw RaptorError("Model '" + name_ + "' (" + source_ + "): joint '" + joint_name +
+                              "' is a mimic of '" + joint_names_[body_dofs_[b]] +
+                              "', not a degree of freedom");
+        }
+    }
     throw RaptorError("Model '" + name_ + "' (" + source_ + "): unknown joint '" + joint_name +
                       "'");
 }
 
+int Model::body_id(const std::string& joint_name) const {
+    for (int b = 0; b < nb(); b++) {
+        if (body_joint_names_[b] == joint_name) {
+            return b;
+        }
+    }
+    throw RaptorError("Model '" + name_ + "' (" + source_ + "): no movable joint '" + joint_name +
+                      "'");
+}
+
+std::vector<int> Model::coupled_dofs(int dof) const {
+    if (dof < 0 || dof >= nv_) {
+        throw RaptorError(name_ + ": coupled_dofs: dof " + std::to_string(dof) + " is not in [0, " +
+                          std::to_string(nv_) + ")");
+    }
+    const auto on_branch = [&](int a, int b) {  // a is b or one of its ancestors
+        for (int k = b; k >= 0; k = parents_[k]) {
+            if (k == a) {
+                return true;
+            }
+        }
+        return false;
+    };
+    std::vector<bool> coupled(nv_, false);
+    for (int b = 0; b < nb(); b++) {
+        if (body_dofs_[b] != dof) {
+            continue;
+        }
+        for (int other = 0; other < nb(); other++) {
+            if (on_branch(b, other) || on_branch(other, b)) {
+                coupled[body_dofs_[other]] = true;
+            }
+        }
+    }
+    std::vector<int> out;
+    for (int i = 0; i < nv_; i++) {
+        if (coupled[i]) {
+            out.push_back(i);
+        }
+    }
+    return out;
+}
+
 std::vector<Eigen::Vector3d> Model::segment_ends(int body) const {
-    if (body < -1 || body >= nv_) {
+    if (body < -1 || body >= nb()) {
         throw RaptorError(name_ + ": segment_ends: body " + std::to_string(body) +
-                          " is not -1 (the base) or a joint index below " + std::to_string(nv_));
+                          " is not -1 (the base) or a body index below " + std::to_string(nb()));
     }
     std::vector<Eigen::Vector3d> ends;
-    for (int child = 0; child < nv_; child++) {
+    for (int child = 0; child < nb(); child++) {
         if (parents_[child] == body) {
             ends.push_back(joint_placements_[child].p);
         }
     }
     for (const Frame& frame : frames_) {
-        if (frame.joint == body) {
+        if (frame.body == body) {
             ends.push_back(frame.placement.p);
         }
     }
@@ -687,10 +876,13 @@ Model Model::with_gravity(const Eigen::Vector3d& gravity) const {
 std::string Model::summary() const {
     std::ostringstream out;
     out << "Model '" << name_ << "' from " << source_ << "\n";
-    out << "  nq = " << nq() << ", nv = " << nv() << ", total mass = " << total_mass()
-        << " kg, gravity = (" << gravity_.transpose() << ")\n";
+    out << "  nq = " << nq() << ", nv = " << nv();
+    if (has_mimic_joints()) {
+        out << ", nb = " << nb() << " moving bodies (mimic joints follow a DOF)";
+    }
+    out << ", total mass = " << total_mass() << " kg, gravity = (" << gravity_.transpose() << ")\n";
     size_t width = 6;
-    for (const auto& name : joint_names_) {
+    for (const auto& name : body_joint_names_) {
         width = std::max(width, name.size() + 2);
     }
     out << "  " << std::left << std::setw(4) << "#" << std::setw(width) << "joint" << std::setw(11)
@@ -699,16 +891,24 @@ std::string Model::summary() const {
         << "mass"
         << "body\n";
     out << std::fixed << std::setprecision(4);
-    for (int i = 0; i < nv_; i++) {
-        out << "  " << std::setw(4) << i << std::setw(width) << joint_names_[i] << std::setw(11)
-            << RAPTOR::to_string(joint_types_[i]) << std::setw(8) << parents_[i] << std::setw(10)
-            << position_lower_(i) << std::setw(10) << position_upper_(i) << std::setw(10)
-            << velocity_limits_(i) << std::setw(9) << effort_limits_(i) << std::setw(9)
-            << inertias_[i].mass << body_names_[i] << "\n";
+    for (int b = 0; b < nb(); b++) {
+        const int d = body_dofs_[b];
+        out << "  " << std::setw(4) << b << std::setw(width) << body_joint_names_[b]
+            << std::setw(11) << RAPTOR::to_string(joint_types_[b]) << std::setw(8) << parents_[b];
+        if (dof_bodies_[d] == b) {
+            out << std::setw(10) << position_lower_(d) << std::setw(10) << position_upper_(d)
+                << std::setw(10) << velocity_limits_(d) << std::setw(9) << effort_limits_(d);
+        } else {
+            std::ostringstream rule;
+            rule << std::defaultfloat << "= " << body_multipliers_(b) << " q" << d << " + "
+                 << body_offsets_(b);
+            out << std::setw(39) << rule.str();
+        }
+        out << std::setw(9) << inertias_[b].mass << body_names_[b] << "\n";
     }
     out << "  frames:";
     for (const auto& frame : frames_) {
-        out << " " << frame.name << "(" << frame.joint << ")";
+        out << " " << frame.name << "(" << frame.body << ")";
     }
     out << "\n";
     return out.str();

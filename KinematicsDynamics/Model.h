@@ -21,9 +21,10 @@ const char* to_string(JointType type);
 /// that fixed joints merged into their parent (end effector, camera frames).
 struct Frame {
     std::string name;
-    /// Index of the joint whose body carries the frame; -1 for the fixed base.
-    int joint = -1;
-    /// Pose of the frame in that joint's frame (or in the base frame when joint == -1).
+    /// Index of the moving body that carries the frame (0 <= body < nb); -1 for the fixed base.
+    /// Equal to its joint's index in q when the model has no mimic joints.
+    int body = -1;
+    /// Pose of the frame in that body's joint frame (or in the base frame when body == -1).
     Transform placement;
 };
 
@@ -61,14 +62,18 @@ struct CollisionShape {
 
 /// An immutable kinematic-tree description of a robot arm, read from a URDF.
 ///
-/// Joint i (0 <= i < nv) is the i-th movable joint in depth-first tree order (siblings in
-/// name order), so parents()[i] < i. Body i is the rigid body that joint i moves (its child
-/// link plus every link welded to it by fixed joints). The frame of joint i is its child link's
-/// frame; at q = 0 it sits at joint_placements()[i] in the frame of joint parents()[i]
-/// (or of the base when the parent is -1), and the joint moves it by a rotation about, or a
-/// translation along, joint_axes()[i] (a unit vector in joint i's frame).
+/// Bodies: body b (0 <= b < nb) is moved by the b-th movable joint in depth-first tree order
+/// (siblings in name order), so parents()[b] < b; it is the joint's child link plus every link
+/// welded to it by fixed (or locked) joints. The frame of body b is its child link's frame; at
+/// zero joint value it sits at joint_placements()[b] in the frame of body parents()[b] (or of
+/// the base when the parent is -1), and the joint moves it by a rotation about, or a translation
+/// along, joint_axes()[b] (a unit vector in body b's frame).
 ///
-/// Every joint has one degree of freedom, so nq == nv.
+/// Degrees of freedom: q, v, a have dim nv == nq. Every movable joint without <mimic> is one
+/// DOF (in body order); a <mimic joint="J" multiplier="k" offset="c"/> joint is not: its body
+/// moves by q_body(b) = body_multipliers()(b) * q(body_dofs()[b]) + body_offsets()(b) (chains
+/// of mimics composed), and every algorithm accounts for the coupling exactly. Without mimic
+/// joints nb == nv and body b is DOF b.
 class Model {
   public:
     /// Reads a URDF. Throws RaptorError naming the file and the reason when the file is
@@ -76,40 +81,65 @@ class Model {
     /// holds physically impossible values (negative mass, inertia that is not positive
     /// semi-definite or breaks the triangle inequality, lower limit above upper, NaN).
     static Model from_urdf(const std::string& path);
-    /// ... with locked joints and the inertia check's leniency (ModelOptions). A joint with a
-    /// <mimic> tag is refused unless it is locked (mimic joints are not degrees of freedom
-    /// RAPTOR models yet); on a fixed joint the tag means nothing and is ignored with a warning.
+    /// ... with locked joints and the inertia check's leniency (ModelOptions). A movable joint
+    /// with a <mimic> tag follows its master (see the class comment); a mimic of an unknown or
+    /// fixed joint, a mimic loop or a non-finite multiplier is refused naming the joints. On a
+    /// fixed joint the tag means nothing and is ignored with a warning.
     static Model from_urdf(const std::string& path, const ModelOptions& options);
 
     int nq() const { return nv_; }
     int nv() const { return nv_; }
+    /// Number of moving bodies: one per movable joint, mimic joints included (nb >= nv).
+    int nb() const { return static_cast<int>(parents_.size()); }
+    bool has_mimic_joints() const { return nb() != nv_; }
     const std::string& name() const { return name_; }
     /// The file the model was read from.
     const std::string& source() const { return source_; }
 
-    /// dim nv: joint names in tree order.
+    /// dim nv: the names of the joints that are degrees of freedom, in tree order.
     const std::vector<std::string>& joint_names() const { return joint_names_; }
-    /// dim nv: the URDF child link of each joint (the body it moves).
+    /// dim nb: the URDF joint that moves each body (mimic joints included).
+    const std::vector<std::string>& body_joint_names() const { return body_joint_names_; }
+    /// dim nb: the URDF child link of each body's joint.
     const std::vector<std::string>& body_names() const { return body_names_; }
-    /// dim nv: parent joint index, -1 for joints attached to the base.
+    /// dim nb: parent body index, -1 for bodies attached to the base.
     const std::vector<int>& parents() const { return parents_; }
-    /// dim nv: pose of joint i's frame (at q_i = 0) in its parent joint's frame.
+    /// dim nb: pose of body b's frame (at zero joint value) in its parent body's frame.
     const std::vector<Transform>& joint_placements() const { return joint_placements_; }
-    /// dim nv: unit joint axis in the joint's own frame.
+    /// dim nb: unit joint axis in the body's own frame.
     const std::vector<Eigen::Vector3d>& joint_axes() const { return joint_axes_; }
+    /// dim nb.
     const std::vector<JointType>& joint_types() const { return joint_types_; }
-    /// dim nv: inertia of body i expressed in joint i's frame (fixed children lumped in).
+    /// dim nb: inertia of body b expressed in its frame (fixed children lumped in).
     const std::vector<RigidBodyInertia>& inertias() const { return inertias_; }
+    /// dim nb: the DOF (index into q) that moves body b, its multiplier and offset:
+    /// q_body(b) = body_multipliers()(b) * q(body_dofs()[b]) + body_offsets()(b) (1 and 0 for
+    /// a joint that is a DOF itself).
+    const std::vector<int>& body_dofs() const { return body_dofs_; }
+    const VecX& body_multipliers() const { return body_multipliers_; }
+    const VecX& body_offsets() const { return body_offsets_; }
+    /// dim nv: the body moved by DOF i's own joint.
+    const std::vector<int>& dof_bodies() const { return dof_bodies_; }
+    /// The DOFs whose positions, rates or accelerations can change tau(dof): those with a body
+    /// on the root-to-leaf branch (ancestor, descendant or itself) of one of dof's bodies, in
+    /// increasing order.
+    std::vector<int> coupled_dofs(int dof) const;
     /// Inertia of the fixed base (root link and links welded to it); it does not move.
     const RigidBodyInertia& base_inertia() const { return base_inertia_; }
 
-    /// dim nv: position limits (rad or m); -inf / +inf for continuous joints.
+    /// dim nv: position limits (rad or m); -inf / +inf for continuous joints. A DOF's limits
+    /// are narrowed to keep its mimic joints inside theirs (with a warning when that changes
+    /// them).
     const VecX& position_lower() const { return position_lower_; }
     const VecX& position_upper() const { return position_upper_; }
-    /// dim nv: URDF <limit velocity> and <limit effort>; +inf where the URDF gives none.
+    /// dim nv: URDF <limit velocity> (narrowed like positions: |k| v within each mimic's limit)
+    /// and <limit effort> of the DOF's own joint; +inf where the URDF gives none. A mimic's
+    /// effort limit is not used: the DOF's limit bounds its generalized force tau.
     const VecX& velocity_limits() const { return velocity_limits_; }
     const VecX& effort_limits() const { return effort_limits_; }
     /// dim nv: viscous damping d (tau += d * v) and Coulomb friction f (tau += f * sign(v)).
+    /// A mimic joint's own damping d_m and friction f_m are folded into its DOF exactly, as
+    /// k^2 d_m and |k| f_m.
     const VecX& damping() const { return damping_; }
     const VecX& friction() const { return friction_; }
     /// dim nv: rotor inertia added to the diagonal of M (tau += Ia * a); zero from a URDF.
@@ -124,8 +154,11 @@ class Model {
     const Frame& frame(const std::string& frame_name) const {
         return frames_[frame_id(frame_name)];
     }
-    /// Index of a movable joint by name; throws RaptorError when unknown.
+    /// Index into q of a joint that is a DOF, by name; throws RaptorError when unknown (or a
+    /// mimic joint, naming the joint it follows).
     int joint_id(const std::string& joint_name) const;
+    /// Index of the body moved by a movable joint (mimics included); throws when unknown.
+    int body_id(const std::string& joint_name) const;
 
     /// The URDF's <collision> elements, link by link in tree order (Constraints'
     /// collision_spheres_from_urdf covers them with spheres).
@@ -140,7 +173,7 @@ class Model {
     /// Total mass of all bodies, the base included.
     double total_mass() const;
 
-    /// Where body `body` (a joint index, -1 for the base) reaches, in its joint's frame: the
+    /// Where body `body` (0 <= body < nb, -1 for the base) reaches, in its joint's frame: the
     /// origins of its child joints and of the frames welded to it, in that order (the body's
     /// segments run from its origin to each; the viewer's capsules and the planner's automatic
     /// collision spheres follow them).
@@ -161,12 +194,15 @@ class Model {
     std::string source_;
     int nv_ = 0;
     std::vector<std::string> joint_names_;
+    std::vector<std::string> body_joint_names_;
     std::vector<std::string> body_names_;
     std::vector<int> parents_;
     std::vector<Transform> joint_placements_;
     std::vector<Eigen::Vector3d> joint_axes_;
     std::vector<JointType> joint_types_;
     std::vector<RigidBodyInertia> inertias_;
+    std::vector<int> body_dofs_, dof_bodies_;
+    VecX body_multipliers_, body_offsets_;
     RigidBodyInertia base_inertia_;
     VecX position_lower_, position_upper_, velocity_limits_, effort_limits_;
     VecX damping_, friction_, armature_;

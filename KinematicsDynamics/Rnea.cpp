@@ -8,8 +8,13 @@ Rnea::Rnea(std::shared_ptr<const Model> model_in) : model(std::move(model_in)) {
     if (!model) {
         throw RaptorError("Rnea: model is null");
     }
-    n_ = model->nv();
-    tau = VecX::Zero(n_);
+    n_ = model->nb();
+    nv_ = model->nv();
+    mimic_ = model->has_mimic_joints();
+    tau = VecX::Zero(nv_);
+    if (mimic_) {
+        q_b_ = v_b_ = a_b_ = tau_b_ = VecX::Zero(n_);
+    }
     S_.resize(n_);
     inertia_.resize(n_);
     for (int i = 0; i < n_; i++) {
@@ -28,13 +33,24 @@ Rnea::Rnea(std::shared_ptr<const Model> model_in) : model(std::move(model_in)) {
 }
 
 void Rnea::check_inputs(const char* who, const VecX& q, const VecX& v, const VecX& a) const {
-    check_size(who, "q", q.size(), n_);
-    check_size(who, "v", v.size(), n_);
-    check_size(who, "a", a.size(), n_);
+    check_size(who, "q", q.size(), nv_);
+    check_size(who, "v", v.size(), nv_);
+    check_size(who, "a", a.size(), nv_);
+}
+
+Rnea::BodyInputs Rnea::to_bodies(const VecX& q, const VecX& v, const VecX& a) {
+    if (!mimic_) {
+        return BodyInputs{q, v, a};
+    }
+    body_positions(*model, q, q_b_);
+    body_rates(*model, v, v_b_);
+    body_rates(*model, a, a_b_);
+    return BodyInputs{q_b_, v_b_, a_b_};
 }
 
 void Rnea::rigid_body_pass(const VecX& q, const VecX& v, const VecX& a) {
     const std::vector<int>& parents = model->parents();
+    VecX& tau_out = body_tau();
     for (int i = 0; i < n_; i++) {
         X_[i] = joint_transform(*model, i, q(i));
         const int p = parents[i];
@@ -51,7 +67,7 @@ void Rnea::rigid_body_pass(const VecX& q, const VecX& v, const VecX& a) {
         F_[i] = inertia_[i] * a_[i] + cross_force(v_[i], Iv_[i]);
     }
     for (int i = n_ - 1; i >= 0; i--) {
-        tau(i) = S_[i].dot(F_[i]);
+        tau_out(i) = S_[i].dot(F_[i]);
         const int p = parents[i];
         if (p >= 0) {
             F_[p] += X_[i].act_force(F_[i]);
@@ -60,7 +76,7 @@ void Rnea::rigid_body_pass(const VecX& q, const VecX& v, const VecX& a) {
 }
 
 void Rnea::add_joint_terms(const VecX& v, const VecX& a) {
-    for (int i = 0; i < n_; i++) {
+    for (int i = 0; i < nv_; i++) {
         tau(i) += model->damping()(i) * v(i) + model->armature()(i) * a(i) +
                   model->friction()(i) * sign(v(i));
     }
@@ -68,7 +84,11 @@ void Rnea::add_joint_terms(const VecX& v, const VecX& a) {
 
 void Rnea::compute(const VecX& q, const VecX& v, const VecX& a) {
     check_inputs("Rnea::compute", q, v, a);
-    rigid_body_pass(q, v, a);
+    const BodyInputs body = to_bodies(q, v, a);
+    rigid_body_pass(body.q, body.v, body.a);
+    if (mimic_) {
+        dof_vector(*model, tau_b_, tau);
+    }
     add_joint_terms(v, a);
 }
 

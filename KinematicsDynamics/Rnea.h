@@ -12,7 +12,9 @@ namespace RAPTOR {
 /// 2008, table 5.1), in body coordinates:
 ///   tau = M(q) a + C(q, v) v + g(q) + d .* v + Ia .* a + f .* sign(v)
 /// with the model's gravity, viscous damping d, armature Ia and Coulomb friction f
-/// (sign(0) = 0). Works on any tree of revolute, continuous and prismatic joints.
+/// (sign(0) = 0). Works on any tree of revolute, continuous and prismatic joints; with mimic
+/// joints the recursion runs on the nb bodies at q_body = G q + c (Model) and
+/// tau = G^T tau_body, the generalized force of each DOF by virtual work.
 /// Allocates in its constructor only.
 class Rnea {
   public:
@@ -28,11 +30,27 @@ class Rnea {
 
   protected:
     void check_inputs(const char* who, const VecX& q, const VecX& v, const VecX& a) const;
-    /// The recursion itself, without the joint-space terms (damping, armature, friction).
+    /// The body-level inputs: q, v, a themselves without mimic joints, else G q + c, G v, G a
+    /// in q_b_, v_b_, a_b_.
+    struct BodyInputs {
+        const VecX& q;
+        const VecX& v;
+        const VecX& a;
+    };
+    BodyInputs to_bodies(const VecX& q, const VecX& v, const VecX& a);
+    /// Where the passes write body torques: tau itself without mimic joints, else tau_b_
+    /// (then mapped by G^T).
+    VecX& body_tau() { return mimic_ ? tau_b_ : tau; }
+    /// The recursion itself on body-level inputs, into body_tau(), without the joint-space
+    /// terms (damping, armature, friction).
     void rigid_body_pass(const VecX& q, const VecX& v, const VecX& a);
+    /// Adds damping, armature and friction to tau (DOF level, dim nv).
     void add_joint_terms(const VecX& v, const VecX& a);
 
-    int n_ = 0;
+    int n_ = 0;           // moving bodies (nb)
+    int nv_ = 0;          // degrees of freedom
+    bool mimic_ = false;  // nb != nv: inputs and outputs go through G
+    VecX q_b_, v_b_, a_b_, tau_b_;
     std::vector<Vec6> S_;                  // motion subspaces, body frames
     std::vector<SpatialInertia> inertia_;  // body inertias, body frames
     Vec6 a_base_;                          // -gravity, the base's fictitious acceleration

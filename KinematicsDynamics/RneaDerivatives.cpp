@@ -7,9 +7,12 @@ namespace RAPTOR {
 RneaDerivatives::RneaDerivatives(std::shared_ptr<const Model> model_in)
     : Rnea(std::move(model_in)) {
     // Entries of joints on different branches are structurally zero: set once, never written.
-    dtau_dq = MatX::Zero(n_, n_);
-    dtau_dv = MatX::Zero(n_, n_);
-    dtau_da = MatX::Zero(n_, n_);
+    dtau_dq = MatX::Zero(nv_, nv_);
+    dtau_dv = MatX::Zero(nv_, nv_);
+    dtau_da = MatX::Zero(nv_, nv_);
+    if (mimic_) {
+        dq_b_ = dv_b_ = da_b_ = MatX::Zero(n_, n_);
+    }
     subtree_end_.assign(n_, 0);
     for (int i = n_ - 1; i >= 0; i--) {
         subtree_end_[i] = std::max(subtree_end_[i], i + 1);
@@ -86,38 +89,55 @@ Vec6 RneaDerivatives::apply_B_transpose(int i, const Vec6& y) const {
     return out;
 }
 
+void RneaDerivatives::map_to_dofs() {
+    dof_vector(*model, tau_b_, tau);
+    dof_matrix(*model, dq_b_, dtau_dq);
+    dof_matrix(*model, dv_b_, dtau_dv);
+    dof_matrix(*model, da_b_, dtau_da);
+}
+
+void RneaDerivatives::add_joint_term_derivatives() {
+    for (int i = 0; i < nv_; i++) {
+        dtau_dv(i, i) += model->damping()(i);
+        dtau_da(i, i) += model->armature()(i);
+    }
+}
+
 void RneaDerivatives::compute(const VecX& q, const VecX& v, const VecX& a) {
     check_inputs("RneaDerivatives::compute", q, v, a);
-    world_forward_pass(q, v, a);
+    const BodyInputs body = to_bodies(q, v, a);
+    world_forward_pass(body.q, body.v, body.a);
     const std::vector<int>& parents = model->parents();
+    VecX& tau_out = body_tau();
+    MatX &Dq = body_dq(), &Dv = body_dv(), &Da = body_da();  // body level
     for (int i = n_ - 1; i >= 0; i--) {
         // The composites of i are complete here: its whole subtree has been added.
         const Vec6& S = Sw_[i];
-        tau(i) = S.dot(Fc_[i]);
+        tau_out(i) = S.dot(Fc_[i]);
         y_[i] = Yc_[i] * S;
         b_[i] = apply_B_transpose(i, S);
         const Vec6 two_psi = 2.0 * psi_[i];
         for (int k = i; k < subtree_end_[i]; k++) {
-            dtau_dq(k, i) = y_[k].dot(c_[i]) + b_[k].dot(psi_[i]);
-            dtau_dv(k, i) = y_[k].dot(two_psi) + b_[k].dot(S);
+            Dq(k, i) = y_[k].dot(c_[i]) + b_[k].dot(psi_[i]);
+            Dv(k, i) = y_[k].dot(two_psi) + b_[k].dot(S);
         }
-        dtau_da(i, i) = S.dot(y_[i]);
+        Da(i, i) = S.dot(y_[i]);
         if (parents[i] >= 0) {
             const Vec6 dF_dq = cross_force(S, Fc_[i]) + Yc_[i] * c_[i] + apply_B(i, psi_[i]);
             const Vec6 dF_dv = apply_B(i, S) + Yc_[i] * two_psi;
             for (int j = parents[i]; j >= 0; j = parents[j]) {
-                dtau_dq(j, i) = Sw_[j].dot(dF_dq);
-                dtau_dv(j, i) = Sw_[j].dot(dF_dv);
-                dtau_da(j, i) = dtau_da(i, j) = Sw_[j].dot(y_[i]);
+                Dq(j, i) = Sw_[j].dot(dF_dq);
+                Dv(j, i) = Sw_[j].dot(dF_dv);
+                Da(j, i) = Da(i, j) = Sw_[j].dot(y_[i]);
             }
         }
         accumulate_into_parent(i);
     }
-    add_joint_terms(v, a);
-    for (int i = 0; i < n_; i++) {
-        dtau_dv(i, i) += model->damping()(i);
-        dtau_da(i, i) += model->armature()(i);
+    if (mimic_) {
+        map_to_dofs();
     }
+    add_joint_terms(v, a);
+    add_joint_term_derivatives();
 }
 
 }  // namespace RAPTOR

@@ -21,7 +21,8 @@ namespace RAPTOR {
 /// k in i's subtree and dtau_j/dx_i = S_j . dF_i/dx_i for the ancestors j of i: one forward
 /// and one backward pass, then one 6-vector dot product per entry. dtau/da is the joint-space
 /// inertia M(q) plus the armature; Coulomb friction is treated as piecewise constant
-/// (derivative 0; it jumps at v = 0).
+/// (derivative 0; it jumps at v = 0). With mimic joints the passes run on the bodies and
+/// dtau/dx = G^T (dtau_body/dx_body) G (Model, JointTransforms.h).
 class RneaDerivatives : public Rnea {
   public:
     explicit RneaDerivatives(std::shared_ptr<const Model> model);
@@ -57,6 +58,16 @@ class RneaDerivatives : public Rnea {
     std::vector<Vec6> momentum_c_;        // I v, then summed over the subtree
     std::vector<Vec6> Fc_;                // body force, then subtree force F_i
     std::vector<Vec6> y_, b_;             // Y_i S_i and B_i^T S_i
+    // Body-level Jacobians (nb x nb), with mimic joints only.
+    MatX dq_b_, dv_b_, da_b_;
+    /// Where the passes write: dtau_dq, dtau_dv, dtau_da themselves without mimic joints.
+    MatX& body_dq() { return mimic_ ? dq_b_ : dtau_dq; }
+    MatX& body_dv() { return mimic_ ? dv_b_ : dtau_dv; }
+    MatX& body_da() { return mimic_ ? da_b_ : dtau_da; }
+    /// With mimic joints: tau, dtau_dq, dtau_dv, dtau_da from the body-level results.
+    void map_to_dofs();
+    /// Adds damping and armature to the diagonals of dtau_dv and dtau_da.
+    void add_joint_term_derivatives();
 };
 
 }  // namespace RAPTOR

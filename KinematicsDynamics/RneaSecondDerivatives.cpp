@@ -2,17 +2,26 @@
 
 #include <algorithm>
 
+#include "JointTransforms.h"
+
 namespace RAPTOR {
 
 RneaSecondDerivatives::RneaSecondDerivatives(std::shared_ptr<const Model> model_in)
     : RneaDerivatives(std::move(model_in)) {
     for (auto* tensor : {&d2tau_dq2, &d2tau_dqdv, &d2tau_dv2, &d2tau_dqda}) {
-        tensor->assign(n_, MatX::Zero(n_, n_));
+        tensor->assign(nv_, MatX::Zero(nv_, nv_));
     }
-    H_qq = MatX::Zero(n_, n_);
-    H_qv = MatX::Zero(n_, n_);
-    H_vv = MatX::Zero(n_, n_);
-    H_qa = MatX::Zero(n_, n_);
+    H_qq = MatX::Zero(nv_, nv_);
+    H_qv = MatX::Zero(nv_, nv_);
+    H_vv = MatX::Zero(nv_, nv_);
+    H_qa = MatX::Zero(nv_, nv_);
+    if (mimic_) {
+        for (auto* tensor : {&d2_qq_b_, &d2_qv_b_, &d2_vv_b_, &d2_qa_b_}) {
+            tensor->assign(n_, MatX::Zero(n_, n_));
+        }
+        H_qq_b_ = H_qv_b_ = H_vv_b_ = H_qa_b_ = MatX::Zero(n_, n_);
+        grad_q_b_ = grad_v_b_ = grad_a_b_ = lambda_b_ = VecX::Zero(n_);
+    }
     ev_.assign(n_, Vec6::Zero());
     ea_.assign(n_, Vec6::Zero());
     eF_.assign(n_, Vec6::Zero());
@@ -21,9 +30,9 @@ RneaSecondDerivatives::RneaSecondDerivatives(std::shared_ptr<const Model> model_
         vectors->assign(size, Vec6::Zero());
     }
     pair_ = VecX::Zero(n_);
-    grad_q = VecX::Zero(n_);
-    grad_v = VecX::Zero(n_);
-    grad_a = VecX::Zero(n_);
+    grad_q = VecX::Zero(nv_);
+    grad_v = VecX::Zero(nv_);
+    grad_a = VecX::Zero(nv_);
     for (auto* vectors : {&Lambda_, &ell_, &Pc_, &Wc_}) {
         vectors->assign(n_, Vec6::Zero());
     }
@@ -32,6 +41,7 @@ RneaSecondDerivatives::RneaSecondDerivatives(std::shared_ptr<const Model> model_
 
 void RneaSecondDerivatives::body_frame_directions(const VecX& v) {
     const std::vector<int>& parents = model->parents();
+    MatX &Dq = body_dq(), &Dv = body_dv(), &Da = body_da();  // body level
     for (int d = 0; d < 3 * n_; d++) {
         const int kind = d / n_;  // 0: q, 1: v, 2: a
         const int k = d % n_;
@@ -89,11 +99,11 @@ void RneaSecondDerivatives::body_frame_directions(const VecX& v) {
             const Vec6& dF = dF_[at(d, i)];
             const double dtau = S_[i].dot(dF);
             if (kind == 0) {
-                dtau_dq(i, k) = dtau;
+                Dq(i, k) = dtau;
             } else if (kind == 1) {
-                dtau_dv(i, k) = dtau;
+                Dv(i, k) = dtau;
             } else {
-                dtau_da(i, k) = dtau;
+                Da(i, k) = dtau;
             }
             const int p = parents[i];
             if (p >= 0) {
@@ -105,9 +115,22 @@ void RneaSecondDerivatives::body_frame_directions(const VecX& v) {
             }
         }
     }
-    for (int i = 0; i < n_; i++) {
-        dtau_dv(i, i) += model->damping()(i);
-        dtau_da(i, i) += model->armature()(i);
+}
+
+void RneaSecondDerivatives::map_tensor(const std::vector<MatX>& body,
+                                       std::vector<MatX>& out) const {
+    const std::vector<int>& dof = model->body_dofs();
+    const VecX& k = model->body_multipliers();
+    for (MatX& T : out) {
+        T.setZero();
+    }
+    for (int b = 0; b < n_; b++) {
+        MatX& T = out[dof[b]];
+        for (int d = 0; d < n_; d++) {
+            for (int c = 0; c < n_; c++) {
+                T(dof[c], dof[d]) += k(b) * k(c) * k(d) * body[b](c, d);
+            }
+        }
     }
 }
 
@@ -181,45 +204,72 @@ void RneaSecondDerivatives::second_order_pair(int d1, int d2, const VecX& v, Vec
 
 void RneaSecondDerivatives::compute(const VecX& q, const VecX& v, const VecX& a) {
     check_inputs("RneaSecondDerivatives::compute", q, v, a);
-    rigid_body_pass(q, v, a);
-    add_joint_terms(v, a);
-    body_frame_directions(v);
+    const BodyInputs body = to_bodies(q, v, a);
+    rigid_body_pass(body.q, body.v, body.a);
+    body_frame_directions(body.v);
+    std::vector<MatX>& T_qq = mimic_ ? d2_qq_b_ : d2tau_dq2;
+    std::vector<MatX>& T_qv = mimic_ ? d2_qv_b_ : d2tau_dqdv;
+    std::vector<MatX>& T_vv = mimic_ ? d2_vv_b_ : d2tau_dv2;
+    std::vector<MatX>& T_qa = mimic_ ? d2_qa_b_ : d2tau_dqda;
     const int n = n_;
     for (int k = 0; k < n; k++) {
         for (int m = 0; m < n; m++) {
             if (m >= k) {
-                second_order_pair(k, m, v, pair_);  // (q_k, q_m)
+                second_order_pair(k, m, body.v, pair_);  // (q_k, q_m)
                 for (int j = 0; j < n; j++) {
-                    d2tau_dq2[j](k, m) = d2tau_dq2[j](m, k) = pair_(j);
+                    T_qq[j](k, m) = T_qq[j](m, k) = pair_(j);
                 }
-                second_order_pair(n + k, n + m, v, pair_);  // (v_k, v_m)
+                second_order_pair(n + k, n + m, body.v, pair_);  // (v_k, v_m)
                 for (int j = 0; j < n; j++) {
-                    d2tau_dv2[j](k, m) = d2tau_dv2[j](m, k) = pair_(j);
+                    T_vv[j](k, m) = T_vv[j](m, k) = pair_(j);
                 }
             }
-            second_order_pair(k, n + m, v, pair_);  // (q_k, v_m)
+            second_order_pair(k, n + m, body.v, pair_);  // (q_k, v_m)
             for (int j = 0; j < n; j++) {
-                d2tau_dqdv[j](k, m) = pair_(j);
+                T_qv[j](k, m) = pair_(j);
             }
-            second_order_pair(k, 2 * n + m, v, pair_);  // (q_k, a_m)
+            second_order_pair(k, 2 * n + m, body.v, pair_);  // (q_k, a_m)
             for (int j = 0; j < n; j++) {
-                d2tau_dqda[j](k, m) = pair_(j);
+                T_qa[j](k, m) = pair_(j);
             }
         }
     }
+    if (mimic_) {
+        map_to_dofs();
+        map_tensor(d2_qq_b_, d2tau_dq2);
+        map_tensor(d2_qv_b_, d2tau_dqdv);
+        map_tensor(d2_vv_b_, d2tau_dv2);
+        map_tensor(d2_qa_b_, d2tau_dqda);
+    }
+    add_joint_terms(v, a);
+    add_joint_term_derivatives();
 }
 
 void RneaSecondDerivatives::compute_weighted(const VecX& q, const VecX& v, const VecX& a,
                                              const VecX& lambda) {
     check_inputs("RneaSecondDerivatives::compute_weighted", q, v, a);
-    check_size("RneaSecondDerivatives::compute_weighted", "lambda", lambda.size(), n_);
-    world_forward_pass(q, v, a);
+    check_size("RneaSecondDerivatives::compute_weighted", "lambda", lambda.size(), nv_);
+    const BodyInputs body = to_bodies(q, v, a);
+    world_forward_pass(body.q, body.v, body.a);
+    if (mimic_) {
+        body_rates(*model, lambda, lambda_b_);
+    }
+    const VecX& weight = mimic_ ? lambda_b_ : lambda;
+    // Body-level results (the public ones themselves without mimic joints).
+    VecX& tau_out = body_tau();
+    VecX& gq = mimic_ ? grad_q_b_ : grad_q;
+    VecX& gv = mimic_ ? grad_v_b_ : grad_v;
+    VecX& ga = mimic_ ? grad_a_b_ : grad_a;
+    MatX& Hqq = mimic_ ? H_qq_b_ : H_qq;
+    MatX& Hqv = mimic_ ? H_qv_b_ : H_qv;
+    MatX& Hvv = mimic_ ? H_vv_b_ : H_vv;
+    MatX& Hqa = mimic_ ? H_qa_b_ : H_qa;
     const std::vector<int>& parents = model->parents();
     // lambda^T tau = sum_p Lambda_p . f_p: the per-body parts of P = sum I Lambda,
     // W = sum B^T Lambda and D = sum dI/dt along Lambda, before they are summed up the tree.
     for (int i = 0; i < n_; i++) {
         const int p = parents[i];
-        Lambda_[i] = Sw_[i] * lambda(i);
+        Lambda_[i] = Sw_[i] * weight(i);
         if (p >= 0) {
             Lambda_[i] += Lambda_[p];
         }
@@ -232,10 +282,10 @@ void RneaSecondDerivatives::compute_weighted(const VecX& q, const VecX& v, const
         // The composites of i are complete here: its whole subtree has been added.
         const Vec6& S = Sw_[i];
         const Vec6 &F = Fc_[i], &P = Pc_[i], &W = Wc_[i];
-        tau(i) = S.dot(F);
-        grad_q(i) = ell_[i].dot(F) + c_[i].dot(P) + psi_[i].dot(W);
-        grad_v(i) = S.dot(W) + 2.0 * psi_[i].dot(P);
-        grad_a(i) = S.dot(P);
+        tau_out(i) = S.dot(F);
+        gq(i) = ell_[i].dot(F) + c_[i].dot(P) + psi_[i].dot(W);
+        gv(i) = S.dot(W) + 2.0 * psi_[i].dot(P);
+        ga(i) = S.dot(P);
         // Derivatives of the subtree composites F, P, W w.r.t. joint i's own q_i, v_i, a_i.
         const Vec6 dF_dq = cross_force(S, F) + Yc_[i] * c_[i] + apply_B(i, psi_[i]);
         const Vec6 dF_dv = apply_B(i, S) + 2.0 * (Yc_[i] * psi_[i]);
@@ -249,13 +299,13 @@ void RneaSecondDerivatives::compute_weighted(const VecX& q, const VecX& v, const
         // and on i's subtree only through F, P, W: each entry is a few dot products.
         for (int k = i; k >= 0; k = parents[k]) {
             const double qq = ell_[k].dot(dF_dq) + c_[k].dot(dP_dq) + psi_[k].dot(dW_dq);
-            H_qq(k, i) = H_qq(i, k) = qq;
-            H_qv(k, i) = ell_[k].dot(dF_dv) + psi_[k].dot(dW_dv);
-            H_vv(k, i) = H_vv(i, k) = Sw_[k].dot(dW_dv);
-            H_qa(k, i) = ell_[k].dot(dF_da);
+            Hqq(k, i) = Hqq(i, k) = qq;
+            Hqv(k, i) = ell_[k].dot(dF_dv) + psi_[k].dot(dW_dv);
+            Hvv(k, i) = Hvv(i, k) = Sw_[k].dot(dW_dv);
+            Hqa(k, i) = ell_[k].dot(dF_da);
             if (k != i) {
-                H_qv(i, k) = Sw_[k].dot(dW_dq) + 2.0 * psi_[k].dot(dP_dq);
-                H_qa(i, k) = Sw_[k].dot(dP_dq);
+                Hqv(i, k) = Sw_[k].dot(dW_dq) + 2.0 * psi_[k].dot(dP_dq);
+                Hqa(i, k) = Sw_[k].dot(dP_dq);
             }
         }
         const int p = parents[i];
@@ -266,8 +316,18 @@ void RneaSecondDerivatives::compute_weighted(const VecX& q, const VecX& v, const
         }
         accumulate_into_parent(i);
     }
+    if (mimic_) {
+        dof_vector(*model, tau_b_, tau);
+        dof_vector(*model, grad_q_b_, grad_q);
+        dof_vector(*model, grad_v_b_, grad_v);
+        dof_vector(*model, grad_a_b_, grad_a);
+        dof_matrix(*model, H_qq_b_, H_qq);
+        dof_matrix(*model, H_qv_b_, H_qv);
+        dof_matrix(*model, H_vv_b_, H_vv);
+        dof_matrix(*model, H_qa_b_, H_qa);
+    }
     add_joint_terms(v, a);
-    for (int i = 0; i < n_; i++) {
+    for (int i = 0; i < nv_; i++) {
         grad_v(i) += model->damping()(i) * lambda(i);
         grad_a(i) += model->armature()(i) * lambda(i);
     }

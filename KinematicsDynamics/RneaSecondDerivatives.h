@@ -26,6 +26,10 @@ namespace RAPTOR {
 /// moves only F_i, P_i, W_i (by closed-form 6-vectors, using also D_i = sum dI_p/dt along
 /// Lambda_p), so every Hessian entry of an ancestor-descendant pair is a few 6-vector dot
 /// products: O(nv^2) after one forward and one backward pass.
+///
+/// With mimic joints both run on the bodies, with body weights G lambda for compute_weighted,
+/// and are contracted by G on every index: d2tau_j/dx_k dx_m = sum G_bj G_ck G_dm
+/// d2tau_body_b/dx_c dx_d (Model, JointTransforms.h).
 class RneaSecondDerivatives : public RneaDerivatives {
   public:
     explicit RneaSecondDerivatives(std::shared_ptr<const Model> model);
@@ -67,6 +71,12 @@ class RneaSecondDerivatives : public RneaDerivatives {
     // per-body parts, then subtree sums, of P, W and D.
     std::vector<Vec6> Lambda_, ell_, Pc_, Wc_;
     std::vector<SpatialInertia> Dc_;
+    // Body-level tensors, Hessians and gradients, with mimic joints only; lambda_b_ = G lambda.
+    std::vector<MatX> d2_qq_b_, d2_qv_b_, d2_vv_b_, d2_qa_b_;
+    MatX H_qq_b_, H_qv_b_, H_vv_b_, H_qa_b_;
+    VecX grad_q_b_, grad_v_b_, grad_a_b_, lambda_b_;
+    /// T[j](k, m) = sum over bodies G_bj G_ck G_dm T_body[b](c, d).
+    void map_tensor(const std::vector<MatX>& body, std::vector<MatX>& out) const;
 };
 
 }  // namespace RAPTOR

@@ -219,12 +219,12 @@ std::vector<Visual> urdf_visuals(const Model& model, const ViewerScene& scene,
 /// bodies none of whose frames has a visual.
 void add_capsules(const Model& model, const std::vector<bool>& has_visual,
                   std::vector<Visual>& visuals) {
-    for (int body = -1; body < model.nv(); body++) {
+    for (int body = -1; body < model.nb(); body++) {
         int body_frame = -1;
         bool drawn = false;
         for (size_t f = 0; f < model.frames().size(); f++) {
             const Frame& frame = model.frames()[f];
-            if (frame.joint == body) {
+            if (frame.body == body) {
                 drawn = drawn || has_visual[f];
                 if (body_frame < 0 || (body >= 0 && frame.name == model.body_names()[body])) {
                     body_frame = static_cast<int>(f);

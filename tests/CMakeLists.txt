@@ -43,6 +43,7 @@ foreach(trajectory_test Trajectories Polynomial BezierCurves ArmourBezierCurves 
 endforeach()
 raptor_add_test(RneaDerivatives)
 raptor_add_test(RneaSecondDerivatives)
+raptor_add_test(MimicJoints)
 
 # An independent implementation to compare with, for tests only (never linked by the library).
 option(RAPTOR_TEST_WITH_KDL "Cross-check dynamics against KDL (liborocos-kdl-dev, libkdl-parser-dev)" ON)
@@ -160,6 +161,14 @@ set_tests_properties(example_urdf_planner_panda_fastest_derivatives PROPERTIES
 # the URDF's <collision> elements; it solves and passes the 1000-sample check.
 add_test(NAME example_urdf_planner_panda_gripper COMMAND urdf_planner ${TASKS}/franka_panda_gripper.yaml
   --quiet --output ${CMAKE_CURRENT_BINARY_DIR}/out_urdf_panda_gripper)
+# The same Panda with its mimic finger as a DOF (8 DOFs on 9 bodies): the gripper opens during the
+# swing; the derivative checker runs on it too.
+add_test(NAME example_urdf_planner_panda_mimic_fingers COMMAND urdf_planner
+  ${TASKS}/franka_panda_mimic_fingers.yaml --quiet --output ${CMAKE_CURRENT_BINARY_DIR}/out_urdf_panda_mimic)
+add_test(NAME example_urdf_planner_panda_mimic_fingers_derivatives COMMAND urdf_planner
+  ${TASKS}/franka_panda_mimic_fingers.yaml --derivative-test --N 4)
+set_tests_properties(example_urdf_planner_panda_mimic_fingers_derivatives PROPERTIES
+  PASS_REGULAR_EXPRESSION "No errors detected by derivative checker")
 add_test(NAME example_urdf_planner_panda_derivatives COMMAND urdf_planner ${TASKS}/franka_panda.yaml
   --derivative-test --N 4)
 set_tests_properties(example_urdf_planner_panda_derivatives PROPERTIES
@@ -171,7 +180,7 @@ foreach(case "missing_goal:missing_goal.yaml: goal: missing" "unknown_frame:robo
         "free_duration_armour:trajectory.duration: free needs type: polynomial"
         "bad_duration_bounds:trajectory.duration_bounds: expected .lo, hi. with 0 < lo < hi, got .2, 0.5."
         "unknown_locked_joint:robot.locked_joints: .*panda_mimic.urdf: locked_joints: unknown joint 'panda_finger_joint3'"
-        "mimic_not_locked:robot.urdf: .*joint 'panda_finger_joint2': mimics 'panda_finger_joint1': mimic joints are not supported as degrees of freedom yet. lock 'panda_finger_joint1'")
+        "locked_mimic_alone:robot.locked_joints: .*panda_mimic.urdf: locked_joints: 'panda_finger_joint2' mimics 'panda_finger_joint1', which is not locked: lock 'panda_finger_joint1' instead")
   string(REPLACE ":" ";" parts "${case}")
   list(GET parts 0 name)
   list(SUBLIST parts 1 -1 message_parts)

@@ -78,6 +78,9 @@ BOOST_AUTO_TEST_CASE(derivatives_match_finite_differences) {
         check_frame(test::kinova(), "forearm_link", offset, seed);
         check_frame(test::tree_robot(), "tip", offset, seed);
         check_frame(test::tree_robot(), "side", Transform(), seed);
+        for (const char* frame : {"tool", "finger_1", "l3"}) {
+            check_frame(test::mimic_tree(seed), frame, offset, seed);
+        }
         check_frame(test::load(test::write_urdf("fk_chain", test::random_chain_urdf(seed, 6))),
                     "tool", offset, seed);
     }
@@ -127,7 +130,7 @@ BOOST_AUTO_TEST_CASE(weighted_position_hessian_without_forming_the_hessians) {
         // Random chains have prismatic joints too; the tree robot has branches.
         for (const auto& model :
              {test::load(test::write_urdf("fk_weighted", test::random_chain_urdf(seed, 6))),
-              test::tree_robot(), test::kinova()}) {
+              test::tree_robot(), test::kinova(), test::mimic_tree(seed)}) {
             std::mt19937 rng(seed);
             const int n = model->nv();
             const std::string frame = model->frames().back().name;
@@ -140,8 +143,8 @@ BOOST_AUTO_TEST_CASE(weighted_position_hessian_without_forming_the_hessians) {
             for (int r = 0; r < 3; r++) {
                 expected += gamma(r) * fk.hessian_position[r];
             }
-            add_weighted_position_hessian(*model, fk.chain, fk.jacobian_position,
-                                          fk.jacobian_rotation, gamma, H);
+            add_weighted_position_hessian(*model, fk.chain, fk.body_jacobian_position(),
+                                          fk.body_jacobian_rotation(), gamma, H);
             BOOST_TEST((H - expected).cwiseAbs().maxCoeff() < 1e-13, model->name()
                                                                          << " frame " << frame);
         }

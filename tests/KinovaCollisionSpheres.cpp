@@ -54,7 +54,7 @@ BOOST_AUTO_TEST_CASE(every_moving_body_has_spheres) {
     const auto model = test::kinova();
     std::vector<int> count(7, 0);
     for (const auto& s : Kinova::collision_spheres()) {
-        count[model->frames()[model->frame_id(s.frame)].joint]++;
+        count[model->frames()[model->frame_id(s.frame)].body]++;
     }
     for (int c : count) {
         BOOST_TEST(c >= 2);

@@ -82,15 +82,15 @@ BOOST_AUTO_TEST_CASE(kinova_gen3_matches_published_figures) {
     }
     // Merged frames live on the last body, with the composed fixed transforms.
     const Frame& ee = model.frame("end_effector_link");
-    BOOST_TEST(ee.joint == 6);
+    BOOST_TEST(ee.body == 6);
     BOOST_TEST((ee.placement.p - Eigen::Vector3d(0, 0, -0.0615250000000001)).norm() < 1e-15);
     BOOST_TEST((ee.placement.R - rpy_to_rotation(M_PI, 0, 0)).norm() < 1e-12);
     const Frame& depth = model.frame("camera_depth_frame");
-    BOOST_TEST(depth.joint == 6);
+    BOOST_TEST(depth.body == 6);
     const Eigen::Vector3d depth_expected =
         ee.placement.act(Eigen::Vector3d(0.0275, 0.066, -0.00305));
     BOOST_TEST((depth.placement.p - depth_expected).norm() < 1e-15);
-    BOOST_TEST(model.frame("base_link").joint == -1);
+    BOOST_TEST(model.frame("base_link").body == -1);
 }
 
 BOOST_AUTO_TEST_CASE(unknown_names_raise) {
@@ -152,9 +152,9 @@ BOOST_AUTO_TEST_CASE(tree_robot_merges_fixed_joints) {
     BOOST_TEST(std::abs(model.total_mass() - (2 + 1.5 + 0.5 + 0.8 + 0.7)) < 1e-14);
 
     const Frame& tip = model.frame("tip");
-    BOOST_TEST(tip.joint == 2);
+    BOOST_TEST(tip.body == 2);
     BOOST_TEST((tip.placement.p - Eigen::Vector3d(0, 0, 0.1)).norm() < 1e-15);
-    BOOST_TEST(model.frame("welded").joint == 1);
+    BOOST_TEST(model.frame("welded").body == 1);
     BOOST_TEST((model.frame("welded").placement.p - weld.p).norm() < 1e-15);
 }
 
@@ -207,7 +207,7 @@ BOOST_AUTO_TEST_CASE(franka_panda_matches_published_figures) {
     const double mass = 0.629769 + 4.970684 + 0.646926 + 3.228604 + 3.587895 + 1.225946 + 1.666555 +
                         0.735522 + 0.73 + 0.015 + 0.015;
     BOOST_TEST(std::abs(model.total_mass() - mass) < 1e-12);
-    BOOST_TEST(model.frame("panda_hand_tcp").joint == 6);
+    BOOST_TEST(model.frame("panda_hand_tcp").body == 6);
     BOOST_TEST(
         (model.frame("panda_hand_tcp").placement.p - Eigen::Vector3d(0, 0, 0.107 + 0.1034)).norm() <
         1e-15);
@@ -222,7 +222,7 @@ BOOST_AUTO_TEST_CASE(segment_ends_are_child_joints_then_welded_frames) {
             expected += model.parents()[child] == body;
         }
         for (const Frame& frame : model.frames()) {
-            expected += frame.joint == body;
+            expected += frame.body == body;
         }
         BOOST_TEST(ends.size() == expected);
     }

@@ -105,7 +105,7 @@ BOOST_AUTO_TEST_CASE(locked_fingers_leave_the_panda_arm) {
     options.locked_joints = {{"panda_finger_joint1", 0.03}, {"panda_finger_joint2", 0.01}};
     const Model locked = Model::from_urdf(kPanda, options);
     BOOST_TEST(locked.nv() == 7);
-    BOOST_TEST(locked.frame("panda_leftfinger").joint == 6);  // welded to the last arm body
+    BOOST_TEST(locked.frame("panda_leftfinger").body == 6);  // welded to the last arm body
     BOOST_TEST(locked.locked_joints().at("panda_finger_joint2") == 0.01);
     check_locked_against_full(Model::from_urdf(kPanda), locked, 1);
 }
@@ -142,13 +142,10 @@ BOOST_AUTO_TEST_CASE(bad_locks_are_refused_with_the_joint_and_the_file) {
     BOOST_TEST(load_error(kPanda, bad_tolerance).find("inertia_tolerance") != std::string::npos);
 }
 
-BOOST_AUTO_TEST_CASE(a_mimic_joint_is_refused_unless_locked_and_follows_its_master) {
+BOOST_AUTO_TEST_CASE(locking_a_master_locks_its_mimic_at_the_coupled_value) {
     const std::string path = panda_with_mimic(-1.0, 0.04);  // q2 = 0.04 - q1
-    const std::string refused = load_error(path, ModelOptions());
-    BOOST_TEST(refused.find("joint 'panda_finger_joint2': mimics 'panda_finger_joint1'") !=
-                   std::string::npos,
-               refused);
-    BOOST_TEST(refused.find("lock 'panda_finger_joint1'") != std::string::npos, refused);
+    // Unlocked, the mimic follows its master as one DOF (tests/MimicJoints.cpp).
+    BOOST_TEST(Model::from_urdf(path).nv() == 8);
 
     ModelOptions options;
     options.locked_joints = {{"panda_finger_joint1", 0.03}};
@@ -207,7 +204,7 @@ BOOST_AUTO_TEST_CASE(a_mimic_of_a_mimic_is_locked_through_the_chain) {
     BOOST_TEST(std::abs(model.locked_joints().at("c") + 0.5) < 1e-15);
     // Frame lc sits at (0.2, 0.5, 0) turned by -0.5 rad about z.
     const Frame& lc = model.frame("lc");
-    BOOST_TEST(lc.joint == -1);
+    BOOST_TEST(lc.body == -1);
     BOOST_TEST((lc.placement.p - Eigen::Vector3d(0.2, 0.5, 0.0)).norm() < 1e-15);
     BOOST_TEST(std::abs(lc.placement.R(1, 0) - std::sin(-0.5)) < 1e-15);
 }
@@ -293,8 +290,7 @@ BOOST_AUTO_TEST_CASE(collision_elements_are_kept_on_their_frames) {
 
 BOOST_AUTO_TEST_CASE(the_project_panda_with_a_mimic_gripper_is_panda_urdf_with_coupled_fingers) {
     const std::string path = std::string(RAPTOR_ROBOTS_DIR) + "/franka-panda/panda_mimic.urdf";
-    BOOST_TEST(load_error(path, ModelOptions()).find("mimics 'panda_finger_joint1'") !=
-               std::string::npos);
+    BOOST_TEST(Model::from_urdf(path).nv() == 8);  // the mimic finger follows the other
     ModelOptions options;
     options.locked_joints = {{"panda_finger_joint1", 0.02}};
     const Model model = Model::from_urdf(path, options);

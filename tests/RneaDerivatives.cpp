@@ -45,6 +45,7 @@ BOOST_AUTO_TEST_CASE(first_derivatives_match_finite_differences) {
     for (unsigned seed : {1u, 2u, 3u}) {
         check_first_derivatives(test::kinova(), seed);
         check_first_derivatives(test::tree_robot(), seed);
+        check_first_derivatives(test::mimic_tree(seed), seed);
         check_first_derivatives(
             test::load(
                 test::write_urdf("rnea_derivatives_chain", test::random_chain_urdf(seed, 6, true))),

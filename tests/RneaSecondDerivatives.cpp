@@ -98,6 +98,7 @@ BOOST_AUTO_TEST_CASE(second_derivatives_match_finite_differences) {
     for (unsigned seed : {1u, 2u, 3u}) {
         check_second_derivatives(test::kinova(), seed);
         check_second_derivatives(test::tree_robot(), seed);
+        check_second_derivatives(test::mimic_tree(seed), seed);
         check_second_derivatives(std::make_shared<const Model>(
                                      test::kinova()->with_armature(VecX::LinSpaced(7, 0.1, 0.7))),
                                  seed);

@@ -29,8 +29,8 @@ BOOST_AUTO_TEST_CASE(tree_pattern_follows_the_branches) {
     const auto model = test::tree_robot();
     auto traj = std::make_shared<Polynomial>(1.0, 3, 3, Uniform, 2);
     TorqueLimits limits(std::make_shared<InverseDynamics>(model, traj), VecX::Constant(3, 10.0));
-    BOOST_TEST(torque_support(*model, 0) == std::vector<int>{0});
-    BOOST_TEST((torque_support(*model, 1) == std::vector<int>{1, 2}));
+    BOOST_TEST(model->coupled_dofs(0) == std::vector<int>{0});
+    BOOST_TEST((model->coupled_dofs(1) == std::vector<int>{1, 2}));
     std::mt19937 rng(3);
     test::check_constraint(limits, test::random_state(traj->varLength, rng, 1.0));
     BOOST_TEST(limits.row_description(4) == "torque of tilted at time instance 1 (t = 0.5)");

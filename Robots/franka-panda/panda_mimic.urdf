@@ -7,8 +7,10 @@
   - <collision> primitives, sized by the RAPTOR project from the joint origins (approximations,
     not the vendor's meshes): a 7 cm sphere at each arm joint, 6 cm cylinders along each link
     segment, a box for the hand (6 x 21 x 7 cm) and for each finger (2 x 2 x 5 cm).
-  RAPTOR loads it with the fingers locked (ModelOptions::locked_joints / robot.locked_joints:
-  locking panda_finger_joint1 locks its mimic too); Examples/URDF/tasks/franka_panda_gripper.yaml.
+  RAPTOR loads it as 8 DOFs (the mimic finger follows panda_finger_joint1;
+  Examples/URDF/tasks/franka_panda_mimic_fingers.yaml), or with the fingers locked
+  (ModelOptions::locked_joints / robot.locked_joints: locking panda_finger_joint1 locks its mimic
+  too; Examples/URDF/tasks/franka_panda_gripper.yaml).
 -->
 <robot name="franka_panda_mimic">
   <link name="panda_link0">

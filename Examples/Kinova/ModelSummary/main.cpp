@@ -29,7 +29,7 @@ int main(int argc, char** argv) {
 
         const RAPTOR::Frame& ee = model.frame("end_effector_link");
         std::cout << "\nend_effector_link sits on the body of joint '"
-                  << model.joint_names()[ee.joint] << "' at (" << ee.placement.p.transpose()
+                  << model.body_joint_names()[ee.body] << "' at (" << ee.placement.p.transpose()
                   << ")\n";
     } catch (const RAPTOR::RaptorError& e) {
         std::cerr << "error: " << e.what() << "\n";
