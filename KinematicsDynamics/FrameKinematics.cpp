@@ -36,6 +36,7 @@ FrameKinematics::FrameKinematics(std::shared_ptr<const Model> model_in,
         H = MatX::Zero(n, n);
     }
     if (mimic_) {
+        q_body_ = VecX::Zero(nb);
         body_jacobian_position_ = MatX::Zero(3, nb);
         body_jacobian_rotation_ = MatX::Zero(3, nb);
         for (auto& H : body_hessian_position_) {
@@ -54,11 +55,12 @@ void FrameKinematics::compute(const VecX& q, bool compute_derivatives, bool comp
     compute_derivatives = compute_derivatives || compute_hessian;
     // Only the chain matters: walk it from the base.
     int parent = -1;
-    const std::vector<int>& dof = model->body_dofs();
-    const VecX &multiplier = model->body_multipliers(), &offset = model->body_offsets();
+    if (mimic_) {
+        body_positions(*model, q, q_body_);
+    }
+    const VecX& q_body = mimic_ ? q_body_ : q;
     for (int k : chain) {
-        const double q_k = mimic_ ? multiplier(k) * q(dof[k]) + offset(k) : q(k);
-        const Transform X = joint_transform(*model, k, q_k);
+        const Transform X = joint_transform(*model, k, q_body(k));
         X_world_[k] = parent < 0 ? X : X_world_[parent] * X;
         const Eigen::Vector3d& axis = model->joint_axes()[k];
         axis_world_[k] = axis == Eigen::Vector3d::UnitZ() ? Eigen::Vector3d(X_world_[k].R.col(2))
@@ -72,27 +74,48 @@ void FrameKinematics::compute(const VecX& q, bool compute_derivatives, bool comp
     if (!compute_derivatives) {
         return;
     }
-    MatX& Jp = mimic_ ? body_jacobian_position_ : jacobian_position;
-    MatX& Jw = mimic_ ? body_jacobian_rotation_ : jacobian_rotation;
+    // With mimic joints the loops below fill body-level columns under the public names (the
+    // buffers are swapped in, O(1), and back, then mapped by G).
+    if (mimic_) {
+        jacobian_position.swap(body_jacobian_position_);
+        jacobian_rotation.swap(body_jacobian_rotation_);
+    }
     for (int k : chain) {
         const Eigen::Vector3d& w = axis_world_[k];
         if (model->joint_types()[k] == JointType::Prismatic) {
-            Jp.col(k) = w;
-            Jw.col(k).setZero();
+            jacobian_position.col(k) = w;
+            jacobian_rotation.col(k).setZero();
         } else {
-            Jp.col(k) = w.cross(position - X_world_[k].p);
-            Jw.col(k) = w;
+            jacobian_position.col(k) = w.cross(position - X_world_[k].p);
+            jacobian_rotation.col(k) = w;
         }
     }
+    if (mimic_ && compute_hessian) {
+        hessian_position.swap(body_hessian_position_);
+        hessian_rotation.swap(body_hessian_rotation_);
+    }
+    if (compute_hessian) {
+        chain_hessians();
+    }
     if (mimic_) {
+        jacobian_position.swap(body_jacobian_position_);
+        jacobian_rotation.swap(body_jacobian_rotation_);
         dof_columns(*model, body_jacobian_position_, jacobian_position);
         dof_columns(*model, body_jacobian_rotation_, jacobian_rotation);
     }
-    if (!compute_hessian) {
-        return;
+    if (mimic_ && compute_hessian) {
+        hessian_position.swap(body_hessian_position_);
+        hessian_rotation.swap(body_hessian_rotation_);
+        for (int r = 0; r < 3; r++) {
+            dof_matrix(*model, body_hessian_position_[r], hessian_position[r]);
+        }
+        for (int e = 0; e < 9; e++) {
+            dof_matrix(*model, body_hessian_rotation_[e], hessian_rotation[e]);
+        }
     }
-    std::array<MatX, 3>& Hp = mimic_ ? body_hessian_position_ : hessian_position;
-    std::array<MatX, 9>& HR = mimic_ ? body_hessian_rotation_ : hessian_rotation;
+}
+
+void FrameKinematics::chain_hessians() {
     for (size_t a = 0; a < chain.size(); a++) {
         const int k = chain[a];
         const bool revolute = model->joint_types()[k] != JointType::Prismatic;
@@ -101,25 +124,17 @@ void FrameKinematics::compute(const VecX& q, bool compute_derivatives, bool comp
             Eigen::Vector3d d2p = Eigen::Vector3d::Zero();
             Eigen::Matrix3d d2R = Eigen::Matrix3d::Zero();
             if (revolute) {
-                d2p = axis_world_[k].cross(Eigen::Vector3d(Jp.col(m)));
+                d2p = axis_world_[k].cross(Eigen::Vector3d(jacobian_position.col(m)));
                 if (model->joint_types()[m] != JointType::Prismatic) {
                     d2R = skew(axis_world_[k]) * skew(axis_world_[m]) * rotation;
                 }
             }
             for (int r = 0; r < 3; r++) {
-                Hp[r](k, m) = Hp[r](m, k) = d2p(r);
+                hessian_position[r](k, m) = hessian_position[r](m, k) = d2p(r);
             }
             for (int e = 0; e < 9; e++) {
-                HR[e](k, m) = HR[e](m, k) = d2R(e % 3, e / 3);
+                hessian_rotation[e](k, m) = hessian_rotation[e](m, k) = d2R(e % 3, e / 3);
             }
-        }
-    }
-    if (mimic_) {
-        for (int r = 0; r < 3; r++) {
-            dof_matrix(*model, body_hessian_position_[r], hessian_position[r]);
-        }
-        for (int e = 0; e < 9; e++) {
-            dof_matrix(*model, body_hessian_rotation_[e], hessian_rotation[e]);
         }
     }
 }

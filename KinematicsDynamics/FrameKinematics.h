@@ -67,7 +67,11 @@ class FrameKinematics {
     }
 
   private:
+    /// The Hessians of the chain pairs (body level) from the Jacobians' body-level columns.
+    void chain_hessians();
+
     bool mimic_ = false;
+    VecX q_body_;              // with mimic joints: the bodies' joint values
     int frame_joint_ = -1;     // the body carrying the frame
     Transform frame_in_body_;  // frame placement times offset, composed once
     std::vector<Transform> X_world_;

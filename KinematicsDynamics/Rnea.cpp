@@ -50,7 +50,6 @@ Rnea::BodyInputs Rnea::to_bodies(const VecX& q, const VecX& v, const VecX& a) {
 
 void Rnea::rigid_body_pass(const VecX& q, const VecX& v, const VecX& a) {
     const std::vector<int>& parents = model->parents();
-    VecX& tau_out = body_tau();
     for (int i = 0; i < n_; i++) {
         X_[i] = joint_transform(*model, i, q(i));
         const int p = parents[i];
@@ -67,7 +66,7 @@ void Rnea::rigid_body_pass(const VecX& q, const VecX& v, const VecX& a) {
         F_[i] = inertia_[i] * a_[i] + cross_force(v_[i], Iv_[i]);
     }
     for (int i = n_ - 1; i >= 0; i--) {
-        tau_out(i) = S_[i].dot(F_[i]);
+        tau(i) = S_[i].dot(F_[i]);
         const int p = parents[i];
         if (p >= 0) {
             F_[p] += X_[i].act_force(F_[i]);
@@ -85,8 +84,12 @@ void Rnea::add_joint_terms(const VecX& v, const VecX& a) {
 void Rnea::compute(const VecX& q, const VecX& v, const VecX& a) {
     check_inputs("Rnea::compute", q, v, a);
     const BodyInputs body = to_bodies(q, v, a);
+    if (mimic_) {
+        swap_body_buffers();
+    }
     rigid_body_pass(body.q, body.v, body.a);
     if (mimic_) {
+        swap_body_buffers();
         dof_vector(*model, tau_b_, tau);
     }
     add_joint_terms(v, a);

@@ -38,11 +38,13 @@ class Rnea {
         const VecX& a;
     };
     BodyInputs to_bodies(const VecX& q, const VecX& v, const VecX& a);
-    /// Where the passes write body torques: tau itself without mimic joints, else tau_b_
-    /// (then mapped by G^T).
-    VecX& body_tau() { return mimic_ ? tau_b_ : tau; }
-    /// The recursion itself on body-level inputs, into body_tau(), without the joint-space
-    /// terms (damping, armature, friction).
+    /// With mimic joints the passes write body-level results under the public names: this
+    /// swaps the public results with their body-sized buffers (O(1)) before a pass and back
+    /// after it, then the buffers are mapped by G. Without mimic joints it is never called, so
+    /// the passes fill the results directly.
+    void swap_body_buffers() { tau.swap(tau_b_); }
+    /// The recursion itself on body-level inputs, into tau (body level), without the
+    /// joint-space terms (damping, armature, friction).
     void rigid_body_pass(const VecX& q, const VecX& v, const VecX& a);
     /// Adds damping, armature and friction to tau (DOF level, dim nv).
     void add_joint_terms(const VecX& v, const VecX& a);

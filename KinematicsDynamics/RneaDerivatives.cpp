@@ -108,32 +108,34 @@ void RneaDerivatives::compute(const VecX& q, const VecX& v, const VecX& a) {
     const BodyInputs body = to_bodies(q, v, a);
     world_forward_pass(body.q, body.v, body.a);
     const std::vector<int>& parents = model->parents();
-    VecX& tau_out = body_tau();
-    MatX &Dq = body_dq(), &Dv = body_dv(), &Da = body_da();  // body level
+    if (mimic_) {
+        swap_body_buffers();  // the loop below fills body-level results
+    }
     for (int i = n_ - 1; i >= 0; i--) {
         // The composites of i are complete here: its whole subtree has been added.
         const Vec6& S = Sw_[i];
-        tau_out(i) = S.dot(Fc_[i]);
+        tau(i) = S.dot(Fc_[i]);
         y_[i] = Yc_[i] * S;
         b_[i] = apply_B_transpose(i, S);
         const Vec6 two_psi = 2.0 * psi_[i];
         for (int k = i; k < subtree_end_[i]; k++) {
-            Dq(k, i) = y_[k].dot(c_[i]) + b_[k].dot(psi_[i]);
-            Dv(k, i) = y_[k].dot(two_psi) + b_[k].dot(S);
+            dtau_dq(k, i) = y_[k].dot(c_[i]) + b_[k].dot(psi_[i]);
+            dtau_dv(k, i) = y_[k].dot(two_psi) + b_[k].dot(S);
         }
-        Da(i, i) = S.dot(y_[i]);
+        dtau_da(i, i) = S.dot(y_[i]);
         if (parents[i] >= 0) {
             const Vec6 dF_dq = cross_force(S, Fc_[i]) + Yc_[i] * c_[i] + apply_B(i, psi_[i]);
             const Vec6 dF_dv = apply_B(i, S) + Yc_[i] * two_psi;
             for (int j = parents[i]; j >= 0; j = parents[j]) {
-                Dq(j, i) = Sw_[j].dot(dF_dq);
-                Dv(j, i) = Sw_[j].dot(dF_dv);
-                Da(j, i) = Da(i, j) = Sw_[j].dot(y_[i]);
+                dtau_dq(j, i) = Sw_[j].dot(dF_dq);
+                dtau_dv(j, i) = Sw_[j].dot(dF_dv);
+                dtau_da(j, i) = dtau_da(i, j) = Sw_[j].dot(y_[i]);
             }
         }
         accumulate_into_parent(i);
     }
     if (mimic_) {
+        swap_body_buffers();
         map_to_dofs();
     }
     add_joint_terms(v, a);

@@ -60,10 +60,13 @@ class RneaDerivatives : public Rnea {
     std::vector<Vec6> y_, b_;             // Y_i S_i and B_i^T S_i
     // Body-level Jacobians (nb x nb), with mimic joints only.
     MatX dq_b_, dv_b_, da_b_;
-    /// Where the passes write: dtau_dq, dtau_dv, dtau_da themselves without mimic joints.
-    MatX& body_dq() { return mimic_ ? dq_b_ : dtau_dq; }
-    MatX& body_dv() { return mimic_ ? dv_b_ : dtau_dv; }
-    MatX& body_da() { return mimic_ ? da_b_ : dtau_da; }
+    /// Rnea::swap_body_buffers, with the Jacobians too.
+    void swap_body_buffers() {
+        Rnea::swap_body_buffers();
+        dtau_dq.swap(dq_b_);
+        dtau_dv.swap(dv_b_);
+        dtau_da.swap(da_b_);
+    }
     /// With mimic joints: tau, dtau_dq, dtau_dv, dtau_da from the body-level results.
     void map_to_dofs();
     /// Adds damping and armature to the diagonals of dtau_dv and dtau_da.

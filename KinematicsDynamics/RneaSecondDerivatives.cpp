@@ -41,7 +41,6 @@ RneaSecondDerivatives::RneaSecondDerivatives(std::shared_ptr<const Model> model_
 
 void RneaSecondDerivatives::body_frame_directions(const VecX& v) {
     const std::vector<int>& parents = model->parents();
-    MatX &Dq = body_dq(), &Dv = body_dv(), &Da = body_da();  // body level
     for (int d = 0; d < 3 * n_; d++) {
         const int kind = d / n_;  // 0: q, 1: v, 2: a
         const int k = d % n_;
@@ -99,11 +98,11 @@ void RneaSecondDerivatives::body_frame_directions(const VecX& v) {
             const Vec6& dF = dF_[at(d, i)];
             const double dtau = S_[i].dot(dF);
             if (kind == 0) {
-                Dq(i, k) = dtau;
+                dtau_dq(i, k) = dtau;
             } else if (kind == 1) {
-                Dv(i, k) = dtau;
+                dtau_dv(i, k) = dtau;
             } else {
-                Da(i, k) = dtau;
+                dtau_da(i, k) = dtau;
             }
             const int p = parents[i];
             if (p >= 0) {
@@ -205,36 +204,36 @@ void RneaSecondDerivatives::second_order_pair(int d1, int d2, const VecX& v, Vec
 void RneaSecondDerivatives::compute(const VecX& q, const VecX& v, const VecX& a) {
     check_inputs("RneaSecondDerivatives::compute", q, v, a);
     const BodyInputs body = to_bodies(q, v, a);
+    if (mimic_) {
+        swap_body_buffers();  // the passes below fill body-level results
+    }
     rigid_body_pass(body.q, body.v, body.a);
     body_frame_directions(body.v);
-    std::vector<MatX>& T_qq = mimic_ ? d2_qq_b_ : d2tau_dq2;
-    std::vector<MatX>& T_qv = mimic_ ? d2_qv_b_ : d2tau_dqdv;
-    std::vector<MatX>& T_vv = mimic_ ? d2_vv_b_ : d2tau_dv2;
-    std::vector<MatX>& T_qa = mimic_ ? d2_qa_b_ : d2tau_dqda;
     const int n = n_;
     for (int k = 0; k < n; k++) {
         for (int m = 0; m < n; m++) {
             if (m >= k) {
                 second_order_pair(k, m, body.v, pair_);  // (q_k, q_m)
                 for (int j = 0; j < n; j++) {
-                    T_qq[j](k, m) = T_qq[j](m, k) = pair_(j);
+                    d2tau_dq2[j](k, m) = d2tau_dq2[j](m, k) = pair_(j);
                 }
                 second_order_pair(n + k, n + m, body.v, pair_);  // (v_k, v_m)
                 for (int j = 0; j < n; j++) {
-                    T_vv[j](k, m) = T_vv[j](m, k) = pair_(j);
+                    d2tau_dv2[j](k, m) = d2tau_dv2[j](m, k) = pair_(j);
                 }
             }
             second_order_pair(k, n + m, body.v, pair_);  // (q_k, v_m)
             for (int j = 0; j < n; j++) {
-                T_qv[j](k, m) = pair_(j);
+                d2tau_dqdv[j](k, m) = pair_(j);
             }
             second_order_pair(k, 2 * n + m, body.v, pair_);  // (q_k, a_m)
             for (int j = 0; j < n; j++) {
-                T_qa[j](k, m) = pair_(j);
+                d2tau_dqda[j](k, m) = pair_(j);
             }
         }
     }
     if (mimic_) {
+        swap_body_buffers();
         map_to_dofs();
         map_tensor(d2_qq_b_, d2tau_dq2);
         map_tensor(d2_qv_b_, d2tau_dqdv);
@@ -254,16 +253,10 @@ void RneaSecondDerivatives::compute_weighted(const VecX& q, const VecX& v, const
     if (mimic_) {
         body_rates(*model, lambda, lambda_b_);
     }
-    const VecX& weight = mimic_ ? lambda_b_ : lambda;
-    // Body-level results (the public ones themselves without mimic joints).
-    VecX& tau_out = body_tau();
-    VecX& gq = mimic_ ? grad_q_b_ : grad_q;
-    VecX& gv = mimic_ ? grad_v_b_ : grad_v;
-    VecX& ga = mimic_ ? grad_a_b_ : grad_a;
-    MatX& Hqq = mimic_ ? H_qq_b_ : H_qq;
-    MatX& Hqv = mimic_ ? H_qv_b_ : H_qv;
-    MatX& Hvv = mimic_ ? H_vv_b_ : H_vv;
-    MatX& Hqa = mimic_ ? H_qa_b_ : H_qa;
+    const VecX& weight = mimic_ ? lambda_b_ : lambda;  // body level
+    if (mimic_) {
+        swap_body_buffers();  // the passes below fill body-level results
+    }
     const std::vector<int>& parents = model->parents();
     // lambda^T tau = sum_p Lambda_p . f_p: the per-body parts of P = sum I Lambda,
     // W = sum B^T Lambda and D = sum dI/dt along Lambda, before they are summed up the tree.
@@ -282,10 +275,10 @@ void RneaSecondDerivatives::compute_weighted(const VecX& q, const VecX& v, const
         // The composites of i are complete here: its whole subtree has been added.
         const Vec6& S = Sw_[i];
         const Vec6 &F = Fc_[i], &P = Pc_[i], &W = Wc_[i];
-        tau_out(i) = S.dot(F);
-        gq(i) = ell_[i].dot(F) + c_[i].dot(P) + psi_[i].dot(W);
-        gv(i) = S.dot(W) + 2.0 * psi_[i].dot(P);
-        ga(i) = S.dot(P);
+        tau(i) = S.dot(F);
+        grad_q(i) = ell_[i].dot(F) + c_[i].dot(P) + psi_[i].dot(W);
+        grad_v(i) = S.dot(W) + 2.0 * psi_[i].dot(P);
+        grad_a(i) = S.dot(P);
         // Derivatives of the subtree composites F, P, W w.r.t. joint i's own q_i, v_i, a_i.
         const Vec6 dF_dq = cross_force(S, F) + Yc_[i] * c_[i] + apply_B(i, psi_[i]);
         const Vec6 dF_dv = apply_B(i, S) + 2.0 * (Yc_[i] * psi_[i]);
@@ -299,13 +292,13 @@ void RneaSecondDerivatives::compute_weighted(const VecX& q, const VecX& v, const
         // and on i's subtree only through F, P, W: each entry is a few dot products.
         for (int k = i; k >= 0; k = parents[k]) {
             const double qq = ell_[k].dot(dF_dq) + c_[k].dot(dP_dq) + psi_[k].dot(dW_dq);
-            Hqq(k, i) = Hqq(i, k) = qq;
-            Hqv(k, i) = ell_[k].dot(dF_dv) + psi_[k].dot(dW_dv);
-            Hvv(k, i) = Hvv(i, k) = Sw_[k].dot(dW_dv);
-            Hqa(k, i) = ell_[k].dot(dF_da);
+            H_qq(k, i) = H_qq(i, k) = qq;
+            H_qv(k, i) = ell_[k].dot(dF_dv) + psi_[k].dot(dW_dv);
+            H_vv(k, i) = H_vv(i, k) = Sw_[k].dot(dW_dv);
+            H_qa(k, i) = ell_[k].dot(dF_da);
             if (k != i) {
-                Hqv(i, k) = Sw_[k].dot(dW_dq) + 2.0 * psi_[k].dot(dP_dq);
-                Hqa(i, k) = Sw_[k].dot(dP_dq);
+                H_qv(i, k) = Sw_[k].dot(dW_dq) + 2.0 * psi_[k].dot(dP_dq);
+                H_qa(i, k) = Sw_[k].dot(dP_dq);
             }
         }
         const int p = parents[i];
@@ -317,6 +310,7 @@ void RneaSecondDerivatives::compute_weighted(const VecX& q, const VecX& v, const
         accumulate_into_parent(i);
     }
     if (mimic_) {
+        swap_body_buffers();
         dof_vector(*model, tau_b_, tau);
         dof_vector(*model, grad_q_b_, grad_q);
         dof_vector(*model, grad_v_b_, grad_v);

@@ -75,6 +75,21 @@ class RneaSecondDerivatives : public RneaDerivatives {
     std::vector<MatX> d2_qq_b_, d2_qv_b_, d2_vv_b_, d2_qa_b_;
     MatX H_qq_b_, H_qv_b_, H_vv_b_, H_qa_b_;
     VecX grad_q_b_, grad_v_b_, grad_a_b_, lambda_b_;
+    /// RneaDerivatives::swap_body_buffers, with the tensors, Hessians and gradients too.
+    void swap_body_buffers() {
+        RneaDerivatives::swap_body_buffers();
+        d2tau_dq2.swap(d2_qq_b_);
+        d2tau_dqdv.swap(d2_qv_b_);
+        d2tau_dv2.swap(d2_vv_b_);
+        d2tau_dqda.swap(d2_qa_b_);
+        H_qq.swap(H_qq_b_);
+        H_qv.swap(H_qv_b_);
+        H_vv.swap(H_vv_b_);
+        H_qa.swap(H_qa_b_);
+        grad_q.swap(grad_q_b_);
+        grad_v.swap(grad_v_b_);
+        grad_a.swap(grad_a_b_);
+    }
     /// T[j](k, m) = sum over bodies G_bj G_ck G_dm T_body[b](c, d).
     void map_tensor(const std::vector<MatX>& body, std::vector<MatX>& out) const;
 };
