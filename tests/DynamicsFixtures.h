@@ -29,6 +29,18 @@ inline std::string write_urdf(const std::string& name, const std::string& xml) {
     return path;
 }
 
+/// A link with a random, physically valid inertia (rotated principal axes, offset centre).
+inline void write_random_link(std::ostream& x, std::mt19937& rng, const std::string& name) {
+    std::uniform_real_distribution<double> u(-1.0, 1.0), pos(0.05, 1.0);
+    // Principal moments (b+c, a+c, a+b) satisfy the triangle inequality for a, b, c > 0.
+    const double a = pos(rng) * 0.05, b = pos(rng) * 0.05, c = pos(rng) * 0.05;
+    x << "<link name=\"" << name << "\"><inertial><origin xyz=\"" << 0.2 * u(rng) << " "
+      << 0.2 * u(rng) << " " << 0.2 * u(rng) << "\" rpy=\"" << 3 * u(rng) << " " << 1.5 * u(rng)
+      << " " << 3 * u(rng) << "\"/><mass value=\"" << 0.5 + 2 * pos(rng) << "\"/><inertia ixx=\""
+      << b + c << "\" ixy=\"0\" ixz=\"0\" iyy=\"" << a + c << "\" iyz=\"0\" izz=\"" << a + b
+      << "\"/></inertial></link>\n";
+}
+
 /// A random serial chain: random origins (xyz, rpy), unit axes in any direction, revolute,
 /// continuous and prismatic joints, fixed joints in the middle (with massive links, so that
 /// lumping is exercised), physically valid random inertias with rotated principal axes.
@@ -37,15 +49,7 @@ inline std::string random_chain_urdf(unsigned seed, int n_moving, bool with_dyna
     std::uniform_real_distribution<double> u(-1.0, 1.0), pos(0.05, 1.0);
     std::ostringstream x;
     x.precision(17);
-    const auto link = [&](const std::string& name) {
-        // Principal moments (b+c, a+c, a+b) satisfy the triangle inequality for a, b, c > 0.
-        const double a = pos(rng) * 0.05, b = pos(rng) * 0.05, c = pos(rng) * 0.05;
-        x << "<link name=\"" << name << "\"><inertial><origin xyz=\"" << 0.2 * u(rng) << " "
-          << 0.2 * u(rng) << " " << 0.2 * u(rng) << "\" rpy=\"" << 3 * u(rng) << " " << 1.5 * u(rng)
-          << " " << 3 * u(rng) << "\"/><mass value=\"" << 0.5 + 2 * pos(rng)
-          << "\"/><inertia ixx=\"" << b + c << "\" ixy=\"0\" ixz=\"0\" iyy=\"" << a + c
-          << "\" iyz=\"0\" izz=\"" << a + b << "\"/></inertial></link>\n";
-    };
+    const auto link = [&](const std::string& name) { write_random_link(x, rng, name); };
     x << "<?xml version=\"1.0\"?>\n<robot name=\"random_chain_" << seed << "\">\n";
     link("link_0");
     int links = 1, moving = 0;
@@ -93,14 +97,7 @@ inline std::string random_mimic_tree_urdf(unsigned seed) {
     std::uniform_real_distribution<double> u(-1.0, 1.0), pos(0.05, 1.0);
     std::ostringstream x;
     x.precision(17);
-    const auto link = [&](const std::string& name) {
-        const double a = pos(rng) * 0.05, b = pos(rng) * 0.05, c = pos(rng) * 0.05;
-        x << "<link name=\"" << name << "\"><inertial><origin xyz=\"" << 0.2 * u(rng) << " "
-          << 0.2 * u(rng) << " " << 0.2 * u(rng) << "\" rpy=\"" << 3 * u(rng) << " " << 1.5 * u(rng)
-          << " " << 3 * u(rng) << "\"/><mass value=\"" << 0.5 + 2 * pos(rng)
-          << "\"/><inertia ixx=\"" << b + c << "\" ixy=\"0\" ixz=\"0\" iyy=\"" << a + c
-          << "\" iyz=\"0\" izz=\"" << a + b << "\"/></inertial></link>\n";
-    };
+    const auto link = [&](const std::string& name) { write_random_link(x, rng, name); };
     const auto joint = [&](const std::string& name, const std::string& type,
                            const std::string& parent, const std::string& child,
                            const std::string& mimic) {
