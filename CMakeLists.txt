@@ -135,6 +135,7 @@ if(RAPTOR_BUILD_EXAMPLES)
   add_subdirectory(Examples)
 endif()
 
+
 add_subdirectory(benchmarks)
 
 if(RAPTOR_BUILD_FUZZERS)
@@ -144,4 +145,28 @@ endif()
 if(RAPTOR_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+# Python bindings (python/): on when pybind11 (Debian pybind11-dev) and a Python with its
+# development files are found and the examples are built (the module carries the URDF planner);
+# off under the sanitizers (a sanitized module would need the sanitizer runtime preloaded into
+# Python). Debian's python3 is preferred: its numpy and pytest come from apt.
+set(RAPTOR_PYTHON_DEFAULT OFF)
+if(RAPTOR_BUILD_EXAMPLES AND NOT RAPTOR_SANITIZE AND NOT RAPTOR_BUILD_FUZZERS)
+  if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python 3 QUIET COMPONENTS Interpreter Development.Module)
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 CONFIG QUIET)
+  if(Python_FOUND AND pybind11_FOUND)
+    set(RAPTOR_PYTHON_DEFAULT ON)
+  endif()
+endif()
+option(RAPTOR_BUILD_PYTHON "Build the raptor Python module (python/, pybind11)" ${RAPTOR_PYTHON_DEFAULT})
+if(RAPTOR_BUILD_PYTHON)
+  if(NOT pybind11_FOUND)
+    message(FATAL_ERROR "RAPTOR_BUILD_PYTHON: pybind11 not found (apt-get install pybind11-dev python3-dev)")
+  endif()
+  add_subdirectory(python)
 endif()

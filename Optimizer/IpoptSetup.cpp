@@ -76,6 +76,15 @@ Ipopt::SmartPtr<Ipopt::IpoptApplication> make_ipopt(const SolverSettings& settin
     set(options, "print_level", settings.quiet ? 0 : 5);
     set(options, "print_timing_statistics", settings.timing ? "yes" : "no");
     set_linear_solver(*app, chosen_linear_solver(settings));
+    for (const auto& [name, value] : settings.string_options) {
+        set(options, name, value);
+    }
+    for (const auto& [name, value] : settings.numeric_options) {
+        set(options, name, value);
+    }
+    for (const auto& [name, value] : settings.integer_options) {
+        set(options, name, value);
+    }
     if (settings.derivative_test) {
         set(options, "derivative_test", "second-order");
         set(options, "derivative_test_perturbation", settings.derivative_test_perturbation);

@@ -2,6 +2,7 @@
 #define RAPTOR_IPOPT_SETUP_H
 
 #include <IpIpoptApplication.hpp>
+#include <map>
 #include <string>
 
 namespace RAPTOR {
@@ -25,6 +26,11 @@ struct SolverSettings {
     std::string mu_oracle = "probing";
     double bound_push = 0.1;
     double bound_frac = 0.1;
+    /// Any other Ipopt options, by type (Ipopt's option names; set after the fields above, so
+    /// they may also override them). A name or value Ipopt refuses is a RaptorError.
+    std::map<std::string, std::string> string_options;
+    std::map<std::string, double> numeric_options;
+    std::map<std::string, int> integer_options;
 };
 
 /// The linear solver `settings.linear_solver` names (after RAPTOR_LINEAR_SOLVER), as Ipopt

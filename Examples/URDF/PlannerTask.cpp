@@ -110,13 +110,13 @@ std::vector<CollisionSphere> automatic_spheres(const Model& model, double radius
 
 namespace {
 
-PlannerTask read_task(const std::string& path) {
+PlannerTask read_task(const std::string& path, const std::string* text) {
     PlannerTask task;
     task.file = path;
     Reader read(path);
     YAML::Node root;
     try {
-        root = YAML::LoadFile(path);
+        root = text != nullptr ? YAML::Load(*text) : YAML::LoadFile(path);
     } catch (const YAML::BadFile&) {
         throw RaptorError(path + ": cannot open the task file");
     } catch (const YAML::Exception& e) {
@@ -454,15 +454,25 @@ PlannerTask read_task(const std::string& path) {
 
 }  // namespace
 
-PlannerTask load_task(const std::string& path) {
+namespace {
+
+PlannerTask load(const std::string& path, const std::string* text) {
     // Every check above names its field; what yaml-cpp itself throws past them (a conversion,
     // an access it refuses) is still a RaptorError naming the file and the place.
     try {
-        return read_task(path);
+        return read_task(path, text);
     } catch (const YAML::Exception& e) {
         throw RaptorError(path + ": line " + std::to_string(e.mark.line + 1) + ", column " +
                           std::to_string(e.mark.column + 1) + ": " + e.msg);
     }
+}
+
+}  // namespace
+
+PlannerTask load_task(const std::string& path) { return load(path, nullptr); }
+
+PlannerTask load_task_text(const std::string& text, const std::string& path) {
+    return load(path, &text);
 }
 
 }  // namespace planner

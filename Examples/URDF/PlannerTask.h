@@ -48,6 +48,9 @@ struct PlannerTask {
 /// Reads and checks a task file: every problem raises RaptorError "<file>: <field>: <reason>"
 /// (missing field, wrong number of values, unknown frame, a URDF that does not load, ...).
 PlannerTask load_task(const std::string& path);
+/// The same from YAML (or JSON) text; `path` names it in messages and relative paths (the URDF,
+/// package folders) are relative to its folder (the working directory for a bare name).
+PlannerTask load_task_text(const std::string& text, const std::string& path);
 
 /// Spheres along each body's segments: from the body's frame origin to each child joint and to
 /// each frame welded to it, at most `spacing` apart, all of `radius`; a body with no segment gets

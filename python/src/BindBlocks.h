@@ -1,0 +1,53 @@
+// Blocks written in Python: a C++ Constraints / Costs that calls the Python object's methods.
+#ifndef RAPTOR_PYTHON_BIND_BLOCKS_H
+#define RAPTOR_PYTHON_BIND_BLOCKS_H
+
+#include <exception>
+
+#include "Convert.h"
+
+namespace RAPTOR {
+namespace python {
+
+/// The first Python exception raised by a Python block on this thread since the last take:
+/// solve() stops Ipopt at its next iteration when one is pending and re-raises it.
+void record_python_error();
+std::exception_ptr take_python_error();
+bool python_error_pending();
+
+/// Rows from a Python object with value(z) -> (m,), jacobian(z) -> (m, L),
+/// hessian(z, lam) -> (L, L) (the lam-weighted sum of the rows' Hessians) and
+/// bounds() -> (lower, upper). Its Jacobian pattern is dense unless `pattern` lists the
+/// (row, column) nonzeros. Slower than a C++ block: every call crosses into Python.
+class PythonConstraint : public Constraints {
+  public:
+    /// self: the Python object, borrowed: the Python side (raptor.Constraint) owns this block
+    /// and the problem keeps both alive.
+    PythonConstraint(py::handle self, std::string name, int m, int varLength,
+                     const std::vector<std::pair<int, int>>& pattern);
+    void weighted_hessian(const VecX& z, const VecX& lambda, MatX& H) override;
+
+  protected:
+    void evaluate(const VecX& z, bool compute_derivatives, bool compute_hessian) override;
+    void fill_bounds() override;
+
+  private:
+    py::handle self_;
+};
+
+/// A cost from a Python object with value(z) -> float, gradient(z) -> (L,), hessian(z) -> (L, L).
+class PythonCost : public Costs {
+  public:
+    PythonCost(py::handle self, std::string name, int varLength);
+
+  protected:
+    void evaluate(const VecX& z, bool compute_derivatives, bool compute_hessian) override;
+
+  private:
+    py::handle self_;
+};
+
+}  // namespace python
+}  // namespace RAPTOR
+
+#endif

@@ -1,0 +1,198 @@
+# The model, dynamics and kinematics bindings: the C++ values to rounding, derivatives against
+# finite differences computed here, and bad inputs.
+import json
+import os
+
+import numpy as np
+import pytest
+
+import raptor
+from conftest import BUILD, GEN3, PANDA_MIMIC, central_difference, relative_error, run
+
+
+def ramp(n, first, step):
+    return first + step * np.arange(n)
+
+
+@pytest.mark.parametrize("urdf", [GEN3, PANDA_MIMIC])
+def test_every_value_agrees_with_the_cpp_library(urdf):
+    ref = json.loads(run(os.path.join(BUILD, "python", "raptor_python_reference"), urdf))
+    model = raptor.Model.from_urdf(urdf)
+    n = model.nv
+    q, v, a, lam = ramp(n, 0.1, 0.15), ramp(n, -0.3, 0.1), ramp(n, 0.5, -0.2), ramp(n, 1.0, -0.3)
+    second = raptor.rnea_second_derivatives(model, q, v, a)
+    close = lambda mine, theirs: np.testing.assert_allclose(mine, np.array(theirs).reshape(np.shape(mine)), rtol=1e-13, atol=1e-13)
+    close(second["tau"], ref["tau"])
+    close(second["dtau_dq"], ref["dtau_dq"])
+    close(second["dtau_dv"], ref["dtau_dv"])
+    close(second["dtau_da"], ref["dtau_da"])
+    close(second["d2tau_dq2"][n - 1], ref["d2tau_dq2_last"])
+    weighted = raptor.rnea_weighted_hessian(model, q, v, a, lam)
+    close(weighted["H_qq"], ref["H_qq"])
+    close(weighted["H_qv"], ref["H_qv"])
+    fk = raptor.FrameKinematics(model, ref["frame"])
+    fk.compute(q, True, True)
+    close(fk.position, ref["position"])
+    close(fk.rotation, ref["rotation"])
+    close(fk.jacobian_position, ref["jacobian_position"])
+    close(fk.hessian_position[2], ref["hessian_position_z"])
+    poly = raptor.Polynomial(1.5, 6, n, raptor.Chebyshev, 4)
+    z = ramp(poly.varLength, -0.5, 0.03)
+    poly.compute(z, True, True)
+    close(poly.q[3], ref["poly_q3"])
+    close(poly.pq_dd_pz[3], ref["poly_pq_dd_pz3"])
+    close(poly.at(z, 0.7)[1], ref["poly_at_q_d"])
+    traj = raptor.Polynomial(1.5, 6, n, raptor.Chebyshev, 4)
+    torque = raptor.TorqueLimits(raptor.InverseDynamics(model, traj), np.full(n, 30.0))
+    torque.compute(z)
+    close(torque.g, ref["torque_g"])
+    H = torque.weighted_hessian(z, ramp(torque.m, 0.2, 0.01))
+    close(H[0], ref["torque_weighted_hessian_row0"])
+
+
+def test_model_accessors_and_options(gen3, panda_mimic):
+    assert gen3.nv == gen3.nq == gen3.nb == 7
+    assert gen3.joint_names[0] == "joint_1"
+    assert gen3.position_lower.shape == (7,)
+    assert "end_effector_link" in gen3.frame_names
+    assert gen3.frames[gen3.frame_id("end_effector_link")].body == 6
+    assert abs(gen3.total_mass - 8.1885) < 1e-3
+    assert gen3.with_armature(np.full(7, 0.1)).armature[3] == 0.1
+    assert gen3.with_gravity([0, 0, -1.62]).gravity[2] == -1.62
+    # The mimic Panda: 8 DOFs on 9 bodies; locking the finger gives the arm alone.
+    assert (panda_mimic.nv, panda_mimic.nb) == (8, 9)
+    locked = raptor.Model.from_urdf(PANDA_MIMIC, locked_joints={"panda_finger_joint1": 0.02})
+    assert locked.nv == 7 and locked.locked_joints["panda_finger_joint2"] == 0.02
+    assert "nb = 9" in panda_mimic.summary()
+
+
+def test_first_derivatives_match_finite_differences(gen3, panda_mimic):
+    rng = np.random.default_rng(1)
+    for model in (gen3, panda_mimic):
+        n = model.nv
+        q, v, a = rng.uniform(-1, 1, (3, n))
+        tau, dq, dv, da = raptor.rnea_derivatives(model, q, v, a)
+        assert relative_error(dq, central_difference(lambda x: raptor.rnea(model, x, v, a), q)) < 1e-7
+        assert relative_error(dv, central_difference(lambda x: raptor.rnea(model, q, x, a), v)) < 1e-7
+        assert relative_error(da, central_difference(lambda x: raptor.rnea(model, q, v, x), a)) < 1e-7
+
+
+def test_second_derivatives_match_finite_differences(gen3):
+    rng = np.random.default_rng(2)
+    q, v, a, lam = rng.uniform(-1, 1, (4, 7))
+    w = raptor.rnea_weighted_hessian(gen3, q, v, a, lam)
+    grad_q = lambda x: raptor.rnea_weighted_hessian(gen3, x, v, a, lam)["grad_q"]
+    grad_v = lambda x: raptor.rnea_weighted_hessian(gen3, q, x, a, lam)["grad_v"]
+    assert relative_error(w["H_qq"], central_difference(grad_q, q)) < 1e-6
+    assert relative_error(w["H_vv"], central_difference(grad_v, v)) < 1e-6
+    # The tensors contract to the weighted Hessian.
+    t = raptor.rnea_second_derivatives(gen3, q, v, a)
+    np.testing.assert_allclose(np.einsum("j,jkm->km", lam, t["d2tau_dq2"]), w["H_qq"], atol=1e-10)
+    # The reusable class gives the same.
+    solver = raptor.RneaSecondDerivatives(gen3)
+    solver.compute_weighted(q, v, a, lam)
+    np.testing.assert_array_equal(solver.weighted["H_qq"], w["H_qq"])
+
+
+def test_frame_kinematics_derivatives(panda_mimic):
+    rng = np.random.default_rng(3)
+    q = rng.uniform(-1, 1, 8)
+    fk = raptor.FrameKinematics(panda_mimic, "panda_rightfinger", offset_translation=[0, 0, 0.03])
+
+    def position(x):
+        fk.compute(x, False)
+        return fk.position.copy()
+
+    fk.compute(q, True, True)
+    J, H = fk.jacobian_position.copy(), fk.hessian_position.copy()
+    assert relative_error(J, central_difference(position, q)) < 1e-7
+
+    def jacobian(x):
+        fk.compute(x, True)
+        return fk.jacobian_position.copy()
+
+    assert relative_error(H, central_difference(jacobian, q)) < 1e-6  # [r, k, m]
+
+
+@pytest.mark.parametrize("make", [
+    lambda: raptor.Polynomial(1.0, 5, 3, raptor.Chebyshev, 4),
+    lambda: raptor.BezierCurves(1.0, 5, 3, raptor.Uniform, 5),
+    lambda: raptor.ArmourBezierCurves(1.0, 5, 3, raptor.Chebyshev, np.zeros(3), np.ones(3), np.zeros(3)),
+    lambda: raptor.FourierCurves(1.0, 5, 3, raptor.Uniform, 2),
+    lambda: raptor.FixedFrequencyFourierCurves(1.0, 5, 3, raptor.Uniform, 2, 3.0),
+    lambda: raptor.TimeScaled(raptor.Polynomial(1.0, 5, 3, raptor.Chebyshev, 3), 2.0),
+    lambda: raptor.TrajectoryGroup([raptor.Polynomial(1.0, 3, 3, raptor.Uniform, 2),
+                                    raptor.Polynomial(1.0, 3, 3, raptor.Uniform, 2)]),
+])
+def test_every_trajectory_class_matches_finite_differences(make):
+    traj = make()
+    rng = np.random.default_rng(4)
+    z = rng.uniform(0.2, 1.0, traj.varLength)
+    if traj.duration_index >= 0:
+        z[traj.duration_index] = 1.7
+    traj.compute(z, True, True)
+    assert traj.q.shape == (traj.N, traj.Nact)
+    assert traj.pq_pz.shape == (traj.N, traj.Nact, traj.varLength)
+    assert traj.pq_pz_pz.shape == (traj.N, traj.Nact, traj.varLength, traj.varLength)
+    J = traj.pq_d_pz.copy()
+    H = traj.pq_dd_pz_pz.copy()
+
+    def velocities(x):
+        traj.compute(x, False)
+        return traj.q_d.copy()
+
+    def acceleration_jacobian(x):
+        traj.compute(x, True)
+        return traj.pq_dd_pz.copy()
+
+    assert relative_error(J, central_difference(velocities, z)) < 1e-7
+    assert relative_error(H, central_difference(acceleration_jacobian, z)) < 1e-6
+    # Single-time evaluation at an instance equals the grid.
+    traj.compute(z, False)
+    q, q_d, q_dd = traj.at(z, traj.tspan[2])
+    np.testing.assert_allclose(q, traj.q[2], atol=1e-12)
+    np.testing.assert_allclose(q_dd, traj.q_dd[2], atol=1e-10)
+
+
+def test_a_constraint_block_from_python_matches_finite_differences(gen3):
+    traj = raptor.Polynomial(1.0, 4, 7, raptor.Chebyshev, 3)
+    dynamics = raptor.InverseDynamics(gen3, traj)
+    block = raptor.TorqueLimits(dynamics, np.full(7, 40.0))
+    z = np.random.default_rng(5).uniform(-0.5, 0.5, traj.varLength)
+    block.compute(z)
+    J = block.pg_pz.copy()
+
+    def g(x):
+        block.compute(x, False)
+        return block.g.copy()
+
+    assert relative_error(J, central_difference(g, z)) < 1e-7
+    lam = np.random.default_rng(6).uniform(-1, 1, block.m)
+    H = block.weighted_hessian(z, lam)
+
+    def weighted_gradient(x):
+        block.compute(x, True)
+        return lam @ block.pg_pz
+
+    assert relative_error(H, central_difference(weighted_gradient, z)) < 1e-6
+    assert block.row_description(0).startswith("torque of joint_1")
+
+
+def test_bad_inputs_raise_clear_errors(gen3):
+    with pytest.raises(raptor.RaptorError, match="q has size 6, expected 7"):
+        raptor.rnea(gen3, np.zeros(6), np.zeros(7), np.zeros(7))
+    with pytest.raises(ValueError, match="does not exist"):  # RaptorError is a ValueError
+        raptor.Model.from_urdf("/no/such/robot.urdf")
+    with pytest.raises(raptor.RaptorError, match="unknown frame 'gripper'"):
+        raptor.FrameKinematics(gen3, "gripper")
+    with pytest.raises(raptor.RaptorError, match="unknown joint 'finger'"):
+        raptor.Model.from_urdf(GEN3, locked_joints={"finger": 0.0})
+    with pytest.raises(TypeError, match="q"):  # not numbers: pybind11 names the arguments
+        raptor.rnea(gen3, ["a"] * 7, np.zeros(7), np.zeros(7))
+    with pytest.raises(TypeError):
+        raptor.rnea(gen3, np.zeros((7, 2)), np.zeros(7), np.zeros(7))
+    # Integers are numbers: converted.
+    assert raptor.rnea(gen3, np.zeros(7, dtype=int), np.zeros(7), np.zeros(7)).shape == (7,)
+    traj = raptor.Polynomial(1.0, 4, 7, raptor.Chebyshev, 3)
+    with pytest.raises(raptor.RaptorError, match="no Hessians yet"):
+        traj.pq_pz_pz
