@@ -226,7 +226,7 @@ SphereCover collision_spheres_from_urdf(const Model& model, const SphereCoverSet
     }
     for (int body = 0; body < model.nb(); body++) {
         if (covered_bodies.count(body) == 0 && fallback_bodies.count(body) == 0) {
-            warn("body of joint '" + model.joint_names()[body] + "' (link '" +
+            warn("body of joint '" + model.body_joint_names()[body] + "' (link '" +
                  model.body_names()[body] + "') has no <collision> element: no spheres");
         }
     }

@@ -7,6 +7,7 @@
 #include <regex>
 
 #include "CollisionAvoidance.h"
+#include "CollisionGeometry.h"
 #include "ConstraintChecks.h"
 #include "DynamicsFixtures.h"
 #include "FrameKinematics.h"
@@ -133,21 +134,23 @@ void check_against_reference(const Pair& p, unsigned seed, double tol) {
         BOOST_TEST((fk.jacobian_rotation - fk_ref.jacobian_rotation * G).norm() < 1e-13,
                    frame.name);
         for (int r = 0; r < 3; r++) {
-            BOOST_TEST((fk.hessian_position[r] - G.transpose() * fk_ref.hessian_position[r] * G)
-                               .norm() < 1e-12,
-                       frame.name);
+            BOOST_TEST(
+                (fk.hessian_position[r] - G.transpose() * fk_ref.hessian_position[r] * G).norm() <
+                    1e-12,
+                frame.name);
         }
         for (int e = 0; e < 9; e++) {
-            BOOST_TEST((fk.hessian_rotation[e] - G.transpose() * fk_ref.hessian_rotation[e] * G)
-                               .norm() < 1e-12,
-                       frame.name);
+            BOOST_TEST(
+                (fk.hessian_rotation[e] - G.transpose() * fk_ref.hessian_rotation[e] * G).norm() <
+                    1e-12,
+                frame.name);
         }
         // The DOFs that move the frame are the nonzero columns.
         for (int d = 0; d < n; d++) {
             const bool listed = std::count(fk.dofs.begin(), fk.dofs.end(), d) > 0;
             if (!listed) {
-                BOOST_TEST(fk.jacobian_position.col(d).norm() + fk.jacobian_rotation.col(d).norm() ==
-                           0.0);
+                BOOST_TEST(
+                    fk.jacobian_position.col(d).norm() + fk.jacobian_rotation.col(d).norm() == 0.0);
             }
         }
         // The weighted position Hessian from the body-level Jacobians.
@@ -204,7 +207,7 @@ BOOST_AUTO_TEST_CASE(the_panda_matches_both_fingers_driven_by_hand) {
         check_against_reference(with_reference("panda_mimic_opposed", opposed), seed, 1e-12);
     }
     const Pair p = with_reference("panda_mimic_opposed", opposed);
-    BOOST_TEST(p.model->damping()(7) == 0.7);  // (-1)^2 * 0.7
+    BOOST_TEST(p.model->damping()(7) == 0.7);   // (-1)^2 * 0.7
     BOOST_TEST(p.model->friction()(7) == 0.3);  // |-1| * 0.3
 }
 
@@ -213,7 +216,7 @@ BOOST_AUTO_TEST_CASE(random_trees_with_every_kind_of_mimic_match_their_reference
     // a mimic, with random multipliers, offsets, damping and friction.
     for (unsigned seed : {1u, 2u, 3u, 4u}) {
         const Pair p = with_reference("mimic_tree_pair_" + std::to_string(seed),
-                                 test::random_mimic_tree_urdf(seed));
+                                      test::random_mimic_tree_urdf(seed));
         BOOST_TEST(p.model->nv() == 4);
         BOOST_TEST(p.model->nb() == 7);
         // r follows f2, which follows f1: k_r = k_r' k_f2, c_r = k_r' c_f2 + c_r'.
@@ -295,8 +298,8 @@ BOOST_AUTO_TEST_CASE(limits_are_narrowed_to_keep_mimics_inside_theirs) {
     BOOST_TEST(model.warnings()[0].find("mimic 'f2'") != std::string::npos);
 
     // A coupling no value of the master can satisfy.
-    const std::string impossible = std::regex_replace(xml, std::regex("offset=\"0.1\""),
-                                                      "offset=\"3\"");
+    const std::string impossible =
+        std::regex_replace(xml, std::regex("offset=\"0.1\""), "offset=\"3\"");
     try {
         Model::from_urdf(test::write_urdf("mimic_impossible", impossible));
         BOOST_FAIL("expected a RaptorError");
@@ -333,8 +336,8 @@ BOOST_AUTO_TEST_CASE(bad_mimics_are_refused_naming_the_joints_and_the_file) {
     const std::string fixed =
         error_of("mimic_of_fixed", with_tag("<mimic joint=\"panda_hand_joint\"/>"));
     BOOST_TEST(fixed.find("that joint is fixed") != std::string::npos, fixed);
-    const std::string nan =
-        error_of("mimic_nan", with_tag("<mimic joint=\"panda_finger_joint1\" multiplier=\"nan\"/>"));
+    const std::string nan = error_of(
+        "mimic_nan", with_tag("<mimic joint=\"panda_finger_joint1\" multiplier=\"nan\"/>"));
     // urdfdom refuses a NaN itself (our own finiteness check guards what it lets through).
     BOOST_TEST(nan.find("multiplier") != std::string::npos, nan);
     BOOST_TEST(nan.find("panda_finger_joint2") != std::string::npos, nan);
@@ -346,4 +349,26 @@ BOOST_AUTO_TEST_CASE(bad_mimics_are_refused_naming_the_joints_and_the_file) {
     BOOST_REQUIRE(loop != xml);
     const std::string looped = error_of("mimic_loop", loop);
     BOOST_TEST(looped.find("mimic loop: panda_finger_joint") != std::string::npos, looped);
+}
+
+BOOST_AUTO_TEST_CASE(collision_spheres_on_a_model_with_mimic_bodies) {
+    // Bodies outnumber DOFs: the warning for a body without <collision> names its own joint
+    // (found by fuzz_urdf: it read the DOF names with a body index).
+    const auto model = test::load(std::string(RAPTOR_TEST_DATA_DIR) + "/mimic_gripper.urdf");
+    BOOST_TEST(model->nv() == 2);
+    BOOST_TEST(model->nb() == 4);
+    BOOST_TEST(model->body_offsets()(model->body_id("right_knuckle")) == 0.4);  // 10 * 0.04
+    SphereCoverSettings quiet;
+    quiet.print_warnings = false;
+    const SphereCover cover = collision_spheres_from_urdf(*model, quiet);
+    std::vector<std::string> uncovered;
+    for (const std::string& warning : cover.warnings) {
+        if (warning.find("has no <collision> element") != std::string::npos) {
+            uncovered.push_back(warning.substr(0, warning.find("' (link")));
+        }
+    }
+    BOOST_TEST((uncovered == std::vector<std::string>{"body of joint 'right_finger",
+                                                      "body of joint 'right_knuckle"}));
+    // The arm's cylinder and the left finger's box are covered.
+    BOOST_TEST(cover.spheres.size() > 2u);
 }
