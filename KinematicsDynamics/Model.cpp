@@ -315,6 +315,7 @@ class ModelBuilder {
         std::stringstream buffer;
         buffer << in.rdbuf();
 
+        check_utf8(buffer.str());
         check_joint_graph(buffer.str());
 
         // console_bridge's handler is process-wide: serialize parses.
@@ -339,6 +340,38 @@ class ModelBuilder {
         }
         if (urdf->links_.empty()) {
             fail("no links");
+        }
+    }
+
+    /// URDF is UTF-8 text. TinyXML (ours below and urdfdom's) trusts the length that a UTF-8 lead
+    /// byte announces and reads past the end of the text when the sequence is cut short (found
+    /// by fuzz_urdf under ASan: a heap-buffer-overflow in TiXmlBase::ReadName), so malformed
+    /// bytes, and NUL, which XML does not allow, are refused before any parser sees them.
+    void check_utf8(const std::string& text) const {
+        const auto* bytes = reinterpret_cast<const unsigned char*>(text.data());
+        const size_t n = text.size();
+        for (size_t i = 0; i < n;) {
+            const unsigned char c = bytes[i];
+            size_t length = 0;
+            if (c == 0) {
+                fail("a NUL byte at byte " + std::to_string(i) + " (a URDF is UTF-8 text)");
+            } else if (c < 0x80) {
+                length = 1;
+            } else if (c >= 0xC2 && c <= 0xDF) {
+                length = 2;
+            } else if (c >= 0xE0 && c <= 0xEF) {
+                length = 3;
+            } else if (c >= 0xF0 && c <= 0xF4) {
+                length = 4;
+            }
+            bool valid = length > 0 && i + length <= n;
+            for (size_t k = 1; valid && k < length; k++) {
+                valid = (bytes[i + k] & 0xC0) == 0x80;
+            }
+            if (!valid) {
+                fail("not valid UTF-8 at byte " + std::to_string(i) + " (a URDF is UTF-8 text)");
+            }
+            i += length;
         }
     }
 

@@ -172,6 +172,7 @@ BOOST_AUTO_TEST_CASE(bad_urdfs_give_clear_messages) {
     const std::string missing = load_error(kData + "does_not_exist.urdf");
     BOOST_TEST(missing.find("does_not_exist.urdf: file does not exist") != std::string::npos);
     check_rejected("unreadable_xml.urdf", "invalid URDF");
+    check_rejected("not_utf8.urdf", "not valid UTF-8 at byte 16");
     check_rejected("no_links.urdf", "No link elements found");
     check_rejected("two_roots.urdf", "Two root links found");
     check_rejected("kinematic_loop.urdf", "kinematic loop: link 'arm' is the child of two joints");

@@ -1,0 +1,1 @@
+<robot name="x">ÿ<link name="a"/></robot>
