@@ -40,3 +40,12 @@ if(RAPTOR_BUILD_TESTS)
       "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};RAPTOR_ROBOTS=${RAPTOR_ROBOTS_DIR}")
   endforeach()
 endif()
+
+# cmake --install puts the module where the PYTHONPATH line of python/README.md finds it.
+if(RAPTOR_BUILD_TESTS)
+  set(RAPTOR_PYTHON_SCRATCH ${CMAKE_CURRENT_BINARY_DIR}/install_test)
+  add_test(NAME python_install COMMAND sh -c
+    "rm -rf '${RAPTOR_PYTHON_SCRATCH}' && '${CMAKE_COMMAND}' --install '${PROJECT_BINARY_DIR}' --prefix '${RAPTOR_PYTHON_SCRATCH}' > /dev/null && cd / && PYTHONPATH='${RAPTOR_PYTHON_SCRATCH}/${RAPTOR_PYTHON_INSTALL_DIR}' '${Python_EXECUTABLE}' -c 'import raptor; print(raptor.__file__, raptor.Model.from_urdf(raptor.kinova.urdf).nv)'")
+  set_tests_properties(python_install PROPERTIES
+    PASS_REGULAR_EXPRESSION "install_test/.*raptor/__init__.py 7")
+endif()
