@@ -377,8 +377,37 @@ void bind_blocks(py::module_& m) {
     py::class_<MinimizePathLength, Costs, std::shared_ptr<MinimizePathLength>>(m,
                                                                                "MinimizePathLength")
         .def(py::init<std::shared_ptr<Trajectories>>(), py::arg("traj"));
-    py::class_<TrajectorySquares, Costs, std::shared_ptr<TrajectorySquares>>(m,
-                                                                             "TrajectorySquares");
+    py::class_<TrajectorySquares, Costs, std::shared_ptr<TrajectorySquares>>(
+        m, "TrajectorySquares",
+        "f = sum_r weight_r (sum_s coefficient_s x_s - target_r)^2 over samples x_s of the "
+        "trajectory")
+        .def(py::init([](const std::string& name, std::shared_ptr<Trajectories> traj,
+                         const std::vector<py::tuple>& residuals) {
+                 // residuals: (samples, target, weight), samples: (kind, instance, joint,
+                 // coefficient) with kind 0 = q, 1 = q_d, 2 = q_dd.
+                 std::vector<TrajectorySquares::Residual> out;
+                 for (const py::tuple& r : residuals) {
+                     if (r.size() != 3) {
+                         throw RaptorError(name + ": each residual is (samples, target, weight)");
+                     }
+                     TrajectorySquares::Residual residual;
+                     for (const auto& sample : r[0].cast<std::vector<py::tuple>>()) {
+                         if (sample.size() != 4) {
+                             throw RaptorError(name +
+                                               ": each sample is (kind, instance, joint, "
+                                               "coefficient)");
+                         }
+                         residual.samples.push_back(TrajectorySquares::Sample{
+                             sample[0].cast<int>(), sample[1].cast<int>(), sample[2].cast<int>(),
+                             sample[3].cast<double>()});
+                     }
+                     residual.target = r[1].cast<double>();
+                     residual.weight = r[2].cast<double>();
+                     out.push_back(residual);
+                 }
+                 return std::make_shared<TrajectorySquares>(name, traj, out);
+             }),
+             py::arg("name"), py::arg("traj"), py::arg("residuals"));
     py::class_<MinimizeInitialVelocity, TrajectorySquares,
                std::shared_ptr<MinimizeInitialVelocity>>(m, "MinimizeInitialVelocity")
         .def(py::init<std::shared_ptr<Trajectories>>(), py::arg("traj"));

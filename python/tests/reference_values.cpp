@@ -40,6 +40,7 @@ int main(int argc, char** argv) {
         std::cerr << "usage: reference_values URDF\n";
         return 2;
     }
+    std::cout.precision(17);
     const auto model = std::make_shared<const Model>(Model::from_urdf(argv[1]));
     const int n = model->nv();
     const VecX q = ramp(n, 0.1, 0.15), v = ramp(n, -0.3, 0.1), a = ramp(n, 0.5, -0.2),
@@ -72,6 +73,44 @@ int main(int argc, char** argv) {
     MatX H = MatX::Zero(traj->varLength, traj->varLength);
     torque.weighted_hessian(z, ramp(torque.m, 0.2, 0.01), H);
     std::cout << ",\"torque_g\":" << json(torque.g.transpose())
-              << ",\"torque_weighted_hessian_row0\":" << json(H.row(0)) << "}\n";
+              << ",\"torque_weighted_hessian_row0\":" << json(H.row(0));
+    // Every trajectory class at one instance, and the costs and other blocks on the polynomial.
+    const VecX zeros = VecX::Zero(n), ones = VecX::Constant(n, 1.0);
+    const std::vector<std::pair<std::string, std::shared_ptr<Trajectories>>> families = {
+        {"Polynomial", std::make_shared<Polynomial>(1.5, 6, n, Chebyshev, 4)},
+        {"BezierCurves", std::make_shared<BezierCurves>(1.5, 6, n, Uniform, 5)},
+        {"ArmourBezierCurves",
+         std::make_shared<ArmourBezierCurves>(1.5, 6, n, Chebyshev, zeros, ones, zeros)},
+        {"FourierCurves", std::make_shared<FourierCurves>(1.5, 6, n, Uniform, 2)},
+        {"FixedFrequencyFourierCurves",
+         std::make_shared<FixedFrequencyFourierCurves>(1.5, 6, n, Uniform, 2, 2.0)},
+        {"TimeScaled",
+         std::make_shared<TimeScaled>(std::make_shared<Polynomial>(1.0, 6, n, Chebyshev, 3), 1.5)}};
+    for (const auto& [name, t] : families) {
+        const VecX zt = ramp(t->varLength, 0.2, 0.01);
+        t->compute(zt, true, false);
+        std::cout << ",\"" << name << "_q2\":" << json(t->q(2).transpose()) << ",\"" << name
+                  << "_pq_d_pz2\":" << json(t->pq_d_pz(2));
+    }
+    auto dynamics = std::make_shared<InverseDynamics>(model, traj);
+    MinimizeTorque effort(dynamics);
+    effort.compute(z, true, true);
+    MinimizeJerk jerk(traj);
+    jerk.compute(z, true, false);
+    const std::vector<CollisionSphere> spheres = {
+        {model->frames().back().name, Eigen::Vector3d(0, 0, 0.05), 0.05, "tip"}};
+    BoxObstacle box;
+    box.center = Eigen::Vector3d(0.3, 0.1, 0.4);
+    box.half_sizes = Eigen::Vector3d(0.1, 0.2, 0.3);
+    CollisionAvoidance collision(model, traj, spheres, {box});
+    collision.compute(z, true, false);
+    KinematicsConstraints pose(model, traj, model->frames().back().name, {5},
+                               Eigen::Vector3d(0.1, 0.2, 0.5), std::nullopt);
+    pose.compute(z, true, false);
+    std::cout << ",\"effort_f\":" << effort.f
+              << ",\"effort_grad\":" << json(effort.grad_f.transpose()) << ",\"jerk_f\":" << jerk.f
+              << ",\"collision_g\":" << json(collision.g.transpose())
+              << ",\"collision_pg_pz\":" << json(collision.pg_pz)
+              << ",\"pose_g\":" << json(pose.g.transpose()) << "}\n";
     return 0;
 }

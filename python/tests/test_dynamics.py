@@ -21,7 +21,10 @@ def test_every_value_agrees_with_the_cpp_library(urdf):
     n = model.nv
     q, v, a, lam = ramp(n, 0.1, 0.15), ramp(n, -0.3, 0.1), ramp(n, 0.5, -0.2), ramp(n, 1.0, -0.3)
     second = raptor.rnea_second_derivatives(model, q, v, a)
-    close = lambda mine, theirs: np.testing.assert_allclose(mine, np.array(theirs).reshape(np.shape(mine)), rtol=1e-13, atol=1e-13)
+    def close(mine, theirs):
+        np.testing.assert_allclose(mine, np.array(theirs).reshape(np.shape(mine)), rtol=1e-13,
+                                   atol=1e-13)
+
     close(second["tau"], ref["tau"])
     close(second["dtau_dq"], ref["dtau_dq"])
     close(second["dtau_dv"], ref["dtau_dv"])
@@ -48,6 +51,39 @@ def test_every_value_agrees_with_the_cpp_library(urdf):
     close(torque.g, ref["torque_g"])
     H = torque.weighted_hessian(z, ramp(torque.m, 0.2, 0.01))
     close(H[0], ref["torque_weighted_hessian_row0"])
+    zeros, ones = np.zeros(n), np.ones(n)
+    families = {
+        "Polynomial": raptor.Polynomial(1.5, 6, n, raptor.Chebyshev, 4),
+        "BezierCurves": raptor.BezierCurves(1.5, 6, n, raptor.Uniform, 5),
+        "ArmourBezierCurves": raptor.ArmourBezierCurves(1.5, 6, n, raptor.Chebyshev, zeros, ones,
+                                                        zeros),
+        "FourierCurves": raptor.FourierCurves(1.5, 6, n, raptor.Uniform, 2),
+        "FixedFrequencyFourierCurves": raptor.FixedFrequencyFourierCurves(1.5, 6, n,
+                                                                          raptor.Uniform, 2, 2.0),
+        "TimeScaled": raptor.TimeScaled(raptor.Polynomial(1.0, 6, n, raptor.Chebyshev, 3), 1.5),
+    }
+    for name, t in families.items():
+        t.compute(ramp(t.varLength, 0.2, 0.01))
+        close(t.q[2], ref[name + "_q2"])
+        close(t.pq_d_pz[2], ref[name + "_pq_d_pz2"])
+    dynamics = raptor.InverseDynamics(model, traj)
+    effort = raptor.MinimizeTorque(dynamics)
+    effort.compute(z, True, True)
+    close(effort.f, ref["effort_f"])
+    close(effort.grad_f, ref["effort_grad"])
+    jerk = raptor.MinimizeJerk(traj)
+    jerk.compute(z)
+    close(jerk.f, ref["jerk_f"])
+    tip = raptor.CollisionSphere(model.frame_names[-1], [0, 0, 0.05], 0.05, "tip")
+    box = raptor.BoxObstacle([0.3, 0.1, 0.4], [0.1, 0.2, 0.3])
+    collision = raptor.CollisionAvoidance(model, traj, [tip], [box])
+    collision.compute(z)
+    close(collision.g, ref["collision_g"])
+    close(collision.pg_pz, ref["collision_pg_pz"])
+    pose = raptor.KinematicsConstraints(model, traj, model.frame_names[-1], [5],
+                                        target_position=[0.1, 0.2, 0.5])
+    pose.compute(z)
+    close(pose.g, ref["pose_g"])
 
 
 def test_model_accessors_and_options(gen3, panda_mimic):
@@ -176,6 +212,18 @@ def test_a_constraint_block_from_python_matches_finite_differences(gen3):
 
     assert relative_error(H, central_difference(weighted_gradient, z)) < 1e-6
     assert block.row_description(0).startswith("torque of joint_1")
+
+
+def test_trajectory_squares_from_python():
+    traj = raptor.Polynomial(1.0, 4, 2, raptor.Uniform, 2)
+    # 3 (q_0(t_3) - 2 q_1(t_3) - 0.5)^2
+    cost = raptor.TrajectorySquares("mine", traj, [([(0, 3, 0, 1.0), (0, 3, 1, -2.0)], 0.5, 3.0)])
+    z = np.random.default_rng(7).uniform(-1, 1, traj.varLength)
+    cost.compute(z)
+    traj.compute(z, False)
+    assert abs(cost.f - 3.0 * (traj.q[3, 0] - 2 * traj.q[3, 1] - 0.5) ** 2) < 1e-12
+    with pytest.raises(raptor.RaptorError, match="each sample is"):
+        raptor.TrajectorySquares("bad", traj, [([(0, 3, 0)], 0.0, 1.0)])
 
 
 def test_bad_inputs_raise_clear_errors(gen3):
