@@ -33,6 +33,22 @@ class PythonProblem : public Optimizer {
     py::object builder_;  // owned, so that a lambda given to Problem(...) lives on
 };
 
+/// A fine-grid verdict as a types.SimpleNamespace.
+py::object verdict(const FineGridVerdict& v) {
+    py::dict out;
+    out["checked"] = v.checked;
+    out["not_checked"] = v.not_checked;
+    out["ok"] = v.ok;
+    out["samples"] = v.samples;
+    out["failing_rows"] = v.failing_rows;
+    out["worst"] = v.worst;
+    out["worst_block"] = v.worst_block;
+    out["worst_where"] = v.worst_where;
+    out["worst_time"] = v.worst_time;
+    out["block_worst"] = v.block_worst;
+    return name_space(out);
+}
+
 /// What a solve gives back, as a types.SimpleNamespace.
 py::object solve_result(Optimizer& p, Ipopt::ApplicationReturnStatus status) {
     py::list blocks;
@@ -46,16 +62,6 @@ py::object solve_result(Optimizer& p, Ipopt::ApplicationReturnStatus status) {
         entry["where"] = row >= 0 && worst > 0.0 ? block->row_description(row) : std::string();
         blocks.append(entry);
     }
-    py::dict fine;
-    fine["checked"] = p.fine_grid.checked;
-    fine["not_checked"] = p.fine_grid.not_checked;
-    fine["ok"] = p.fine_grid.ok;
-    fine["samples"] = p.fine_grid.samples;
-    fine["failing_rows"] = p.fine_grid.failing_rows;
-    fine["worst"] = p.fine_grid.worst;
-    fine["worst_block"] = p.fine_grid.worst_block;
-    fine["worst_where"] = p.fine_grid.worst_where;
-    fine["worst_time"] = p.fine_grid.worst_time;
     py::dict out;
     out["solution"] = p.solution;
     out["status"] = describe_status(status);
@@ -73,7 +79,7 @@ py::object solve_result(Optimizer& p, Ipopt::ApplicationReturnStatus status) {
     out["max_violation_where"] = p.max_violation_where;
     out["feasible"] = p.ifFeasible;
     out["blocks"] = blocks;
-    out["fine_grid"] = name_space(fine);
+    out["fine_grid"] = verdict(p.fine_grid);
     py::dict timing;
     for (const auto& entry : p.timing) {
         timing[entry.name] = py::make_tuple(entry.calls, entry.seconds);
@@ -242,19 +248,7 @@ void bind_problem(py::module_& m) {
              })
         .def("verify_on_fine_grid", [](ProblemHandle& h, const VecX& z, int samples) {
             const RepairSettings r = repair_settings(true, 0, samples);
-            const FineGridVerdict v = without_gil([&] { return h.p->verify_on_fine_grid(z, r); });
-            py::dict out;
-            out["checked"] = v.checked;
-            out["not_checked"] = v.not_checked;
-            out["ok"] = v.ok;
-            out["samples"] = v.samples;
-            out["failing_rows"] = v.failing_rows;
-            out["worst"] = v.worst;
-            out["worst_block"] = v.worst_block;
-            out["worst_where"] = v.worst_where;
-            out["worst_time"] = v.worst_time;
-            out["block_worst"] = v.block_worst;
-            return name_space(out);
+            return verdict(without_gil([&] { return h.p->verify_on_fine_grid(z, r); }));
         });
 
     m.def(
