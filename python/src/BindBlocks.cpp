@@ -145,11 +145,17 @@ Eigen::Matrix3d identity() {
     return Eigen::Matrix3d::Identity();
 }
 
+/// compute(z, derivatives, hessian) of a block, with z checked by vector_arg, without the GIL.
+template <typename Block>
+void compute_with(Block& block, py::handle z, bool derivatives, bool hessian) {
+    const VecX x = vector_arg(z, "z");
+    py::gil_scoped_release unlocked;
+    block.compute(x, derivatives, hessian);
+}
+
 }  // namespace
 
 void bind_blocks(py::module_& m) {
-    const auto release = py::call_guard<py::gil_scoped_release>();
-
     // Trajectory-level kinematics and dynamics, which blocks and costs share.
     py::class_<InverseDynamics, std::shared_ptr<InverseDynamics>>(
         m, "InverseDynamics", "tau(t_i) along a trajectory, with derivatives w.r.t. z")
@@ -157,8 +163,8 @@ void bind_blocks(py::module_& m) {
                  return std::make_shared<InverseDynamics>(model, traj);
              }),
              py::arg("model"), py::arg("traj"))
-        .def("compute", &InverseDynamics::compute, py::arg("z"), py::arg("derivatives") = true,
-             py::arg("hessian") = false, release)
+        .def("compute", &compute_with<InverseDynamics>, py::arg("z"), py::arg("derivatives") = true,
+             py::arg("hessian") = false)
         .def("set_num_threads", &InverseDynamics::set_num_threads, py::arg("threads"))
         .def_property_readonly(
             "tau",
@@ -177,8 +183,8 @@ void bind_blocks(py::module_& m) {
             }),
             py::arg("model"), py::arg("traj"), py::arg("frame"),
             py::arg("offset_translation") = py::none(), py::arg("offset_rotation") = py::none())
-        .def("compute", &ForwardKinematics::compute, py::arg("z"), py::arg("derivatives") = true,
-             py::arg("hessian") = false, release)
+        .def("compute", &compute_with<ForwardKinematics>, py::arg("z"),
+             py::arg("derivatives") = true, py::arg("hessian") = false)
         .def_property_readonly(
             "position",
             [](const ForwardKinematics& k) { return stack_vectors(k.position, k.traj->N, 3); })
@@ -257,8 +263,8 @@ void bind_blocks(py::module_& m) {
         .def_readonly("name", &Constraints::name)
         .def_readonly("m", &Constraints::m)
         .def_readonly("varLength", &Constraints::varLength)
-        .def("compute", &Constraints::compute, py::arg("z"), py::arg("derivatives") = true,
-             py::arg("hessian") = false, release)
+        .def("compute", &compute_with<Constraints>, py::arg("z"), py::arg("derivatives") = true,
+             py::arg("hessian") = false)
         .def("compute_bounds", &Constraints::compute_bounds)
         .def_property_readonly("g", [](const Constraints& c) { return c.g; })
         .def_property_readonly("g_lb", [](const Constraints& c) { return c.g_lb; })
@@ -275,12 +281,14 @@ void bind_blocks(py::module_& m) {
                                })
         .def(
             "weighted_hessian",
-            [](Constraints& c, const VecX& z, const VecX& lam) {
-                check_size(c.name + ".weighted_hessian", "lam", lam.size(), c.m);
+            [](Constraints& c, py::handle z, py::handle lam) {
+                const VecX x = vector_arg(z, "z"), weights = vector_arg(lam, "lam");
+                check_size(c.name + ".weighted_hessian", "z", x.size(), c.varLength);
+                check_size(c.name + ".weighted_hessian", "lam", weights.size(), c.m);
                 MatX H = MatX::Zero(c.varLength, c.varLength);
                 {
                     py::gil_scoped_release unlocked;
-                    c.weighted_hessian(z, lam, H);
+                    c.weighted_hessian(x, weights, H);
                 }
                 return H;
             },
@@ -363,8 +371,8 @@ void bind_blocks(py::module_& m) {
     py::class_<Costs, std::shared_ptr<Costs>>(m, "Costs", "A cost term f(z)")
         .def_readonly("name", &Costs::name)
         .def_readonly("varLength", &Costs::varLength)
-        .def("compute", &Costs::compute, py::arg("z"), py::arg("derivatives") = true,
-             py::arg("hessian") = false, release)
+        .def("compute", &compute_with<Costs>, py::arg("z"), py::arg("derivatives") = true,
+             py::arg("hessian") = false)
         .def_readonly("f", &Costs::f)
         .def_property_readonly("grad_f", [](const Costs& c) { return c.grad_f; })
         .def_property_readonly("hess_f", [](const Costs& c) { return c.hess_f; });

@@ -18,6 +18,13 @@ std::shared_ptr<Model> load_model(const std::string& path,
     return std::make_shared<Model>(Model::from_urdf(path, options));
 }
 
+/// (q, v, a) from Python arguments, each checked by vector_arg.
+struct State {
+    State(py::handle q_in, py::handle v_in, py::handle a_in)
+        : q(vector_arg(q_in, "q")), v(vector_arg(v_in, "v")), a(vector_arg(a_in, "a")) {}
+    VecX q, v, a;
+};
+
 py::dict weighted_results(const RneaSecondDerivatives& s) {
     py::dict out;
     out["tau"] = s.tau;
@@ -115,20 +122,32 @@ void bind_model(py::module_& m) {
             return "<raptor.Model '" + model.name() + "': nv = " + std::to_string(model.nv()) + ">";
         });
 
-    const auto release = py::call_guard<py::gil_scoped_release>();
     py::class_<Rnea, std::shared_ptr<Rnea>>(m, "Rnea",
                                             "RNEA inverse dynamics; allocates once, reuse it.")
         .def(py::init([](std::shared_ptr<Model> model) { return std::make_shared<Rnea>(model); }),
              py::arg("model"))
-        .def("compute", &Rnea::compute, py::arg("q"), py::arg("v"), py::arg("a"), release)
+        .def(
+            "compute",
+            [](Rnea& r, py::handle q, py::handle v, py::handle a) {
+                const State x(q, v, a);
+                py::gil_scoped_release unlocked;
+                r.compute(x.q, x.v, x.a);
+            },
+            py::arg("q"), py::arg("v"), py::arg("a"))
         .def_property_readonly("tau", [](const Rnea& r) { return r.tau; });
     py::class_<RneaDerivatives, Rnea, std::shared_ptr<RneaDerivatives>>(m, "RneaDerivatives")
         .def(py::init([](std::shared_ptr<Model> model) {
                  return std::make_shared<RneaDerivatives>(model);
              }),
              py::arg("model"))
-        .def("compute", &RneaDerivatives::compute, py::arg("q"), py::arg("v"), py::arg("a"),
-             release)
+        .def(
+            "compute",
+            [](RneaDerivatives& r, py::handle q, py::handle v, py::handle a) {
+                const State x(q, v, a);
+                py::gil_scoped_release unlocked;
+                r.compute(x.q, x.v, x.a);
+            },
+            py::arg("q"), py::arg("v"), py::arg("a"))
         .def_property_readonly("dtau_dq", [](const RneaDerivatives& r) { return r.dtau_dq; })
         .def_property_readonly("dtau_dv", [](const RneaDerivatives& r) { return r.dtau_dv; })
         .def_property_readonly("dtau_da", [](const RneaDerivatives& r) { return r.dtau_da; });
@@ -138,11 +157,25 @@ void bind_model(py::module_& m) {
                  return std::make_shared<RneaSecondDerivatives>(model);
              }),
              py::arg("model"))
-        .def("compute", &RneaSecondDerivatives::compute, py::arg("q"), py::arg("v"), py::arg("a"),
-             release, "tau, the first derivatives and the full tensors")
-        .def("compute_weighted", &RneaSecondDerivatives::compute_weighted, py::arg("q"),
-             py::arg("v"), py::arg("a"), py::arg("lam"), release,
-             "tau, the gradient and the Hessian blocks of lam . tau")
+        .def(
+            "compute",
+            [](RneaSecondDerivatives& r, py::handle q, py::handle v, py::handle a) {
+                const State x(q, v, a);
+                py::gil_scoped_release unlocked;
+                r.compute(x.q, x.v, x.a);
+            },
+            py::arg("q"), py::arg("v"), py::arg("a"),
+            "tau, the first derivatives and the full tensors")
+        .def(
+            "compute_weighted",
+            [](RneaSecondDerivatives& r, py::handle q, py::handle v, py::handle a, py::handle lam) {
+                const State x(q, v, a);
+                const VecX weights = vector_arg(lam, "lam");
+                py::gil_scoped_release unlocked;
+                r.compute_weighted(x.q, x.v, x.a, weights);
+            },
+            py::arg("q"), py::arg("v"), py::arg("a"), py::arg("lam"),
+            "tau, the gradient and the Hessian blocks of lam . tau")
         .def_property_readonly("d2tau_dq2",
                                [](const RneaSecondDerivatives& r) { return stack(r.d2tau_dq2); })
         .def_property_readonly("d2tau_dqdv",
@@ -155,19 +188,21 @@ void bind_model(py::module_& m) {
 
     m.def(
         "rnea",
-        [](std::shared_ptr<Model> model, const VecX& q, const VecX& v, const VecX& a) {
+        [](std::shared_ptr<Model> model, py::handle q, py::handle v, py::handle a) {
+            const State x(q, v, a);
             py::gil_scoped_release unlocked;
-            return rnea(model, q, v, a);
+            return rnea(model, x.q, x.v, x.a);
         },
         py::arg("model"), py::arg("q"), py::arg("v"), py::arg("a"),
         "tau = M(q) a + C(q, v) v + g(q) + joint terms (allocates: use raptor.Rnea in loops)");
     m.def(
         "rnea_derivatives",
-        [](std::shared_ptr<Model> model, const VecX& q, const VecX& v, const VecX& a) {
+        [](std::shared_ptr<Model> model, py::handle q, py::handle v, py::handle a) {
+            const State x(q, v, a);
             RneaDerivatives s(model);
             {
                 py::gil_scoped_release unlocked;
-                s.compute(q, v, a);
+                s.compute(x.q, x.v, x.a);
             }
             return py::make_tuple(s.tau, s.dtau_dq, s.dtau_dv, s.dtau_da);
         },
@@ -175,12 +210,13 @@ void bind_model(py::module_& m) {
         "(tau, dtau_dq, dtau_dv, dtau_da)");
     m.def(
         "rnea_weighted_hessian",
-        [](std::shared_ptr<Model> model, const VecX& q, const VecX& v, const VecX& a,
-           const VecX& lam) {
+        [](std::shared_ptr<Model> model, py::handle q, py::handle v, py::handle a, py::handle lam) {
+            const State x(q, v, a);
+            const VecX weights = vector_arg(lam, "lam");
             RneaSecondDerivatives s(model);
             {
                 py::gil_scoped_release unlocked;
-                s.compute_weighted(q, v, a, lam);
+                s.compute_weighted(x.q, x.v, x.a, weights);
             }
             return weighted_results(s);
         },
@@ -188,11 +224,12 @@ void bind_model(py::module_& m) {
         "dict: tau, grad_q, grad_v, grad_a, H_qq, H_qv, H_vv, H_qa of lam . tau");
     m.def(
         "rnea_second_derivatives",
-        [](std::shared_ptr<Model> model, const VecX& q, const VecX& v, const VecX& a) {
+        [](std::shared_ptr<Model> model, py::handle q, py::handle v, py::handle a) {
+            const State x(q, v, a);
             RneaSecondDerivatives s(model);
             {
                 py::gil_scoped_release unlocked;
-                s.compute(q, v, a);
+                s.compute(x.q, x.v, x.a);
             }
             return tensor_results(s);
         },
@@ -210,8 +247,14 @@ void bind_model(py::module_& m) {
              }),
              py::arg("model"), py::arg("frame"), py::arg("offset_translation") = py::none(),
              py::arg("offset_rotation") = py::none())
-        .def("compute", &FrameKinematics::compute, py::arg("q"), py::arg("derivatives") = true,
-             py::arg("hessian") = false, release)
+        .def(
+            "compute",
+            [](FrameKinematics& f, py::handle q, bool derivatives, bool hessian) {
+                const VecX x = vector_arg(q, "q");
+                py::gil_scoped_release unlocked;
+                f.compute(x, derivatives, hessian);
+            },
+            py::arg("q"), py::arg("derivatives") = true, py::arg("hessian") = false)
         .def("compute_rpy", &FrameKinematics::compute_rpy)
         .def_readonly("chain", &FrameKinematics::chain)
         .def_readonly("dofs", &FrameKinematics::dofs)

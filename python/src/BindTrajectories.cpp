@@ -42,7 +42,6 @@ void bind_trajectories(py::module_& m) {
     m.def("make_time_grid", &make_time_grid, py::arg("T"), py::arg("N"), py::arg("discretization"),
           "N instants over [0, T]");
 
-    const auto release = py::call_guard<py::gil_scoped_release>();
     py::class_<Trajectories, std::shared_ptr<Trajectories>>(
         m, "Trajectory", "Base of every trajectory: z -> q, q_d, q_dd at the N instances of tspan.")
         .def_property_readonly("name", &Trajectories::name)
@@ -54,13 +53,19 @@ void bind_trajectories(py::module_& m) {
         .def_property_readonly("hessian_is_zero", &Trajectories::hessian_is_zero)
         .def_property_readonly("duration_index", &Trajectories::duration_index)
         .def("joint_dependencies", &Trajectories::joint_dependencies, py::arg("joint"))
-        .def("compute", py::overload_cast<const VecX&, bool, bool>(&Trajectories::compute),
-             py::arg("z"), py::arg("derivatives") = true, py::arg("hessian") = false, release)
+        .def(
+            "compute",
+            [](Trajectories& t, py::handle z, bool derivatives, bool hessian) {
+                const VecX x = vector_arg(z, "z");
+                py::gil_scoped_release unlocked;
+                t.compute(x, derivatives, hessian);
+            },
+            py::arg("z"), py::arg("derivatives") = true, py::arg("hessian") = false)
         .def(
             "at",
-            [](const Trajectories& t, const VecX& z, double time) {
+            [](const Trajectories& t, py::handle z, double time) {
                 VecX q, q_d, q_dd;
-                t.compute(z, time, q, q_d, q_dd);
+                t.compute(vector_arg(z, "z"), time, q, q_d, q_dd);
                 return py::make_tuple(q, q_d, q_dd);
             },
             py::arg("z"), py::arg("t"), "(q, q_d, q_dd) at one time t")

@@ -55,6 +55,31 @@ inline Array stack(const std::vector<MatX>& matrices) {
                           n > 0 ? matrices[0].cols() : 0);
 }
 
+/// A 1-D array argument as a VecX. Not numbers, or not one-dimensional, is a TypeError naming
+/// the argument and the shape it has (a wrong length is RAPTOR's RaptorError, which names the
+/// argument and the expected size).
+inline VecX vector_arg(const py::handle& value, const char* name) {
+    const auto array = py::array_t<double, py::array::forcecast>::ensure(value);
+    if (!array) {
+        throw py::type_error(std::string(name) + ": expected a 1-D array of numbers, got " +
+                             std::string(py::str(py::repr(value))).substr(0, 80));
+    }
+    if (array.ndim() != 1) {
+        std::string shape = "(";
+        for (py::ssize_t k = 0; k < array.ndim(); k++) {
+            shape += (k ? ", " : "") + std::to_string(array.shape(k));
+        }
+        throw py::type_error(std::string(name) + ": expected a 1-D array, got shape " + shape +
+                             (array.ndim() == 1 ? ",)" : ")"));
+    }
+    VecX out(array.shape(0));
+    const auto view = array.unchecked<1>();
+    for (py::ssize_t i = 0; i < array.shape(0); i++) {
+        out(i) = view(i);
+    }
+    return out;
+}
+
 /// A pose from an optional translation (3) and rotation (3 x 3).
 inline Transform make_transform(const std::optional<Eigen::Vector3d>& translation,
                                 const std::optional<Eigen::Matrix3d>& rotation) {

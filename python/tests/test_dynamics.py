@@ -235,10 +235,18 @@ def test_bad_inputs_raise_clear_errors(gen3):
         raptor.FrameKinematics(gen3, "gripper")
     with pytest.raises(raptor.RaptorError, match="unknown joint 'finger'"):
         raptor.Model.from_urdf(GEN3, locked_joints={"finger": 0.0})
-    with pytest.raises(TypeError, match="q"):  # not numbers: pybind11 names the arguments
+    # Not numbers, or not one-dimensional: a TypeError naming the argument and its shape.
+    with pytest.raises(TypeError, match=r"q: expected a 1-D array of numbers, got \['a'"):
         raptor.rnea(gen3, ["a"] * 7, np.zeros(7), np.zeros(7))
-    with pytest.raises(TypeError):
-        raptor.rnea(gen3, np.zeros((7, 2)), np.zeros(7), np.zeros(7))
+    with pytest.raises(TypeError, match=r"v: expected a 1-D array, got shape \(7, 2\)"):
+        raptor.rnea_derivatives(gen3, np.zeros(7), np.zeros((7, 2)), np.zeros(7))
+    with pytest.raises(TypeError, match=r"lam: expected a 1-D array"):
+        raptor.rnea_weighted_hessian(gen3, np.zeros(7), np.zeros(7), np.zeros(7), 1.0)
+    with pytest.raises(TypeError, match=r"z: expected a 1-D array, got shape \(2, 14\)"):
+        raptor.Polynomial(1.0, 4, 7, raptor.Chebyshev, 3).compute(np.zeros((2, 14)))
+    fk = raptor.FrameKinematics(gen3, "end_effector_link")
+    with pytest.raises(raptor.RaptorError, match="q has size 3, expected 7"):
+        fk.compute([0.0, 1.0, 2.0])
     # Integers are numbers: converted.
     assert raptor.rnea(gen3, np.zeros(7, dtype=int), np.zeros(7), np.zeros(7)).shape == (7,)
     traj = raptor.Polynomial(1.0, 4, 7, raptor.Chebyshev, 3)
