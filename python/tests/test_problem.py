@@ -207,3 +207,19 @@ def test_an_exception_in_the_builder_is_raised_by_solve(gen3):
     with pytest.raises(RuntimeError, match="cannot build on 1000 instants"):
         p.solve()
     assert calls == [8, 1000]
+
+
+def test_ipopt_options_reach_ipopt():
+    def problem():
+        p = raptor.Problem()
+        p.set_trajectory(raptor.Plain(4))
+        p.add_cost(WeightedSquares(4))
+        p.add_constraint(SumAtLeast(4))
+        p.initial_guess = np.full(4, 2.0)
+        return p
+
+    capped = problem().solve({"max_iter": 2})
+    assert capped.iterations == 2 and capped.status.startswith("Maximum_Iterations_Exceeded")
+    assert problem().solve({"linear_solver": "mumps", "tol": 1e-10}).success
+    with pytest.raises(raptor.RaptorError, match="Ipopt option no_such_option = 3 was refused"):
+        problem().solve({"no_such_option": 3})
