@@ -252,3 +252,49 @@ def test_bad_inputs_raise_clear_errors(gen3):
     traj = raptor.Polynomial(1.0, 4, 7, raptor.Chebyshev, 3)
     with pytest.raises(raptor.RaptorError, match="no Hessians yet"):
         traj.pq_pz_pz
+
+
+def test_every_other_block_computes_with_derivatives_that_match_finite_differences(gen3):
+    traj = raptor.Polynomial(1.0, 4, 7, raptor.Chebyshev, 3)
+    dynamics = raptor.InverseDynamics(gen3, traj)
+    lower, upper = -np.ones(7), np.ones(7)
+    z = np.random.default_rng(8).uniform(-0.4, 0.4, traj.varLength)
+    costs = [
+        raptor.MinimizePower(dynamics), raptor.MinimizePathLength(traj),
+        raptor.MinimizeInitialVelocity(traj), raptor.MinimizeInitialAcceleration(traj),
+        raptor.TargetConfiguration(traj, np.full(7, 0.2), [3]),
+        raptor.TargetPose(gen3, traj, "end_effector_link", [3], p_des=[0.3, 0.1, 0.6],
+                          R_des=np.eye(3)),
+    ]
+    for cost in costs:
+        cost.compute(z, True, True)
+        gradient, hessian = cost.grad_f.copy(), cost.hess_f.copy()
+
+        def value(x, cost=cost):
+            cost.compute(x, False)
+            return np.array([cost.f])
+
+        def grad(x, cost=cost):
+            cost.compute(x, True)
+            return cost.grad_f.copy()
+
+        assert relative_error(gradient, central_difference(value, z)[0]) < 1e-6, cost.name
+        assert relative_error(hessian, central_difference(grad, z)) < 1e-6, cost.name
+    blocks = [
+        raptor.JointLimits(traj, lower, upper), raptor.VelocityLimits(traj, lower, upper),
+        raptor.AccelerationLimits(traj, lower, upper),
+        raptor.TrajectoryTerminalConstraints(traj, np.zeros(7), np.zeros(7), np.zeros(7)),
+        raptor.KinematicsConstraints(gen3, traj, "end_effector_link", [2],
+                                     target_rotation=np.eye(3), rotation_tolerance=0.1),
+    ]
+    for block in blocks:
+        block.compute(z)
+        block.compute_bounds()
+        assert block.g_lb.shape == (block.m,)
+        J = block.pg_pz.copy()
+
+        def g(x, block=block):
+            block.compute(x, False)
+            return block.g.copy()
+
+        assert relative_error(J, central_difference(g, z)) < 1e-6, block.name
