@@ -70,7 +70,8 @@ find_library(RAPTOR_TINYXML_LIBRARY tinyxml REQUIRED)
 find_file(RAPTOR_HSL_LOADER_HEADER HSLLoader.h PATHS ${IPOPT_INCLUDE_DIRS} NO_DEFAULT_PATH)
 
 # One folder per component; headers are installed flat into include/RAPTOR/.
-set(RAPTOR_COMPONENTS Utils Trajectories KinematicsDynamics Constraints Costs Optimizer Visualization)
+set(RAPTOR_COMPONENTS Utils Trajectories KinematicsDynamics Constraints Costs Optimizer Visualization
+  SystemIdentification)
 
 set(RAPTOR_SOURCES)
 set(RAPTOR_HEADERS)
