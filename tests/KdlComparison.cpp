@@ -8,6 +8,7 @@
 #include <kdl/treeidsolver_recursive_newton_euler.hpp>
 #include <kdl_parser/kdl_parser.hpp>
 
+#include "BaseParameters.h"
 #include "DynamicsFixtures.h"
 #include "FrameKinematics.h"
 #include "Rnea.h"
@@ -141,5 +142,112 @@ BOOST_AUTO_TEST_CASE(tree_robot_matches_kdl_tree_solver) {
             fk.compute(q, false);
             BOOST_TEST(pose_error(pose, fk) < 1e-12);
         }
+    }
+}
+
+namespace {
+
+/// Column k of a body's 10 parameters, from KDL alone: tau is linear in the inertia, so
+/// tau_kdl(I + E_k) - tau_kdl(I) is the column exactly (to rounding), with E_k the unit change
+/// of (m, h, Ixx, Ixy, Ixz, Iyy, Iyz, Izz about the link origin).
+KDL::RigidBodyInertia perturbed(const KDL::RigidBodyInertia& I, int k) {
+    double m = I.getMass();
+    Eigen::Vector3d h = m * Eigen::Map<const Eigen::Vector3d>(I.getCOG().data);
+    Eigen::Matrix3d Io = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(
+        I.getRotationalInertia().data);
+    static const int rows[6] = {0, 0, 0, 1, 1, 2}, cols[6] = {0, 1, 2, 1, 2, 2};
+    if (k == 0) {
+        m += 1.0;
+    } else if (k <= 3) {
+        h(k - 1) += 1.0;
+    } else {
+        Io(rows[k - 4], cols[k - 4]) += 1.0;
+        if (rows[k - 4] != cols[k - 4]) {
+            Io(cols[k - 4], rows[k - 4]) += 1.0;
+        }
+    }
+    const Eigen::Vector3d c = h / m;
+    const Eigen::Matrix3d Ic =
+        Io - m * (c.squaredNorm() * Eigen::Matrix3d::Identity() - c * c.transpose());
+    return KDL::RigidBodyInertia(
+        m, KDL::Vector(c.x(), c.y(), c.z()),
+        KDL::RotationalInertia(Ic(0, 0), Ic(1, 1), Ic(2, 2), Ic(0, 1), Ic(0, 2), Ic(1, 2)));
+}
+
+VecX kdl_torque(const KDL::Chain& chain, const Eigen::Vector3d& g, const VecX& q, const VecX& v,
+                const VecX& a) {
+    KDL::ChainIdSolver_RNE id(chain, KDL::Vector(g.x(), g.y(), g.z()));
+    KDL::JntArray torques(chain.getNrOfJoints());
+    KDL::Wrenches f_ext(chain.getNrOfSegments(), KDL::Wrench::Zero());
+    BOOST_REQUIRE(id.CartToJnt(to_kdl(q), to_kdl(v), to_kdl(a), f_ext, torques) >= 0);
+    return torques.data;
+}
+
+/// The inertial columns of the regressor from KDL (nv x 10 nv), then the joint-space columns
+/// written out (sign(v_j), v_j, a_j, 1 in row j).
+MatX kdl_regressor(const KDL::Chain& chain, const Eigen::Vector3d& g, const VecX& q, const VecX& v,
+                   const VecX& a) {
+    const int nv = static_cast<int>(chain.getNrOfJoints());
+    MatX Y = MatX::Zero(nv, kBodyParameters * nv + kJointParameters * nv);
+    const VecX base = kdl_torque(chain, g, q, v, a);
+    int body = 0;
+    for (size_t s = 0; s < chain.segments.size(); s++) {
+        if (chain.segments[s].getJoint().getType() == KDL::Joint::None) {
+            continue;
+        }
+        for (int k = 0; k < kBodyParameters; k++) {
+            KDL::Chain changed = chain;
+            changed.segments[s].setInertia(perturbed(chain.segments[s].getInertia(), k));
+            Y.col(kBodyParameters * body + k) = kdl_torque(changed, g, q, v, a) - base;
+        }
+        body++;
+    }
+    for (int j = 0; j < nv; j++) {
+        const int c = kBodyParameters * nv + kJointParameters * j;
+        Y(j, c) = sign(v(j));
+        Y(j, c + 1) = v(j);
+        Y(j, c + 2) = a(j);
+        Y(j, c + 3) = 1.0;
+    }
+    return Y;
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(regressor_and_base_parameter_count_match_kdl) {
+    const std::vector<std::pair<std::string, std::string>> robots = {
+        {std::string(RAPTOR_ROBOTS_DIR) + "/kinova-gen3/gen3.urdf", "end_effector_link"},
+        {test::write_urdf("kdl_regressor_chain", test::random_chain_urdf(8, 6)), "tool"}};
+    for (const auto& [path, tip] : robots) {
+        const auto model = test::load(path);
+        KDL::Chain chain;
+        const std::string root = path.find("gen3") != std::string::npos ? "base_link" : "link_0";
+        BOOST_REQUIRE(kdl_tree(path).getChain(root, tip, chain));
+        Regressor regressor(model);
+        std::mt19937 rng(31);
+        const int nv = model->nv(), samples = 60;
+        MatX W(samples * nv, regressor.num_parameters());
+        double worst = 0.0;
+        for (int s = 0; s < samples; s++) {
+            const VecX q = test::random_state(nv, rng, 3.0), v = test::random_state(nv, rng, 2.0),
+                       a = test::random_state(nv, rng, 4.0);
+            const MatX Y_kdl = kdl_regressor(chain, model->gravity(), q, v, a);
+            regressor.compute(q, v, a);
+            worst = std::max(worst, (regressor.Y - Y_kdl).cwiseAbs().maxCoeff() /
+                                        std::max(1.0, Y_kdl.cwiseAbs().maxCoeff()));
+            W.middleRows(s * nv, nv) = Y_kdl;
+        }
+        // The count from KDL's regressor by singular values, against BaseParameters' QR.
+        Eigen::JacobiSVD<MatX> svd(W);
+        const VecX sv = svd.singularValues();
+        int rank = 0;
+        while (rank < sv.size() && sv(rank) > 1e-10 * sv(0)) {
+            rank++;
+        }
+        const BaseParameters base(model);
+        BOOST_TEST_MESSAGE(model->name() << ": regressor vs KDL " << worst << "; base parameters "
+                                         << base.num_base() << ", KDL regressor rank " << rank);
+        BOOST_TEST(worst < 1e-9);
+        BOOST_TEST(rank == base.num_base());
     }
 }
