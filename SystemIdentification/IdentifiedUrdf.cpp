@@ -61,8 +61,8 @@ std::string identified_urdf(const std::string& urdf_path, const IdentifiedChange
         link.SetAttribute("name", changes.payload_name);
         TiXmlElement inertial("inertial");
         TiXmlElement origin("origin");
-        origin.SetAttribute("xyz", number(p.com.x()) + " " + number(p.com.y()) + " " +
-                                       number(p.com.z()));
+        origin.SetAttribute("xyz",
+                            number(p.com.x()) + " " + number(p.com.y()) + " " + number(p.com.z()));
         origin.SetAttribute("rpy", "0 0 0");
         inertial.InsertEndChild(origin);
         TiXmlElement mass("mass");

@@ -224,8 +224,7 @@ void write_joint_samples(const std::string& path, const JointSamples& samples,
 MatX zero_phase_lowpass(const MatX& x, double sample_rate, double cutoff) {
     if (!(sample_rate > 0.0) || !(cutoff > 0.0) || !(cutoff < 0.5 * sample_rate)) {
         throw RaptorError("zero_phase_lowpass: need 0 < cutoff < sample_rate / 2, got cutoff " +
-                          std::to_string(cutoff) + " Hz at " + std::to_string(sample_rate) +
-                          " Hz");
+                          std::to_string(cutoff) + " Hz at " + std::to_string(sample_rate) + " Hz");
     }
     const int S = static_cast<int>(x.rows());
     if (S < 2) {
@@ -236,8 +235,8 @@ MatX zero_phase_lowpass(const MatX& x, double sample_rate, double cutoff) {
     const double norm = 1.0 / (1.0 + std::sqrt(2.0) * k + k2);
     const double b0 = k2 * norm, b1 = 2.0 * b0, b2 = b0;
     const double a1 = 2.0 * (k2 - 1.0) * norm, a2 = (1.0 - std::sqrt(2.0) * k + k2) * norm;
-    const int pad = std::min(S - 1, std::max(1, static_cast<int>(std::lround(3.0 * sample_rate /
-                                                                              cutoff))));
+    const int pad =
+        std::min(S - 1, std::max(1, static_cast<int>(std::lround(3.0 * sample_rate / cutoff))));
     MatX out(S, x.cols());
     VecX ext(S + 2 * pad);
     for (int c = 0; c < x.cols(); c++) {
@@ -293,9 +292,9 @@ JointSamples estimate_derivatives(const JointSamples& samples, double cutoff, in
     for (int s = 1; s < S; s++) {
         const double dt = samples.t(s) - samples.t(s - 1);
         if (std::abs(dt - h) > 1e-6 * h) {
-            throw RaptorError("estimate_derivatives: sample " + std::to_string(s) + " (t = " +
-                              std::to_string(samples.t(s)) + "): interval " + std::to_string(dt) +
-                              " s differs from the mean " + std::to_string(h) +
+            throw RaptorError("estimate_derivatives: sample " + std::to_string(s) +
+                              " (t = " + std::to_string(samples.t(s)) + "): interval " +
+                              std::to_string(dt) + " s differs from the mean " + std::to_string(h) +
                               " s; filtering needs uniform sampling");
         }
     }

@@ -43,8 +43,8 @@ LinearFit least_squares(const MatX& A, const VecX& b, const std::vector<int>& do
     check_size("least_squares", "b", b.size(), n);
     check_size("least_squares", "dof", static_cast<Eigen::Index>(dof.size()), n);
     if (n <= p) {
-        throw RaptorError("least_squares: " + std::to_string(n) + " rows for " +
-                          std::to_string(p) + " unknowns; more data are needed");
+        throw RaptorError("least_squares: " + std::to_string(n) + " rows for " + std::to_string(p) +
+                          " unknowns; more data are needed");
     }
     for (int d : dof) {
         if (d < 0 || d >= nv) {
@@ -77,8 +77,7 @@ LinearFit least_squares(const MatX& A, const VecX& b, const std::vector<int>& do
 LinearFit fit_base_parameters(const BaseParameters& base, const ObservationRows& rows,
                               bool weighted) {
     check_size("fit_base_parameters", "rows' columns", rows.A.cols(), base.num_parameters());
-    return least_squares(base.base_regressor(rows.A), rows.b, rows.dof, base.model->nv(),
-                         weighted);
+    return least_squares(base.base_regressor(rows.A), rows.b, rows.dof, base.model->nv(), weighted);
 }
 
 PredictionError prediction_error(const MatX& A, const VecX& b, const std::vector<int>& dof, int nv,

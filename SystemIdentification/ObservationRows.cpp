@@ -31,8 +31,9 @@ ObservationRows momentum_rows(Regressor& regressor, const JointSamples& samples,
     const int P = regressor.num_parameters();
     check_size("momentum_rows", "samples' joints", samples.nv(), nv);
     if (!samples.has_velocities) {
-        throw RaptorError("momentum_rows: the samples have no velocities (estimate them with "
-                          "estimate_derivatives)");
+        throw RaptorError(
+            "momentum_rows: the samples have no velocities (estimate them with "
+            "estimate_derivatives)");
     }
     if (window < 1 || window > S - 1) {
         throw RaptorError("momentum_rows: window of " + std::to_string(window) +

@@ -22,8 +22,9 @@ void LogCholeskyLeastSquares::evaluate(const VecX& z, bool compute_derivatives,
                                        bool compute_hessian) {
     const int n = varLength, nj = n - kLogCholeskyParameters;
     VecX u = z;
-    u.head<10>() = log_cholesky_to_parameters(z.head<10>(), compute_derivatives ? &jacobian_ : nullptr,
-                                              compute_hessian ? &hessians_ : nullptr);
+    u.head<10>() =
+        log_cholesky_to_parameters(z.head<10>(), compute_derivatives ? &jacobian_ : nullptr,
+                                   compute_hessian ? &hessians_ : nullptr);
     const VecX Hu = H_ * u;
     f = 0.5 * u.dot(Hu) - g_.dot(u) + 0.5 * c_;
     if (!compute_derivatives) {
@@ -35,8 +36,7 @@ void LogCholeskyLeastSquares::evaluate(const VecX& z, bool compute_derivatives,
     if (!compute_hessian) {
         return;
     }
-    hess_f.topLeftCorner<10, 10>() =
-        jacobian_.transpose() * H_.topLeftCorner<10, 10>() * jacobian_;
+    hess_f.topLeftCorner<10, 10>() = jacobian_.transpose() * H_.topLeftCorner<10, 10>() * jacobian_;
     for (int k = 0; k < 10; k++) {
         hess_f.topLeftCorner<10, 10>() += e(k) * hessians_[k];
     }
@@ -98,9 +98,9 @@ PayloadEstimate identify_payload(std::shared_ptr<const Model> model, int body,
         const double m = std::max(linear_payload(0), 0.1);
         RigidBodyInertia guess;
         guess.mass = m;
-        guess.com = linear_payload(0) > 0.0 ? Eigen::Vector3d(linear_payload.segment<3>(1) /
-                                                              linear_payload(0))
-                                            : Eigen::Vector3d::Zero();
+        guess.com = linear_payload(0) > 0.0
+                        ? Eigen::Vector3d(linear_payload.segment<3>(1) / linear_payload(0))
+                        : Eigen::Vector3d::Zero();
         guess.inertia_com = 0.4 * m * 0.05 * 0.05 * Eigen::Matrix3d::Identity();
         initial.head<10>() = parameters_to_log_cholesky(body_parameters(guess));
     }

@@ -47,6 +47,7 @@ raptor_add_test(MimicJoints)
 raptor_add_test(Regressor)
 raptor_add_test(BaseParameters)
 raptor_add_test(Identification)
+raptor_add_test(ExcitationCost)
 
 # An independent implementation to compare with, for tests only (never linked by the library).
 option(RAPTOR_TEST_WITH_KDL "Cross-check dynamics against KDL (liborocos-kdl-dev, libkdl-parser-dev)" ON)

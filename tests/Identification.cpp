@@ -42,19 +42,19 @@ void check_payload(const PayloadEstimate& estimate, const Experiment& e, const c
     const double mass_error = std::abs(estimate.inertia.mass - truth.mass) / truth.mass;
     const double com_error = (estimate.inertia.com - truth.com).norm();
     BOOST_TEST_MESSAGE(method << ": mass " << estimate.inertia.mass << " (true " << truth.mass
-                              << ", " << 100 * mass_error << "%, se "
-                              << estimate.standard_error(0) << "), com error " << 1000 * com_error
-                              << " mm, " << estimate.iterations << " iterations, "
-                              << estimate.solve_time << " s");
+                              << ", " << 100 * mass_error << "%, se " << estimate.standard_error(0)
+                              << "), com error " << 1000 * com_error << " mm, "
+                              << estimate.iterations << " iterations, " << estimate.solve_time
+                              << " s");
     BOOST_TEST(mass_error < mass_tolerance, method << ": mass error " << mass_error);
     BOOST_TEST(com_error < com_tolerance, method << ": com error " << com_error);
     for (int j = 0; j < 7; j++) {
         const VecX phi = estimate.joint_parameters.segment(4 * j, 4);
-        BOOST_TEST_MESSAGE("  joint " << j + 1 << ": coulomb " << phi(0) << " (" << e.truth.coulomb(j)
-                                      << "), viscous " << phi(1) << " (" << e.truth.viscous(j)
-                                      << "), armature " << phi(2) << " (" << e.truth.armature(j)
-                                      << "), offset " << phi(3) << " (" << e.truth.offsets(j)
-                                      << ")");
+        BOOST_TEST_MESSAGE("  joint " << j + 1 << ": coulomb " << phi(0) << " ("
+                                      << e.truth.coulomb(j) << "), viscous " << phi(1) << " ("
+                                      << e.truth.viscous(j) << "), armature " << phi(2) << " ("
+                                      << e.truth.armature(j) << "), offset " << phi(3) << " ("
+                                      << e.truth.offsets(j) << ")");
         BOOST_TEST(std::abs(phi(0) - e.truth.coulomb(j)) < 0.1 * e.truth.coulomb(j),
                    method << ": Coulomb friction of joint " << j + 1);
         BOOST_TEST(std::abs(phi(1) - e.truth.viscous(j)) < 0.1 * e.truth.viscous(j),

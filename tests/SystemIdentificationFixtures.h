@@ -12,7 +12,9 @@
 namespace RAPTOR {
 namespace test {
 
-inline std::string gen3_path() { return std::string(RAPTOR_ROBOTS_DIR) + "/kinova-gen3/gen3.urdf"; }
+inline std::string gen3_path() {
+    return std::string(RAPTOR_ROBOTS_DIR) + "/kinova-gen3/gen3.urdf";
+}
 
 /// The known answer: a 1.2 kg payload 6 cm out from the tool flange (end_effector_link),
 /// slightly off-axis, and friction, armature and offsets on every joint.
@@ -42,7 +44,8 @@ struct Gen3Truth {
             changes.friction[published.joint_names()[j]] = coulomb(j);
             changes.damping[published.joint_names()[j]] = viscous(j);
         }
-        const std::string path = write_urdf("gen3_true_payload", identified_urdf(gen3_path(), changes));
+        const std::string path =
+            write_urdf("gen3_true_payload", identified_urdf(gen3_path(), changes));
         model = std::make_shared<const Model>(Model::from_urdf(path).with_armature(armature));
     }
     /// The payload in the frame of the Gen3's last body (bracelet_link), where it is identified.
