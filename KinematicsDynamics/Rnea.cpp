@@ -95,6 +95,17 @@ void Rnea::compute(const VecX& q, const VecX& v, const VecX& a) {
     add_joint_terms(v, a);
 }
 
+void Rnea::set_body_parameters(const VecX& p) {
+    check_size("Rnea::set_body_parameters", "parameters", p.size(), 10 * n_);
+    for (int i = 0; i < n_; i++) {
+        SpatialInertia& I = inertia_[i];
+        I.mass = p(10 * i);
+        I.h = p.segment<3>(10 * i + 1);
+        I.I_origin << p(10 * i + 4), p(10 * i + 5), p(10 * i + 6), p(10 * i + 5), p(10 * i + 7),
+            p(10 * i + 8), p(10 * i + 6), p(10 * i + 8), p(10 * i + 9);
+    }
+}
+
 VecX rnea(std::shared_ptr<const Model> model, const VecX& q, const VecX& v, const VecX& a) {
     Rnea solver(std::move(model));
     solver.compute(q, v, a);

@@ -24,6 +24,15 @@ class Rnea {
     /// Fills tau; q, v, a have dim nv (RaptorError otherwise).
     void compute(const VecX& q, const VecX& v, const VecX& a);
 
+    /// From now on computes with these body parameters instead of the model's inertias, in this
+    /// class and the derivative classes built on it: dim 10 nb, per body (m, h_x, h_y, h_z, Ixx,
+    /// Ixy, Ixz, Iyy, Iyz, Izz) with h = m c and the rotational inertia about the body's origin,
+    /// the layout of SystemIdentification's Regressor. Any values are accepted: the recursions
+    /// are linear in them, so tau(pi) = Y pi + joint terms, and a weighted sum of regressor
+    /// columns can be differentiated through the recursions (ExcitationCost does). The model's
+    /// damping, friction and armature still apply.
+    void set_body_parameters(const VecX& parameters);
+
     std::shared_ptr<const Model> model;
     /// Joint torques (forces for prismatic joints), dim nv.
     VecX tau;

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "RegressorPass.h"
+#include "RneaSecondDerivatives.h"
 
 namespace RAPTOR {
 
@@ -15,8 +16,6 @@ constexpr int kMaxDirections = 3 * kMaxDofs;
 using Gradient = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxDirections, 1>;
 /// A number with its gradient over x = (q, q_d, q_dd).
 using Inner = Eigen::AutoDiffScalar<Gradient>;
-/// ... and the derivative of both along one more direction (second derivatives).
-using Outer = Eigen::AutoDiffScalar<Eigen::Matrix<Inner, 1, 1>>;
 
 Inner seeded(double value, int direction, int directions) {
     return Inner(value, Gradient::Unit(directions, direction));
@@ -50,6 +49,7 @@ ExcitationCost::ExcitationCost(std::shared_ptr<Trajectories> traj_in,
     W_i_.assign(traj->N, MatX::Zero(nv_, p_));
     D_i_.assign(traj->N, std::vector<MatX>(3 * nv_, MatX::Zero(nv_, p_)));
     hessian_scratch_ = traj->hessian_chain_rule_scratch();
+    second_derivatives_ = std::make_shared<RneaSecondDerivatives>(base->model);
 }
 
 void ExcitationCost::fill_regressors(bool derivatives) {
@@ -107,7 +107,8 @@ void ExcitationCost::evaluate(const VecX& z, bool compute_derivatives, bool comp
             "ExcitationCost: the condition-number criterion has no Hessian; solve it with "
             "Ipopt's hessian_approximation = limited-memory (or use LogDeterminant)");
     }
-    traj->compute(z, compute_derivatives, compute_hessian);
+    // Trajectories whose Hessians are zero need not fill them (7 N varLength^2 zeros).
+    traj->compute(z, compute_derivatives, compute_hessian && !traj->hessian_is_zero());
     fill_regressors(compute_derivatives);
     const VecX s = Eigen::JacobiSVD<MatX>(W).singularValues();
     condition_number = s(0) / s(s.size() - 1);
@@ -150,7 +151,6 @@ void ExcitationCost::log_determinant_derivatives(bool hessian) {
         return;
     }
     const Model& model = *base->model;
-    const int P = base->num_parameters();
     const std::vector<int>& columns = base->independent;
     // What_i = W_i L^-T, Dhat_i,d = D_i,d L^-T.
     const auto L = llt.matrixL();
@@ -163,53 +163,40 @@ void ExcitationCost::log_determinant_derivatives(bool hessian) {
         dependencies[j] = traj->joint_dependencies(j);
     }
     MatX Hx(nx, nx), out(n, n);
-    Workspace<Outer> w;
-    MatS<Outer> Yb(model.nb(), P), Y(nv_, P);
-    VecS<Outer> q(nv_), v(nv_), a(nv_);
-    const Gradient zero_gradient = Gradient::Zero(nx);
+    const int body_parameters = kBodyParameters * model.nb();
+    VecX weights(body_parameters);
     for (int i = 0; i < N; i++) {
         const MatX What = whiten(W_i_[i]);
         std::vector<MatX> Dhat(nx);
         for (int d = 0; d < nx; d++) {
             Dhat[d] = whiten(D_i_[i][d]);
         }
-        // The Gauss-Newton-like term: sum_i <What_ik, What_il> = J_i^T Q_i J_i.
-        Hx.setZero();
+        // sum_i <What_ik, What_il> = J_i^T Q_i J_i with Q_i = <Dhat_d, Dhat_e>.
         for (int d = 0; d < nx; d++) {
             for (int e = d; e < nx; e++) {
-                Hx(d, e) = Hx(e, d) = (Dhat[d].array() * Dhat[e].array()).sum();
+                Hx(d, e) = Hx(e, d) = -2.0 * (Dhat[d].array() * Dhat[e].array()).sum();
             }
         }
-        Hx *= -2.0;
-        // The regressor's curvature: Phi_i = d2/dx2 <B_i, Y_base(x)>, by nested duals with the
-        // outer direction e in q or v.
-        for (int e = 0; e < 2 * nv_; e++) {
-            for (int j = 0; j < nv_; j++) {
-                const auto make = [&](double value, int d) {
-                    return Outer(seeded(value, d, nx), Eigen::Matrix<Inner, 1, 1>(Inner(
-                                                           d == e ? 1.0 : 0.0, zero_gradient)));
-                };
-                q(j) = make(traj->q(i)(j), j);
-                v(j) = make(traj->q_d(i)(j), nv_ + j);
-                a(j) = make(traj->q_dd(i)(j), 2 * nv_ + j);
-            }
-            regressor_pass<Outer>(model, q, v, a, true, JointColumns::Dynamics, w, Yb, Y);
-            VecX phi = VecX::Zero(nx);
+        // The regressor's curvature, Phi_i = d2/dx2 <B_i, Y_base(x)> = sum_r d2/dx2 tau_r(x; pi_r)
+        // with pi_r = row r of B_i on the base columns: the weighted RNEA Hessian with those
+        // body parameters and weights e_r (the joint-space columns are at most linear in x).
+        for (int r = 0; r < nv_; r++) {
+            weights.setZero();
             for (int col = 0; col < p_; col++) {
-                for (int r = 0; r < nv_; r++) {
-                    const Outer& y = Y(r, columns[col]);
-                    if (y.derivatives().size() == 0) {
-                        continue;
-                    }
-                    const Gradient& second = y.derivatives()(0).derivatives();
-                    if (second.size()) {
-                        phi += B[i](r, col) * second;
-                    }
+                if (columns[col] < body_parameters) {
+                    weights(columns[col]) = B[i](r, col);
                 }
             }
-            Hx.row(e) -= 2.0 * phi.transpose();
-            // The q_dd rows by symmetry (Y is linear in q_dd: Phi(a, a) = 0).
-            Hx.block(2 * nv_, e, nv_, 1) -= 2.0 * phi.tail(nv_);
+            second_derivatives_->set_body_parameters(weights);
+            second_derivatives_->compute_weighted(traj->q(i), traj->q_d(i), traj->q_dd(i),
+                                                  VecX::Unit(nv_, r));
+            const RneaSecondDerivatives& h = *second_derivatives_;
+            Hx.block(0, 0, nv_, nv_) -= 2.0 * h.H_qq;
+            Hx.block(0, nv_, nv_, nv_) -= 2.0 * h.H_qv;
+            Hx.block(nv_, 0, nv_, nv_) -= 2.0 * h.H_qv.transpose();
+            Hx.block(nv_, nv_, nv_, nv_) -= 2.0 * h.H_vv;
+            Hx.block(0, 2 * nv_, nv_, nv_) -= 2.0 * h.H_qa;
+            Hx.block(2 * nv_, 0, nv_, nv_) -= 2.0 * h.H_qa.transpose();
         }
         traj->hessian_chain_rule(i, Hx, out, hessian_scratch_);
         hess_f += out;

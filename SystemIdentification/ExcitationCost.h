@@ -5,6 +5,7 @@
 
 #include "BaseParameters.h"
 #include "Costs.h"
+#include "RneaSecondDerivatives.h"
 #include "Trajectories.h"
 
 namespace RAPTOR {
@@ -25,8 +26,9 @@ enum class ExcitationCriterion { LogDeterminant, LogCondition };
 /// The exciting-trajectory cost on any trajectory class (FixedFrequencyFourierCurves for the
 /// classic periodic excitation). Derivatives: dW/dx by forward-mode dual numbers through the
 /// regressor's pass (3 nv directions at once); the log-determinant's Hessian needs
-/// d2/dx2 <B_i, Y_base(x)> with B_i = W_i M^-1, by nested dual numbers (an outer direction in
-/// q or v, 2 nv passes; Y is linear in q_dd, so the q_dd rows follow by symmetry). With
+/// d2/dx2 <B_i, Y_base(x)> with B_i = W_i M^-1, which is sum_r d2/dx2 tau_r(x; pi_r) for the
+/// parameters pi_r = row r of B_i: RneaSecondDerivatives::compute_weighted with those body
+/// parameters (Rnea::set_body_parameters) and weights e_r, nv calls per instance. With
 /// M = W^T W = L L^T, What_i = W_i L^-T and dW_i/dz_k = W_ik:
 ///   df/dz_k      = -2 sum_i <B_i, W_ik>
 ///   d2f/dz_k dz_l = <G_k, G_l> - 2 sum_i <What_ik, What_il> - 2 sum_i <B_i, W_ikl>,
@@ -61,6 +63,7 @@ class ExcitationCost : public Costs {
     std::vector<MatX> W_i_;               // per instance: nv x p
     std::vector<std::vector<MatX>> D_i_;  // per instance, per x direction d (3 nv): dW_i/dx_d
     MatX hessian_scratch_;
+    std::shared_ptr<RneaSecondDerivatives> second_derivatives_;
 };
 
 }  // namespace RAPTOR

@@ -5,6 +5,7 @@
 
 #include "DynamicsFixtures.h"
 #include "Rnea.h"
+#include "RneaDerivatives.h"
 
 using namespace RAPTOR;
 
@@ -160,4 +161,30 @@ BOOST_AUTO_TEST_CASE(momentum_regressor) {
         BOOST_TEST(worst_p < 1e-12);
         BOOST_TEST(worst_rate < 1e-7);
     }
+}
+
+BOOST_AUTO_TEST_CASE(rnea_with_given_body_parameters) {
+    // Rnea::set_body_parameters with any parameters (not physical ones) computes Y pi plus the
+    // model's joint terms, and its derivative classes follow.
+    for (const auto& model : models()) {
+        Regressor regressor(model);
+        RneaDerivatives derivatives(model);
+        std::mt19937 rng(14);
+        const int n = model->nv(), body_count = kBodyParameters * model->nb();
+        VecX pi = model_parameters(*model);
+        pi.head(body_count) = test::random_state(body_count, rng, 1.0);
+        derivatives.set_body_parameters(pi.head(body_count));
+        const VecX q = test::random_state(n, rng, 2.0), v = test::random_state(n, rng, 2.0),
+                   a = test::random_state(n, rng, 4.0);
+        regressor.compute(q, v, a);
+        derivatives.compute(q, v, a);
+        BOOST_TEST(relative(derivatives.tau, regressor.Y * pi) < 1e-12, model->name());
+        // M(q) column k = d tau / d a_k, against the regressor at a = e_k less a = 0.
+        regressor.compute(q, v, VecX::Zero(n));
+        const VecX bias = regressor.Y * pi;
+        regressor.compute(q, v, VecX::Unit(n, 0));
+        BOOST_TEST(relative(derivatives.dtau_da.col(0), regressor.Y * pi - bias) < 1e-12,
+                   model->name());
+    }
+    BOOST_CHECK_THROW(Rnea(test::kinova()).set_body_parameters(VecX::Zero(3)), RaptorError);
 }
