@@ -110,7 +110,7 @@ void Optimizer::prepare() {
     }
     H_ = MatX::Zero(n_, n_);
     z_ = VecX::Zero(n_);
-    evaluated_ = false;
+    evaluated_ = costs_evaluated_ = false;
     prepared_ = true;
 }
 
@@ -175,7 +175,7 @@ bool Optimizer::check_finite_block(const Constraints& block, bool derivatives) c
     return true;
 }
 
-bool Optimizer::evaluate_all(const VecX& z, bool compute_derivatives) {
+bool Optimizer::evaluate_constraints(const VecX& z, bool compute_derivatives) {
     try {
         for (const auto& block : constraints) {
             block->compute(z, compute_derivatives, false);
@@ -183,6 +183,15 @@ bool Optimizer::evaluate_all(const VecX& z, bool compute_derivatives) {
                 return false;
             }
         }
+    } catch (const std::exception& e) {
+        std::cerr << "Optimizer: " << e.what() << "\n";
+        return false;
+    }
+    return true;
+}
+
+bool Optimizer::evaluate_costs(const VecX& z, bool compute_derivatives) {
+    try {
         for (const auto& term : costs) {
             term.cost->compute(z, compute_derivatives, false);
             if (!std::isfinite(term.cost->f) ||
@@ -198,22 +207,34 @@ bool Optimizer::evaluate_all(const VecX& z, bool compute_derivatives) {
     return true;
 }
 
-bool Optimizer::ensure_evaluated(Index n, const Number* x, bool new_x) {
+bool Optimizer::evaluate_all(const VecX& z, bool compute_derivatives) {
+    return evaluate_constraints(z, compute_derivatives) && evaluate_costs(z, compute_derivatives);
+}
+
+bool Optimizer::ensure_evaluated(Index n, const Number* x, bool new_x, bool costs_needed) {
     const Eigen::Map<const VecX> z(x, n);
     if (new_x || !evaluated_ || z != z_) {
         z_ = z;
-        evaluated_ = false;
-        if (!evaluate_all(z_, true)) {
+        evaluated_ = costs_evaluated_ = false;
+        if (!evaluate_constraints(z_, true)) {
             return false;
         }
         evaluated_ = true;
+    }
+    // The costs only when f or its gradient is asked for: Ipopt's derivative checker evaluates
+    // the constraints' Jacobians at n x m points where the costs are not needed.
+    if (costs_needed && !costs_evaluated_) {
+        if (!evaluate_costs(z_, true)) {
+            return false;
+        }
+        costs_evaluated_ = true;
     }
     return true;
 }
 
 bool Optimizer::eval_f(Index n, const Number* x, bool new_x, Number& obj) {
     ScopedTimer timer(timing[0]);
-    if (!ensure_evaluated(n, x, new_x)) {
+    if (!ensure_evaluated(n, x, new_x, true)) {
         return false;
     }
     obj = 0.0;
@@ -225,7 +246,7 @@ bool Optimizer::eval_f(Index n, const Number* x, bool new_x, Number& obj) {
 
 bool Optimizer::eval_grad_f(Index n, const Number* x, bool new_x, Number* grad_f) {
     ScopedTimer timer(timing[1]);
-    if (!ensure_evaluated(n, x, new_x)) {
+    if (!ensure_evaluated(n, x, new_x, true)) {
         return false;
     }
     Eigen::Map<VecX> grad(grad_f, n);
@@ -291,9 +312,13 @@ bool Optimizer::eval_h(Index n, const Number* x, bool new_x, Number obj_factor, 
     }
     try {
         H_.setZero();
-        for (const auto& term : costs) {
-            term.cost->compute(z_, true, true);
-            H_ += (obj_factor * term.weight) * term.cost->hess_f;
+        // Ipopt's derivative checker asks for each constraint's Hessian alone (obj_factor = 0,
+        // one lambda = 1): the costs' Hessians are then not needed.
+        if (obj_factor != 0.0) {
+            for (const auto& term : costs) {
+                term.cost->compute(z_, true, true);
+                H_ += (obj_factor * term.weight) * term.cost->hess_f;
+            }
         }
         for (size_t b = 0; b < constraints.size(); b++) {
             Constraints& block = *constraints[b];

@@ -26,9 +26,9 @@ struct RepairSettings {
 
 /// What the fine-grid verification found (Optimizer::fine_grid after solve()).
 struct FineGridVerdict {
-    bool checked = false;  // false: see not_checked
+    bool checked = false;     // false: see not_checked
     std::string not_checked;  // why it was not checked
-    bool ok = false;       // checked and every row within its bounds (plus allowance)
+    bool ok = false;          // checked and every row within its bounds (plus allowance)
     int samples = 0;
     int failing_rows = 0;
     double worst = 0.0;  // the largest violation beyond the allowance (0 when ok)
@@ -163,7 +163,9 @@ class Optimizer : public Ipopt::TNLP {
     /// Empties the lists and calls build_on_grid; restores them when it refuses. Applies the
     /// repair margins to the new blocks.
     bool rebuild(const VecX& tspan);
-    bool ensure_evaluated(Index n, const Number* x, bool new_x);
+    bool ensure_evaluated(Index n, const Number* x, bool new_x, bool costs_needed = false);
+    bool evaluate_constraints(const VecX& z, bool compute_derivatives);
+    bool evaluate_costs(const VecX& z, bool compute_derivatives);
     bool check_finite_block(const Constraints& block, bool derivatives) const;
     void prepare();
 
@@ -174,6 +176,7 @@ class Optimizer : public Ipopt::TNLP {
     std::vector<std::pair<int, int>> hessian_entries_;   // lower triangle (row >= column)
     VecX z_;
     bool evaluated_ = false;
+    bool costs_evaluated_ = false;  // the costs at z_ too (ensure_evaluated)
     MatX H_;
     std::vector<VecX> lambda_blocks_;  // one per block, sized once: eval_h does not allocate
     std::chrono::steady_clock::time_point start_;

@@ -117,7 +117,7 @@ void ExcitationCost::evaluate(const VecX& z, bool compute_derivatives, bool comp
         throw RaptorError("ExcitationCost: the stacked base regressor is rank deficient at this z");
     }
     if (criterion == ExcitationCriterion::LogDeterminant) {
-        f = -log_determinant;
+        f = -log_determinant / p_;
         if (compute_derivatives) {
             log_determinant_derivatives(compute_hessian);
         }
@@ -131,8 +131,12 @@ void ExcitationCost::evaluate(const VecX& z, bool compute_derivatives, bool comp
 
 void ExcitationCost::log_determinant_derivatives(bool hessian) {
     const int N = traj->N, nx = 3 * nv_, n = varLength;
-    const Eigen::LLT<MatX> llt(W.transpose() * W);
-    const MatX M_inv = llt.solve(MatX::Identity(p_, p_));
+    // M = W^T W = R^T R from the QR factorization of W (not a Cholesky factor of M, whose
+    // condition number is W's squared: rounding in M^-1 showed in Ipopt's derivative checker).
+    const Eigen::HouseholderQR<MatX> qr(W);
+    const MatX R = qr.matrixQR().topRows(p_).triangularView<Eigen::Upper>();
+    const MatX R_inv = R.triangularView<Eigen::Upper>().solve(MatX::Identity(p_, p_));
+    const MatX M_inv = R_inv * R_inv.transpose();
     MatX dy_dq(1, nv_), dy_dv(1, nv_), dy_da(1, nv_), row(1, n);
     std::vector<MatX> B(N);
     std::vector<VecX> c(N, VecX(nx));  // c_i,d = <B_i, dW_i/dx_d>
@@ -145,7 +149,7 @@ void ExcitationCost::log_determinant_derivatives(bool hessian) {
         dy_dv = c[i].segment(nv_, nv_).transpose();
         dy_da = c[i].tail(nv_).transpose();
         traj->chain_rule(i, dy_dq, &dy_dv, &dy_da, row);
-        grad_f -= 2.0 * row.transpose();
+        grad_f -= 2.0 * row.transpose() / p_;
     }
     if (!hessian) {
         return;
@@ -153,8 +157,8 @@ void ExcitationCost::log_determinant_derivatives(bool hessian) {
     const Model& model = *base->model;
     const std::vector<int>& columns = base->independent;
     // What_i = W_i L^-T, Dhat_i,d = D_i,d L^-T.
-    const auto L = llt.matrixL();
-    const auto whiten = [&L](const MatX& X) { return MatX(L.solve(X.transpose()).transpose()); };
+    // With L = R^T: X L^-T = X R^-1.
+    const auto whiten = [&R_inv](const MatX& X) { return MatX(X * R_inv); };
     // T_k = sum_i What_i^T What_ik (p x p, one per z entry), accumulated over the structural
     // nonzeros of the instance Jacobians.
     std::vector<MatX> T(n, MatX::Zero(p_, p_));
@@ -234,6 +238,7 @@ void ExcitationCost::log_determinant_derivatives(bool hessian) {
             }
         }
     }
+    hess_f /= p_;
 }
 
 void ExcitationCost::log_condition_derivatives() {

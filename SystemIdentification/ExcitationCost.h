@@ -13,9 +13,11 @@ namespace RAPTOR {
 /// How well a trajectory excites the base parameters, from the base regressor stacked over the
 /// trajectory's instances, W(z) = [Y_base(x_0); ...; Y_base(x_N-1)] (N nv x p, x_i = (q, q_d,
 /// q_dd) at instance i):
-///   LogDeterminant: f = -log det(W^T W / (N nv)), D-optimal design. Smooth wherever W has full
-///     column rank; a change of parameter units (W -> W D) only adds a constant, so the optimum
-///     does not depend on them. Exact gradient and Hessian.
+///   LogDeterminant: f = -log det(W^T W / (N nv)) / p, D-optimal design (divided by the number
+///     of base parameters p: minus the log of the information matrix's geometric-mean
+///     eigenvalue, of order 1, which keeps Ipopt's absolute tolerances meaningful). Smooth
+///     wherever W has full column rank; a change of parameter units (W -> W D) only adds a
+///     constant, so the optimum does not depend on them. Exact gradient and Hessian.
 ///   LogCondition: f = log(sigma_max(W) / sigma_min(W)), the condition number of the peer
 ///     RAPTOR library (as its log). Exact gradient wherever the extreme singular values are
 ///     simple; it is not differentiable where they cross, and the optimum depends on the
@@ -30,8 +32,8 @@ enum class ExcitationCriterion { LogDeterminant, LogCondition };
 /// parameters pi_r = row r of B_i: RneaSecondDerivatives::compute_weighted with those body
 /// parameters (Rnea::set_body_parameters) and weights e_r, nv calls per instance. With
 /// M = W^T W = L L^T, What_i = W_i L^-T and dW_i/dz_k = W_ik:
-///   df/dz_k      = -2 sum_i <B_i, W_ik>
-///   d2f/dz_k dz_l = <G_k, G_l> - 2 sum_i <What_ik, What_il> - 2 sum_i <B_i, W_ikl>,
+///   p df/dz_k      = -2 sum_i <B_i, W_ik>
+///   p d2f/dz_k dz_l = <G_k, G_l> - 2 sum_i <What_ik, What_il> - 2 sum_i <B_i, W_ikl>,
 ///   G_k = sum_i (What_ik^T What_i + What_i^T What_ik).
 /// At most 12 DOFs (the dual numbers' derivative vectors live on the stack).
 class ExcitationCost : public Costs {

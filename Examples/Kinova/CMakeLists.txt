@@ -30,3 +30,7 @@ target_include_directories(kinova_minimum_torque_trajectory PRIVATE ${CMAKE_CURR
 raptor_add_example(kinova_fastest_trajectory FastestTrajectory/main.cpp)
 target_include_directories(kinova_fastest_trajectory PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/FastestTrajectory)
 target_link_libraries(kinova_fastest_trajectory PRIVATE kinova_trajectory_problem)
+
+# System identification (Examples/Kinova/SystemIdentification/README.md).
+raptor_add_example(kinova_exciting_trajectory SystemIdentification/exciting_trajectory.cpp)
+target_include_directories(kinova_exciting_trajectory PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/SystemIdentification)

@@ -50,6 +50,18 @@
 #include "Optimizer.h"
 #include "TrajectoryViewer.h"
 
+#include "BaseParameters.h"
+#include "ExcitationCost.h"
+#include "ExcitingTrajectory.h"
+#include "IdentifiedUrdf.h"
+#include "JointSamples.h"
+#include "LeastSquares.h"
+#include "LogCholesky.h"
+#include "ObservationRows.h"
+#include "PayloadIdentification.h"
+#include "Regressor.h"
+#include "SimulatedExperiment.h"
+
 #include "ArmourBezierCurves.h"
 #include "BezierCurves.h"
 #include "FourierCurves.h"
