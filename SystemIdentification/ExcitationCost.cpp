@@ -25,11 +25,16 @@ Inner seeded(double value, int direction, int directions) {
 
 ExcitationCost::ExcitationCost(std::shared_ptr<Trajectories> traj_in,
                                std::shared_ptr<const BaseParameters> base_in,
-                               ExcitationCriterion criterion_in)
+                               ExcitationCriterion criterion_in, double coulomb_smoothing_in)
     : Costs("ExcitationCost", traj_in ? traj_in->varLength : 0),
       traj(std::move(traj_in)),
       base(std::move(base_in)),
-      criterion(criterion_in) {
+      criterion(criterion_in),
+      coulomb_smoothing(coulomb_smoothing_in) {
+    if (!(coulomb_smoothing >= 0.0)) {
+        throw RaptorError("ExcitationCost: coulomb_smoothing must be >= 0, got " +
+                          std::to_string(coulomb_smoothing));
+    }
     if (!traj || !base) {
         throw RaptorError("ExcitationCost: trajectory or base parameters are null");
     }
@@ -61,7 +66,7 @@ void ExcitationCost::fill_regressors(bool derivatives) {
         MatX Yb(model.nb(), P), Y(nv_, P);
         for (int i = 0; i < N; i++) {
             regressor_pass<double>(model, traj->q(i), traj->q_d(i), traj->q_dd(i), true,
-                                   JointColumns::Dynamics, w, Yb, Y);
+                                   JointColumns::Dynamics, w, Yb, Y, coulomb_smoothing);
             for (int c = 0; c < p_; c++) {
                 W_i_[i].col(c) = Y.col(columns[c]);
             }
@@ -76,7 +81,8 @@ void ExcitationCost::fill_regressors(bool derivatives) {
                 v(j) = seeded(traj->q_d(i)(j), nv_ + j, nx);
                 a(j) = seeded(traj->q_dd(i)(j), 2 * nv_ + j, nx);
             }
-            regressor_pass<Inner>(model, q, v, a, true, JointColumns::Dynamics, w, Yb, Y);
+            regressor_pass<Inner>(model, q, v, a, true, JointColumns::Dynamics, w, Yb, Y,
+                                  coulomb_smoothing);
             for (int c = 0; c < p_; c++) {
                 for (int r = 0; r < nv_; r++) {
                     const Inner& y = Y(r, columns[c]);
@@ -201,6 +207,15 @@ void ExcitationCost::log_determinant_derivatives(bool hessian) {
             Hx.block(nv_, nv_, nv_, nv_) -= 2.0 * h.H_vv;
             Hx.block(0, 2 * nv_, nv_, nv_) -= 2.0 * h.H_qa;
             Hx.block(2 * nv_, 0, nv_, nv_) -= 2.0 * h.H_qa.transpose();
+        }
+        // The smoothed Coulomb columns, tanh(v_j / s) in row j: d2/dv_j2 = -2 tanh sech^2 / s^2.
+        for (int col = 0; col < p_; col++) {
+            const int offset = columns[col] - body_parameters;
+            if (offset >= 0 && offset % kJointParameters == 0 && coulomb_smoothing > 0.0) {
+                const int j = offset / kJointParameters;
+                const double s = coulomb_smoothing, t = std::tanh(traj->q_d(i)(j) / s);
+                Hx(nv_ + j, nv_ + j) -= 2.0 * B[i](j, col) * (-2.0 * t * (1.0 - t * t) / (s * s));
+            }
         }
         traj->hessian_chain_rule(i, Hx, out, hessian_scratch_);
         hess_f += out;

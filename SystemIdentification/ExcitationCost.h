@@ -39,11 +39,17 @@ enum class ExcitationCriterion { LogDeterminant, LogCondition };
 class ExcitationCost : public Costs {
   public:
     ExcitationCost(std::shared_ptr<Trajectories> traj, std::shared_ptr<const BaseParameters> base,
-                   ExcitationCriterion criterion = ExcitationCriterion::LogDeterminant);
+                   ExcitationCriterion criterion = ExcitationCriterion::LogDeterminant,
+                   double coulomb_smoothing = 0.05);
 
     std::shared_ptr<Trajectories> traj;
     std::shared_ptr<const BaseParameters> base;
     ExcitationCriterion criterion;
+    /// The Coulomb columns are tanh(v / coulomb_smoothing) here (rad/s or m/s; 0: sign(v) as in
+    /// identification): sign(v) jumps whenever a velocity crosses zero at an instance, which makes
+    /// f discontinuous in z and stalls Ipopt's line search; tanh agrees with it once |v| exceeds a
+    /// few times the smoothing.
+    double coulomb_smoothing;
 
     // After compute(): the stacked base regressor and its conditioning.
     MatX W;                         // N nv x p

@@ -122,11 +122,12 @@ struct Workspace {
     }
 };
 
-/// Y (nv x P) and the body-level rows Yb (nb x P); q, v, a at DOF level.
+/// Y (nv x P) and the body-level rows Yb (nb x P); q, v, a at DOF level. The Coulomb column is
+/// sign(v), or tanh(v / coulomb_smoothing) when that is positive (smooth, for ExcitationCost).
 template <typename S>
 void regressor_pass(const Model& model, const VecS<S>& q, const VecS<S>& v, const VecS<S>& a,
                     bool with_gravity, JointColumns joint_columns, Workspace<S>& w, MatS<S>& Yb,
-                    MatS<S>& Y) {
+                    MatS<S>& Y, double coulomb_smoothing = 0.0) {
     const int nb = model.nb(), nv = model.nv();
     const std::vector<int>& parents = model.parents();
     const std::vector<int>& body_dofs = model.body_dofs();
@@ -207,8 +208,13 @@ void regressor_pass(const Model& model, const VecS<S>& q, const VecS<S>& v, cons
     for (int j = 0; j < nv; j++) {
         const int c = first_joint_column + kJointParameters * j;
         if (joint_columns == JointColumns::Dynamics) {
-            const double sv = value_of(v(j));
-            Y(j, c) = S(sv > 0.0 ? 1.0 : (sv < 0.0 ? -1.0 : 0.0));
+            if (coulomb_smoothing > 0.0) {
+                using std::tanh;
+                Y(j, c) = tanh(v(j) / S(coulomb_smoothing));
+            } else {
+                const double sv = value_of(v(j));
+                Y(j, c) = S(sv > 0.0 ? 1.0 : (sv < 0.0 ? -1.0 : 0.0));
+            }
             Y(j, c + 1) = v(j);
             Y(j, c + 2) = a(j);
             Y(j, c + 3) = S(1.0);

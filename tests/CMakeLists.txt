@@ -48,6 +48,8 @@ raptor_add_test(Regressor)
 raptor_add_test(BaseParameters)
 raptor_add_test(Identification)
 raptor_add_test(ExcitationCost)
+raptor_add_test(JointSamples)
+raptor_add_test(LogCholesky)
 
 # An independent implementation to compare with, for tests only (never linked by the library).
 option(RAPTOR_TEST_WITH_KDL "Cross-check dynamics against KDL (liborocos-kdl-dev, libkdl-parser-dev)" ON)
@@ -248,3 +250,18 @@ endif()
 # Verification on a fine grid and repair of solutions (Optimizer::solve).
 raptor_add_test(Repair)
 target_link_libraries(test_Repair PRIVATE kinova_trajectory_problem)
+
+# System identification: the exciting trajectory's exact derivatives through Ipopt's checker
+# (a coarse grid; the full T = 10 s, N = 128 solve takes minutes and is run by hand, see
+# Examples/Kinova/SystemIdentification/README.md); identification from the shipped data set,
+# which must recover the payload (exit status), and the payload problem's derivative checker.
+add_test(NAME example_kinova_exciting_trajectory_derivatives
+  COMMAND kinova_exciting_trajectory --derivative-test --N 16 --harmonics 2)
+set_tests_properties(example_kinova_exciting_trajectory_derivatives PROPERTIES
+  PASS_REGULAR_EXPRESSION "No errors detected by derivative checker")
+add_test(NAME example_kinova_identification
+  COMMAND kinova_identification --output ${CMAKE_CURRENT_BINARY_DIR}/out_identification)
+add_test(NAME example_kinova_identification_derivatives
+  COMMAND kinova_identification --derivative-test)
+set_tests_properties(example_kinova_identification_derivatives PROPERTIES
+  PASS_REGULAR_EXPRESSION "No errors detected by derivative checker.*No errors detected by derivative checker")

@@ -72,14 +72,14 @@ BOOST_AUTO_TEST_CASE(log_determinant_derivatives_with_frequency_in_z_and_mimic_j
     VecX z(traj->varLength);
     z.head(traj->varLength - 1) = test::excitation_coefficients(4, 8, 2);
     z(traj->varLength - 1) = 2 * M_PI / 6.0;
-    check_derivatives(cost, z, true, 1e-6, 4e-5);
+    check_derivatives(cost, z, true, 1e-6, 6e-6);
 }
 
 BOOST_AUTO_TEST_CASE(log_condition_gradient_and_values) {
     const auto base = std::make_shared<const BaseParameters>(test::kinova(), 200, 1, 1e-5);
     const double T = 10.0;
     auto traj = std::make_shared<FixedFrequencyFourierCurves>(T, 16, 7, Uniform, 2, 2 * M_PI / T);
-    ExcitationCost cost(traj, base, ExcitationCriterion::LogCondition);
+    ExcitationCost cost(traj, base, ExcitationCriterion::LogCondition, 0.0);  // sign(v)
     const VecX z = test::excitation_coefficients(5, 7, 2);
     check_derivatives(cost, z, false, 1e-6);
     BOOST_TEST(std::abs(std::exp(cost.f) - cost.condition_number) < 1e-9 * cost.condition_number);

@@ -6,6 +6,7 @@
 #include "LogCholesky.h"
 #include "PayloadIdentification.h"
 #include "Rnea.h"
+#include "SystemIdentification/KinovaIdentification.h"
 #include "SystemIdentificationFixtures.h"
 
 using namespace RAPTOR;
@@ -15,16 +16,11 @@ namespace {
 /// Noise of the stated size: torque sensors 0.05 N m rms, read in 0.01 N m steps; 16-bit
 /// encoders (2 pi / 65536 = 9.6e-5 rad).
 MeasurementNoise stated_noise() {
-    MeasurementNoise noise;
-    noise.torque_std = 0.05;
-    noise.torque_resolution = 0.01;
-    noise.position_resolution = 2.0 * M_PI / 65536.0;
-    noise.seed = 7;
-    return noise;
+    return Kinova::logger_noise(1.0, 7);
 }
 
 struct Experiment {
-    test::Gen3Truth truth;
+    Kinova::SimulatedGen3 truth;
     std::shared_ptr<const Model> published = test::kinova();
     JointSamples raw, samples;
     Experiment(const MeasurementNoise& noise, double cutoff = 4.0) {
@@ -79,4 +75,80 @@ BOOST_AUTO_TEST_CASE(payload_and_friction_from_momentum) {
     const ObservationRows rows = momentum_rows(regressor, e.samples, 20);
     const PayloadEstimate estimate = identify_payload(e.published, 6, rows);
     check_payload(estimate, e, "momentum", 0.02, 0.005);
+}
+
+BOOST_AUTO_TEST_CASE(base_parameters_by_weighted_least_squares) {
+    const Experiment e(stated_noise());
+    const BaseParameters base(e.published, 200, 1, Kinova::BASE_THRESHOLD);
+    Regressor regressor(e.published);
+    const int training = static_cast<int>(0.7 * e.samples.size());
+    const ObservationRows train = dynamics_rows(regressor, e.samples.segment(0, training));
+    const ObservationRows held_out =
+        dynamics_rows(regressor, e.samples.segment(training, e.samples.size() - training));
+    const LinearFit fit = fit_base_parameters(base, train);
+    const PredictionError error = prediction_error(base, held_out, fit.estimate);
+    // The truth's base parameters: the model with the payload lumped into its last body.
+    const VecX truth = base.base_parameters(model_parameters(*e.truth.model, e.truth.offsets));
+    int within_3 = 0;
+    double worst = 0.0;
+    for (int k = 0; k < base.num_base(); k++) {
+        const double z = std::abs(fit.estimate(k) - truth(k)) / fit.standard_error(k);
+        within_3 += z < 3.0;
+        worst = std::max(worst, z);
+    }
+    BOOST_TEST_MESSAGE("held-out relative torque error "
+                       << error.total_relative << ", " << within_3 << " of " << base.num_base()
+                       << " within 3 standard errors (worst " << worst << ")");
+    BOOST_TEST(error.total_relative < 0.02);  // the noise floor is about 1.2%
+    BOOST_TEST(within_3 >= 0.9 * base.num_base());
+    // The unweighted fit gives the same estimate to within its errors.
+    const LinearFit ordinary = fit_base_parameters(base, train, false);
+    BOOST_TEST(prediction_error(base, held_out, ordinary.estimate).total_relative < 0.02);
+}
+
+BOOST_AUTO_TEST_CASE(identified_urdf_loads_and_matches_the_truth) {
+    const Kinova::SimulatedGen3 truth;
+    const auto published = test::kinova();
+    // Writing the true payload (in the last body's frame) and friction back gives the truth.
+    IdentifiedChanges changes;
+    changes.payload_parent = published->body_names().back();
+    changes.payload = truth.payload_in_last_body(*published);
+    for (int j = 0; j < 7; j++) {
+        changes.friction[published->joint_names()[j]] = truth.coulomb(j);
+        changes.damping[published->joint_names()[j]] = truth.viscous(j);
+    }
+    const std::string path = "/tmp/raptor_test_identified.urdf";
+    write_identified_urdf(published->source(), changes, path);
+    const auto loaded =
+        std::make_shared<const Model>(Model::from_urdf(path).with_armature(truth.armature));
+    Rnea a(loaded), b(truth.model);
+    std::mt19937 rng(21);
+    double worst = 0.0;
+    for (int trial = 0; trial < 10; trial++) {
+        const VecX q = test::random_state(7, rng, 2.0), v = test::random_state(7, rng, 1.0),
+                   acc = test::random_state(7, rng, 3.0);
+        a.compute(q, v, acc);
+        b.compute(q, v, acc);
+        worst = std::max(worst, (a.tau - b.tau).cwiseAbs().maxCoeff());
+    }
+    BOOST_TEST(worst < 1e-9);
+    // Refusals name what is wrong.
+    const auto refused = [&](IdentifiedChanges c, const std::string& expected) {
+        BOOST_CHECK_EXCEPTION(identified_urdf(published->source(), c), RaptorError,
+                              [&](const RaptorError& e) {
+                                  return std::string(e.what()).find(expected) != std::string::npos;
+                              });
+    };
+    IdentifiedChanges c = changes;
+    c.payload_parent = "no_such_link";
+    refused(c, "no link 'no_such_link'");
+    c = changes;
+    c.payload_name = "bracelet_link";
+    refused(c, "the payload's name 'bracelet_link' is taken");
+    c = changes;
+    c.friction["no_such_joint"] = 1.0;
+    refused(c, "no joint 'no_such_joint'");
+    c = changes;
+    c.damping[published->joint_names()[0]] = -1.0;
+    refused(c, "damping must be >= 0");
 }

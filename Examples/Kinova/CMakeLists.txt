@@ -34,3 +34,7 @@ target_link_libraries(kinova_fastest_trajectory PRIVATE kinova_trajectory_proble
 # System identification (Examples/Kinova/SystemIdentification/README.md).
 raptor_add_example(kinova_exciting_trajectory SystemIdentification/exciting_trajectory.cpp)
 target_include_directories(kinova_exciting_trajectory PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/SystemIdentification)
+raptor_add_example(kinova_identification SystemIdentification/identification.cpp)
+target_include_directories(kinova_identification PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/SystemIdentification)
+target_compile_definitions(kinova_identification PRIVATE
+  RAPTOR_SYSTEM_IDENTIFICATION_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/SystemIdentification/data")

@@ -91,6 +91,13 @@ int main(int argc, char** argv) {
     bool compare = false, derivative_test = false, quiet = false;
     int N = 128, harmonics = 5;
     SolverSettings settings;
+    // Measured on this problem (N = 64): the adaptive barrier update, the library's default,
+    // drops mu to 1e-11 in a few iterations and then crawls with step sizes of 1e-3..1e-6
+    // (500 iterations without converging); the monotone update converges (README).
+    settings.mu_strategy = "monotone";
+    // An experiment needs a good design, not the optimum to 1e-6: a looser tolerance saves
+    // hundreds of iterations on this nonconvex cost (README).
+    settings.tol = 1e-4;
     for (int k = 1; k < argc; k++) {
         const std::string arg = argv[k];
         if (examples::parse_linear_solver_flag(argc, argv, k, settings)) {
@@ -106,6 +113,12 @@ int main(int argc, char** argv) {
                 std::cerr << "error: --criterion takes logdet or condition, got '" << c << "'\n";
                 return 2;
             }
+        } else if (arg == "--mu-strategy" && k + 1 < argc) {
+            settings.mu_strategy = argv[++k];
+        } else if (arg == "--tol" && k + 1 < argc) {
+            settings.tol = std::atof(argv[++k]);
+        } else if (arg == "--max-iter" && k + 1 < argc) {
+            settings.max_iter = std::atoi(argv[++k]);
         } else if (arg == "--compare") {
             compare = true;
         } else if (arg == "--N" && k + 1 < argc) {
