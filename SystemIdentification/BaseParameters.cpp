@@ -77,7 +77,7 @@ std::string BaseParameters::describe(int k) const {
     out << full_names[independent[k]];
     for (int c = 0; c < num_parameters(); c++) {
         const double x = K(k, c);
-        if (c == independent[k] || std::abs(x) < 1e-10) {
+        if (c == independent[k] || std::abs(x) < 1e-6) {
             continue;
         }
         out << (x < 0 ? " - " : " + ");

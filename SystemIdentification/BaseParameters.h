@@ -32,7 +32,7 @@ class BaseParameters {
     /// pi_base = K pi.
     VecX base_parameters(const VecX& pi) const { return K * pi; }
     /// Base parameter k in words: "link_2.Izz + 0.09 link_3.m - 0.3 link_3.hz" (terms with
-    /// |coefficient| < 1e-10 left out).
+    /// |coefficient| < 1e-6 left out, for reading; K has them all).
     std::string describe(int k) const;
 
     std::shared_ptr<const Model> model;

@@ -52,7 +52,12 @@ ExcitingTrajectoryProblem::ExcitingTrajectoryProblem(std::shared_ptr<const Model
     cost_trajectory =
         make_trajectory(make_time_grid(settings.duration, settings.instances, Uniform));
     excitation = std::make_shared<ExcitationCost>(cost_trajectory, base, settings.criterion);
-    add_blocks(cost_trajectory->tspan);
+    if (settings.constraint_instances < 0 || settings.constraint_instances == 1) {
+        throw RaptorError("ExcitingTrajectoryProblem: constraint_instances must be 0 or >= 2");
+    }
+    add_blocks(settings.constraint_instances > 0
+                   ? make_time_grid(settings.duration, settings.constraint_instances, Uniform)
+                   : cost_trajectory->tspan);
 
     // Initial guess: random coefficients, then the offsets c_j put q(0) at q_start; q_d(0) and
     // q_dd(0) are left to the constraints.
@@ -84,16 +89,33 @@ void ExcitingTrajectoryProblem::add_blocks(const VecX& tspan) {
     traj = tspan.size() == cost_trajectory->tspan.size() && tspan == cost_trajectory->tspan
                ? cost_trajectory
                : make_trajectory(tspan);
-    add_constraint(std::make_shared<JointLimits>(traj, settings.position_lower,
-                                                 settings.position_upper, model->joint_names()));
-    add_constraint(std::make_shared<VelocityLimits>(traj, -settings.velocity_limit,
-                                                    settings.velocity_limit, model->joint_names()));
+    // The margins belong to the optimization's grid, not to the fine grid that verifies it.
+    const int optimization_instances =
+        settings.constraint_instances > 0 ? settings.constraint_instances : settings.instances;
+    const bool margins = tspan.size() == optimization_instances;
+    const auto with_margin = [margins](std::shared_ptr<Constraints> block, double margin) {
+        if (margins) {
+            block->repair_margin = margin;
+        }
+        return block;
+    };
+    add_constraint(
+        with_margin(std::make_shared<JointLimits>(traj, settings.position_lower,
+                                                  settings.position_upper, model->joint_names()),
+                    settings.position_margin));
+    add_constraint(
+        with_margin(std::make_shared<VelocityLimits>(traj, -settings.velocity_limit,
+                                                     settings.velocity_limit, model->joint_names()),
+                    settings.velocity_margin));
     if (settings.acceleration_limit.size()) {
-        add_constraint(std::make_shared<AccelerationLimits>(
-            traj, -settings.acceleration_limit, settings.acceleration_limit, model->joint_names()));
+        add_constraint(with_margin(
+            std::make_shared<AccelerationLimits>(traj, -settings.acceleration_limit,
+                                                 settings.acceleration_limit, model->joint_names()),
+            settings.acceleration_margin));
     }
     dynamics = std::make_shared<InverseDynamics>(model, traj);
-    add_constraint(std::make_shared<TorqueLimits>(dynamics, settings.torque_limit));
+    add_constraint(with_margin(std::make_shared<TorqueLimits>(dynamics, settings.torque_limit),
+                               settings.torque_margin));
     add_constraint(std::make_shared<TrajectoryInitialConstraints>(traj, settings.q_start,
                                                                   VecX::Zero(nv), VecX::Zero(nv)));
     if (!settings.spheres.empty() && (!settings.boxes.empty() || settings.self_collision)) {
@@ -105,6 +127,19 @@ void ExcitingTrajectoryProblem::add_blocks(const VecX& tspan) {
 }
 
 bool ExcitingTrajectoryProblem::build_on_grid(const VecX& tspan) {
+    // Uniform grids only (the fine-grid check's): a repair then tightens the failing blocks'
+    // margins on the same grid (Optimizer::solve's fallback) instead of adding instances, which
+    // made each re-solve of this nonconvex cost wander off and never settled in 4 rounds.
+    const int n = static_cast<int>(tspan.size());
+    if (n < 2 || std::abs(tspan(0)) > 1e-12 || std::abs(tspan(n - 1) - settings.duration) > 1e-9) {
+        return false;
+    }
+    const double h = settings.duration / (n - 1);
+    for (int i = 1; i < n; i++) {
+        if (std::abs(tspan(i) - tspan(i - 1) - h) > 1e-9 * h) {
+            return false;
+        }
+    }
     add_blocks(tspan);
     return true;
 }

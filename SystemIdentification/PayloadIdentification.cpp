@@ -7,14 +7,14 @@
 
 namespace RAPTOR {
 
-LogCholeskyLeastSquares::LogCholeskyLeastSquares(const MatX& H, const VecX& g, double c)
-    : Costs("LogCholeskyLeastSquares", static_cast<int>(g.size())), H_(H), g_(g), c_(c) {
-    check_size("LogCholeskyLeastSquares", "H rows", H.rows(), g.size());
-    check_size("LogCholeskyLeastSquares", "H columns", H.cols(), g.size());
-    if (g.size() < kLogCholeskyParameters) {
+LogCholeskyLeastSquares::LogCholeskyLeastSquares(const MatX& C, const VecX& r)
+    : Costs("LogCholeskyLeastSquares", static_cast<int>(C.cols())), C_(C), r_(r) {
+    check_size("LogCholeskyLeastSquares", "r", r.size(), C.rows());
+    if (C.cols() < kLogCholeskyParameters) {
         throw RaptorError("LogCholeskyLeastSquares: need at least the 10 payload unknowns, got " +
-                          std::to_string(g.size()));
+                          std::to_string(C.cols()));
     }
+    H_ = C_.transpose() * C_;
     jacobian_.resize(10, 10);
 }
 
@@ -25,29 +25,29 @@ void LogCholeskyLeastSquares::evaluate(const VecX& z, bool compute_derivatives,
     u.head<10>() =
         log_cholesky_to_parameters(z.head<10>(), compute_derivatives ? &jacobian_ : nullptr,
                                    compute_hessian ? &hessians_ : nullptr);
-    const VecX Hu = H_ * u;
-    f = 0.5 * u.dot(Hu) - g_.dot(u) + 0.5 * c_;
+    const VecX e = C_ * u - r_;
+    f = 0.5 * e.squaredNorm();
     if (!compute_derivatives) {
         return;
     }
-    const VecX e = Hu - g_;
-    grad_f.head<10>() = jacobian_.transpose() * e.head<10>();
-    grad_f.tail(nj) = e.tail(nj);
+    const VecX d = C_.transpose() * e;
+    grad_f.head<10>() = jacobian_.transpose() * d.head<10>();
+    grad_f.tail(nj) = d.tail(nj);
     if (!compute_hessian) {
         return;
     }
     hess_f.topLeftCorner<10, 10>() = jacobian_.transpose() * H_.topLeftCorner<10, 10>() * jacobian_;
     for (int k = 0; k < 10; k++) {
-        hess_f.topLeftCorner<10, 10>() += e(k) * hessians_[k];
+        hess_f.topLeftCorner<10, 10>() += d(k) * hessians_[k];
     }
     hess_f.topRightCorner(10, nj) = jacobian_.transpose() * H_.topRightCorner(10, nj);
     hess_f.bottomLeftCorner(nj, 10) = hess_f.topRightCorner(10, nj).transpose();
     hess_f.bottomRightCorner(nj, nj) = H_.bottomRightCorner(nj, nj);
 }
 
-PayloadProblem::PayloadProblem(const MatX& H, const VecX& g, double c, const VecX& initial) {
-    traj = std::make_shared<Plain>(static_cast<int>(g.size()));
-    add_cost(std::make_shared<LogCholeskyLeastSquares>(H, g, c));
+PayloadProblem::PayloadProblem(const MatX& C, const VecX& r, const VecX& initial) {
+    traj = std::make_shared<Plain>(static_cast<int>(C.cols()));
+    add_cost(std::make_shared<LogCholeskyLeastSquares>(C, r));
     initial_guess = initial;
 }
 
@@ -81,12 +81,10 @@ PayloadEstimate identify_payload(std::shared_ptr<const Model> model, int body,
             scale(i) = 1.0 / std::max(out.linear.residual_std(rows.dof[i]), 1e-12);
         }
     }
+    // Weighted rows, scaled by 1 / sqrt(rows) so that f is about 1/2 at a fit to the noise.
+    scale /= std::sqrt(static_cast<double>(rows.rows()));
     const MatX Cw = scale.asDiagonal() * C;
     const VecX rw = scale.cwiseProduct(r);
-    const double n = rows.rows();
-    const MatX H = Cw.transpose() * Cw / n;
-    const VecX g = Cw.transpose() * rw / n;
-    const double c = rw.squaredNorm() / n;
 
     const VecX linear_payload = out.linear.estimate.head<10>();
     out.linear_is_consistent = pseudo_inertia_min_eigenvalue(linear_payload) > 0.0;
@@ -106,7 +104,7 @@ PayloadEstimate identify_payload(std::shared_ptr<const Model> model, int body,
     }
     initial.tail(kJointParameters * nv) = out.linear.estimate.tail(kJointParameters * nv);
 
-    Ipopt::SmartPtr<PayloadProblem> problem = new PayloadProblem(H, g, c, initial);
+    Ipopt::SmartPtr<PayloadProblem> problem = new PayloadProblem(Cw, rw, initial);
     RepairSettings no_repair;
     no_repair.enabled = false;
     out.status = problem->solve(settings.solver, no_repair);

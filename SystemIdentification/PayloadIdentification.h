@@ -11,24 +11,25 @@
 
 namespace RAPTOR {
 
-/// f(z) = 1/2 u^T H u - g^T u + c / 2 with u = [pi(theta); phi], z = [theta; phi]: the
-/// least-squares fit |C u - r|^2 / (2 n) through its normal equations (H = C^T C / n,
-/// g = C^T r / n, c = r^T r / n), with pi(theta) the log-Cholesky map (LogCholesky.h) of the
-/// payload and phi the joint-space parameters, which enter linearly. Exact gradient and Hessian:
-///   df/dtheta = J^T e_pi, df/dphi = e_phi with e = H u - g;
-///   d2f/dtheta2 = J^T H_pp J + sum_k e_pi,k hess(pi_k), d2f/dtheta dphi = J^T H_pphi,
+/// f(z) = 1/2 |C u - r|^2 with u = [pi(theta); phi], z = [theta; phi]: a least-squares fit (the
+/// rows already weighted and scaled) with pi(theta) the log-Cholesky map (LogCholesky.h) of the
+/// payload and phi the joint-space parameters, which enter linearly. f and its gradient are
+/// computed from the residual e = C u - r (through the normal equations they would cancel
+/// digits: 1/2 u^T H u and g^T u nearly cancel at a good fit); H = C^T C is formed once. Exact
+/// gradient and Hessian, with d = C^T e:
+///   df/dtheta = J^T d_pi, df/dphi = d_phi;
+///   d2f/dtheta2 = J^T H_pp J + sum_k d_pi,k hess(pi_k), d2f/dtheta dphi = J^T H_pphi,
 ///   d2f/dphi2 = H_phiphi.
 class LogCholeskyLeastSquares : public Costs {
   public:
-    LogCholeskyLeastSquares(const MatX& H, const VecX& g, double c);
+    LogCholeskyLeastSquares(const MatX& C, const VecX& r);
 
   protected:
     void evaluate(const VecX& z, bool compute_derivatives, bool compute_hessian) override;
 
   private:
-    MatX H_;
-    VecX g_;
-    double c_ = 0.0;
+    MatX C_, H_;
+    VecX r_;
     MatX jacobian_;
     std::vector<MatX> hessians_;
 };
@@ -37,7 +38,7 @@ class LogCholeskyLeastSquares : public Costs {
 /// is a consistent body), one LogCholeskyLeastSquares cost on a Plain "trajectory" that carries z.
 class PayloadProblem : public Optimizer {
   public:
-    PayloadProblem(const MatX& H, const VecX& g, double c, const VecX& initial);
+    PayloadProblem(const MatX& C, const VecX& r, const VecX& initial);
 };
 
 struct PayloadSettings {

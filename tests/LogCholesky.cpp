@@ -64,7 +64,7 @@ BOOST_AUTO_TEST_CASE(jacobian_and_hessians_match_finite_differences) {
 }
 
 BOOST_AUTO_TEST_CASE(least_squares_cost_derivatives) {
-    // f = 1/2 u^T H u - g^T u + c/2 through the map, with 3 linear unknowns after the 10.
+    // f = 1/2 |C u - r|^2 through the map, with 3 linear unknowns after the 10.
     std::mt19937 rng(5);
     std::uniform_real_distribution<double> u(-1.0, 1.0);
     MatX C(40, 13);
@@ -78,7 +78,7 @@ BOOST_AUTO_TEST_CASE(least_squares_cost_derivatives) {
     for (int i = 0; i < 13; i++) {
         z(i) = 0.5 * u(rng);
     }
-    LogCholeskyLeastSquares cost(C.transpose() * C, C.transpose() * r, r.squaredNorm());
+    LogCholeskyLeastSquares cost(C, r);
     cost.compute(z, true, true);
     VecX w = z;
     w.head<10>() = log_cholesky_to_parameters(z.head<10>());

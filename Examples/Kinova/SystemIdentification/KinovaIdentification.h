@@ -25,11 +25,18 @@ inline VecX from_array7(const double* x) {
 constexpr double BASE_THRESHOLD = 1e-5;
 
 /// The exciting trajectory (the peer's set-up: T = 10 s, N = 128): the Gen3 starts at rest at
-/// its home pose, within the user guide's limits, its spheres above the table (z = 0) by 2 cm.
+/// its home pose, within the user guide's limits (taken on 2N instances, tightened there by
+/// 0.01 rad, 0.02 rad/s, 0.05 rad/s^2 and 0.5 N m so that they hold between them), its spheres
+/// above the table (z = 0) by 2 cm.
 inline ExcitationSettings excitation_settings(int N = 128, int harmonics = 5) {
     ExcitationSettings s;
     s.duration = 10.0;
     s.instances = N;
+    s.constraint_instances = 2 * N;
+    s.position_margin = 0.01;
+    s.velocity_margin = 0.02;
+    s.acceleration_margin = 0.05;
+    s.torque_margin = 0.5;
     s.harmonics = harmonics;
     s.q_start = (VecX(7) << 0.0, 0.26, M_PI, -2.27, 0.0, 0.96, M_PI / 2).finished();
     s.position_lower = from_array7(JOINT_LIMITS_LOWER);

@@ -199,7 +199,11 @@ int main(int argc, char** argv) {
             PayloadSettings settings;
             settings.solver.quiet = false;
             settings.solver.derivative_test = true;
+            // Ipopt's checker differences forward: each problem gets the step that fits its
+            // curvature (the integrated rows make the momentum problem's armature terms stiff).
+            settings.solver.derivative_test_perturbation = 1e-7;
             identify_payload(model, model->nb() - 1, rows, settings);
+            settings.solver.derivative_test_perturbation = 1e-8;
             identify_payload(model, model->nb() - 1, momentum_rows(regressor, train, window),
                              settings);
             return 0;
