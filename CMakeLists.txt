@@ -1,5 +1,9 @@
 cmake_minimum_required(VERSION 3.16)
-project(RAPTOR VERSION 0.1.0 LANGUAGES CXX)
+project(RAPTOR VERSION 0.2.0
+  DESCRIPTION "Fast trajectory optimization for robot arms, with exact derivatives"
+  LANGUAGES CXX)
+# The licence of the code (LICENSE): named in the package config and the Python package too.
+set(RAPTOR_LICENSE "BSD-3-Clause")
 
 # Release unless told otherwise: the library is numerical and is meant to be fast.
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
@@ -47,6 +51,8 @@ find_package(Threads REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 # LAPACK (Debian liblapack-dev): the KKT solver's dense Bunch-Kaufman factorization.
 find_package(LAPACK REQUIRED)
+# yaml-cpp (libyaml-cpp-dev): the planner's task files (Planning/PlannerTask.cpp).
+find_package(yaml-cpp REQUIRED)
 # TinyXML (libtinyxml-dev, which liburdfdom-dev depends on): Model checks the joint graph before
 # urdfdom parses the file.
 find_path(RAPTOR_TINYXML_INCLUDE_DIR tinyxml.h REQUIRED)
@@ -71,7 +77,7 @@ find_file(RAPTOR_HSL_LOADER_HEADER HSLLoader.h PATHS ${IPOPT_INCLUDE_DIRS} NO_DE
 
 # One folder per component; headers are installed flat into include/RAPTOR/.
 set(RAPTOR_COMPONENTS Utils Trajectories KinematicsDynamics Constraints Costs Optimizer Visualization
-  SystemIdentification)
+  SystemIdentification Planning)
 
 set(RAPTOR_SOURCES)
 set(RAPTOR_HEADERS)
@@ -97,7 +103,7 @@ target_include_directories(raptor PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(raptor
   PUBLIC Eigen3::Eigen PkgConfig::IPOPT Threads::Threads LAPACK::LAPACK
-  PRIVATE urdfdom::urdfdom_model console_bridge::console_bridge ${RAPTOR_TINYXML_LIBRARY})
+  PRIVATE urdfdom::urdfdom_model console_bridge::console_bridge ${RAPTOR_TINYXML_LIBRARY} yaml-cpp)
 target_include_directories(raptor PRIVATE ${RAPTOR_TINYXML_INCLUDE_DIR}
   ${CMAKE_CURRENT_BINARY_DIR}/generated)
 if(RAPTOR_THREE_JS_DIR)
@@ -111,6 +117,12 @@ else()
   message(STATUS "Ipopt has no HSLLoader.h: RAPTOR's KKT solver cannot be registered, MUMPS only")
 endif()
 set_target_properties(raptor PROPERTIES EXPORT_NAME raptor)
+# robots_directory() (Utils/DataPaths.h) looks here at run time: the source tree while it
+# exists, then the installed copy.
+set_property(SOURCE Utils/DataPaths.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+  RAPTOR_SOURCE_ROBOTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/Robots"
+  RAPTOR_INSTALLED_ROBOTS_DIR="${CMAKE_INSTALL_FULL_DATADIR}/RAPTOR/Robots"
+  RAPTOR_VERSION_STRING="${PROJECT_VERSION}")
 
 # Where the project's robot descriptions live, so examples and tests run from any directory.
 set(RAPTOR_ROBOTS_DIR ${CMAKE_CURRENT_SOURCE_DIR}/Robots)
@@ -121,6 +133,7 @@ install(TARGETS raptor EXPORT RAPTORTargets
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES ${RAPTOR_HEADERS} include/RAPTOR/RAPTOR.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/RAPTOR)
 install(DIRECTORY Robots/ DESTINATION ${CMAKE_INSTALL_DATADIR}/RAPTOR/Robots)
+install(FILES LICENSE CHANGELOG.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
 install(EXPORT RAPTORTargets NAMESPACE RAPTOR:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/RAPTOR)
 configure_package_config_file(cmake/RAPTORConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/RAPTORConfig.cmake

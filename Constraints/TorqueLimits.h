@@ -36,6 +36,13 @@ class TorqueLimits : public Constraints {
     Eigen::Array<VecX, 1, Eigen::Dynamic> lambda_per_instance_;
 };
 
+/// 0.1's name of Model::coupled_dofs (the joints whose motion can change joint j's torque);
+/// kept until 0.3 (CHANGELOG.md).
+[[deprecated("use model.coupled_dofs(j)")]] inline std::vector<int> torque_support(
+    const Model& model, int j) {
+    return model.coupled_dofs(j);
+}
+
 }  // namespace RAPTOR
 
 #endif

@@ -37,7 +37,7 @@ if(RAPTOR_BUILD_EXAMPLES)
   # which coinor-libipopt-dev brings).
   add_executable(raptor_solver_comparison SolverComparison.cpp)
   target_link_libraries(raptor_solver_comparison PRIVATE kinova_trajectory_problem
-    urdf_planner_problem ${CMAKE_DL_LIBS})
+    ${CMAKE_DL_LIBS})
   target_include_directories(raptor_solver_comparison PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
     ${PROJECT_SOURCE_DIR}/Examples/Kinova/CollisionAvoidanceInverseKinematics
     ${PROJECT_SOURCE_DIR}/Examples/Kinova/MinimumTorqueTrajectory)

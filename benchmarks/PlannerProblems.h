@@ -1,4 +1,4 @@
-// The URDF planner's example tasks as problems (for targets that link urdf_planner_problem).
+// The URDF planner's example tasks as problems (the library's Planning component).
 #ifndef RAPTOR_BENCHMARKS_PLANNER_PROBLEMS_H
 #define RAPTOR_BENCHMARKS_PLANNER_PROBLEMS_H
 

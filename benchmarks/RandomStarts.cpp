@@ -46,9 +46,8 @@ struct Outcome {
 /// The examples' independent check: joint, velocity, torque limits and clearances on 1000 samples.
 bool independent_check(std::shared_ptr<Trajectories> fine, const VecX& z,
                        const std::vector<BoxObstacle>& boxes) {
-    const examples::FineGridLimits limits = Kinova::fine_grid_limits(boxes);
-    const examples::FineGridReport r =
-        examples::evaluate_on_fine_grid(bench::kinova(), fine, z, limits, "");
+    const FineGridLimits limits = Kinova::fine_grid_limits(boxes);
+    const FineGridReport r = evaluate_on_fine_grid(bench::kinova(), fine, z, limits, "");
     return r.position_margin >= -1e-6 && r.velocity_margin >= -1e-6 && r.torque_margin >= -1e-6 &&
            r.min_clearance >= 0.0;
 }

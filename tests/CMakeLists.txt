@@ -35,7 +35,8 @@ add_test(NAME packaging
           -DCONSUMER_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/packaging
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/packaging
           -P ${CMAKE_CURRENT_SOURCE_DIR}/packaging/run_packaging_test.cmake)
-set_tests_properties(packaging PROPERTIES PASS_REGULAR_EXPRESSION "consumer: kinova_gen3 has 7 joints")
+set_tests_properties(packaging PROPERTIES PASS_REGULAR_EXPRESSION
+  "consumer: RAPTOR 0.2.0, licence BSD-3-Clause, 0.1 accepted: 0.*consumer: kinova_gen3 has 7 joints")
 
 foreach(trajectory_test Trajectories Polynomial BezierCurves ArmourBezierCurves FourierCurves Plain
         TrajectoryGroup TimeScaled)
@@ -78,6 +79,8 @@ foreach(constraint_test KinematicsConstraints CollisionAvoidance TrajectoryTermi
   raptor_add_test(${constraint_test})
 endforeach()
 raptor_add_test(KinovaCollisionSpheres)
+raptor_add_test(KinovaData)
+target_link_libraries(test_KinovaData PRIVATE kinova_trajectory_problem yaml-cpp)
 raptor_add_test(CollisionGeometry)
 raptor_add_test(Costs)
 raptor_add_test(UserBlocks)
@@ -85,7 +88,7 @@ raptor_add_test(UserBlocks)
 raptor_add_test(KktSolver)
 raptor_add_test(Optimizer)
 raptor_add_test(MinimumTime)
-target_link_libraries(test_Optimizer PRIVATE kinova_trajectory_problem urdf_planner_problem)
+target_link_libraries(test_Optimizer PRIVATE kinova_trajectory_problem)
 if(NOT RAPTOR_SANITIZE)
   # It replaces malloc to count calls, which AddressSanitizer's own malloc rules out.
   raptor_add_test(NoAllocation)
@@ -222,7 +225,7 @@ raptor_add_test(ParallelFor)
 
 # RAPTOR's KKT solver inside Ipopt, against MUMPS, on every example problem; two threads.
 raptor_add_test(KktSolverInIpopt)
-target_link_libraries(test_KktSolverInIpopt PRIVATE kinova_trajectory_problem urdf_planner_problem)
+target_link_libraries(test_KktSolverInIpopt PRIVATE kinova_trajectory_problem)
 target_include_directories(test_KktSolverInIpopt PRIVATE ${PROJECT_SOURCE_DIR}/benchmarks
   ${PROJECT_SOURCE_DIR}/Examples/Kinova/CollisionAvoidanceInverseKinematics
   ${PROJECT_SOURCE_DIR}/Examples/Kinova/MinimumTorqueTrajectory)

@@ -31,14 +31,14 @@ Kinova::TrajectoryTask polynomial_task(int N) {
 }
 
 /// The examples' independent check of a solution: margins on 1000 uniform samples.
-examples::FineGridReport independent_check(const Kinova::TrajectoryOptimizer& problem) {
-    const examples::FineGridLimits limits = Kinova::fine_grid_limits(problem.task.boxes);
-    return examples::evaluate_on_fine_grid(problem.model,
-                                           Kinova::make_trajectory(problem.task, 1000, Uniform),
-                                           problem.solution, limits, "");
+FineGridReport independent_check(const Kinova::TrajectoryOptimizer& problem) {
+    const FineGridLimits limits = Kinova::fine_grid_limits(problem.task.boxes);
+    return evaluate_on_fine_grid(problem.model,
+                                 Kinova::make_trajectory(problem.task, 1000, Uniform),
+                                 problem.solution, limits, "");
 }
 
-bool independent_ok(const examples::FineGridReport& r) {
+bool independent_ok(const FineGridReport& r) {
     return r.position_margin >= -1e-6 && r.velocity_margin >= -1e-6 && r.torque_margin >= -1e-6 &&
            r.min_clearance >= 0.0;
 }
@@ -80,7 +80,7 @@ BOOST_AUTO_TEST_CASE(a_collision_between_instances_is_repaired) {
         repair.enabled = repair_on;
         const auto status = problem->solve(quiet(), repair);
         BOOST_TEST(status == Ipopt::Solve_Succeeded);
-        const examples::FineGridReport report = independent_check(*problem);
+        const FineGridReport report = independent_check(*problem);
         BOOST_TEST_MESSAGE("N = 8, repair " << repair_on << ": clearance " << report.min_clearance
                                             << ", rounds " << problem->repair_rounds << ", grid "
                                             << problem->final_grid_size);
@@ -111,7 +111,7 @@ BOOST_AUTO_TEST_CASE(a_velocity_excess_between_instances_is_repaired) {
     Ipopt::SmartPtr<Kinova::TrajectoryOptimizer> problem = new Kinova::TrajectoryOptimizer();
     problem->set_parameters(test::kinova(), polynomial_task(32));
     BOOST_TEST(problem->solve(quiet()) == Ipopt::Solve_Succeeded);
-    const examples::FineGridReport report = independent_check(*problem);
+    const FineGridReport report = independent_check(*problem);
     BOOST_TEST_MESSAGE("N = 32: velocity margin " << report.velocity_margin << ", rounds "
                                                   << problem->repair_rounds);
     BOOST_TEST(problem->fine_grid.ok);

@@ -35,3 +35,14 @@ BOOST_AUTO_TEST_CASE(tree_pattern_follows_the_branches) {
     test::check_constraint(limits, test::random_state(traj->varLength, rng, 1.0));
     BOOST_TEST(limits.row_description(4) == "torque of tilted at time instance 1 (t = 0.5)");
 }
+
+BOOST_AUTO_TEST_CASE(deprecated_torque_support_is_coupled_dofs) {
+    // 0.1's name, kept as a deprecated alias until 0.3 (CHANGELOG.md).
+    const auto model = test::tree_robot();
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wdeprecated-declarations"
+    for (int j = 0; j < model->nv(); j++) {
+        BOOST_TEST(torque_support(*model, j) == model->coupled_dofs(j));
+    }
+#pragma GCC diagnostic pop
+}

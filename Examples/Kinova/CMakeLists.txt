@@ -1,11 +1,9 @@
 # Examples run from any directory: robot descriptions are found through RAPTOR_ROBOTS_DIR, and
 # each takes --urdf PATH to use another file.
-add_library(raptor_examples_common STATIC ${PROJECT_SOURCE_DIR}/Examples/common/TrajectoryReport.cpp
-  ${PROJECT_SOURCE_DIR}/Examples/common/SolveHelpers.cpp)
-target_link_libraries(raptor_examples_common PUBLIC RAPTOR::raptor)
-target_include_directories(raptor_examples_common PUBLIC ${PROJECT_SOURCE_DIR}/Examples/common
-  ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_options(raptor_examples_common PRIVATE -Wall -Wextra)
+# What the Kinova examples share: KinovaConstants.h, KinovaCollisionSpheres.h (this folder).
+add_library(raptor_examples_common INTERFACE)
+target_link_libraries(raptor_examples_common INTERFACE RAPTOR::raptor)
+target_include_directories(raptor_examples_common INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 
 function(raptor_add_example target)
   add_executable(${target} ${ARGN})

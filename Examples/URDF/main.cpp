@@ -15,42 +15,34 @@
 
 #include "Planner.h"
 #include "SolveHelpers.h"
-#include "TrajectoryReport.h"
 
 using namespace RAPTOR;
 
 int main(int argc, char** argv) {
     std::string task_path, output;
-    bool derivative_test = false, quiet = false;
-    int instances = 0;           // 0: the task file's
-    double duration = 0.0;       // 0: the task file's
-    double perturbation = 1e-8;  // Ipopt's default step for the derivative checker
-    int threads = 1;
-    examples::SolverSettings settings;
-    RepairSettings repair;
+    bool derivative_test = false;
+    planner::PlanOptions options;
     for (int k = 1; k < argc; k++) {
         const std::string arg = argv[k];
-        if (examples::parse_linear_solver_flag(argc, argv, k, settings)) {
+        if (parse_linear_solver_flag(argc, argv, k, options.solver)) {
             continue;
         }
         if (arg == "--no-repair") {
-            repair.enabled = false;
-            continue;
-        }
-        if (arg == "--derivative-test") {
+            options.repair.enabled = false;
+        } else if (arg == "--derivative-test") {
             derivative_test = true;
         } else if (arg == "--quiet") {
-            quiet = true;
+            options.solver.quiet = true;
         } else if (arg == "--output" && k + 1 < argc) {
             output = argv[++k];
         } else if (arg == "--derivative-test-perturbation" && k + 1 < argc) {
-            perturbation = std::atof(argv[++k]);
+            options.solver.derivative_test_perturbation = std::atof(argv[++k]);
         } else if (arg == "--threads" && k + 1 < argc) {
-            threads = std::atoi(argv[++k]);
+            options.threads = std::atoi(argv[++k]);
         } else if (arg == "--duration" && k + 1 < argc) {
-            duration = std::atof(argv[++k]);
+            options.duration = std::atof(argv[++k]);
         } else if (arg == "--N" && k + 1 < argc) {
-            instances = std::atoi(argv[++k]);
+            options.instances = std::atoi(argv[++k]);
         } else if (task_path.empty() && arg.rfind("--", 0) != 0) {
             task_path = arg;
         } else {
@@ -66,83 +58,52 @@ int main(int argc, char** argv) {
         return 2;
     }
     try {
-        planner::PlannerTask task = planner::load_task(task_path);
+        const planner::PlannerTask task = planner::load_task(task_path);
         for (const std::string& warning : task.warnings) {
             std::cerr << "warning: " << task.urdf << ": " << warning << "\n";
         }
-        if (instances >= 2) {
-            task.instances = instances;
+        Ipopt::SmartPtr<planner::Planner> problem = planner::make_planner(task, options);
+        const planner::PlannerTask& t = problem->task;  // with the options applied
+        std::cout << "robot " << t.model->name() << " (" << t.urdf << "): " << t.model->nv()
+                  << " joints, end effector " << t.end_effector << "\n"
+                  << t.trajectory << " trajectory, T = "
+                  << (t.free_duration ? "free in [" + to_string(t.duration_lower) + ", " +
+                                            to_string(t.duration_upper) + "]"
+                                      : to_string(t.duration))
+                  << " s, N = " << t.instances << ", " << problem->traj->varLength << " variables, "
+                  << problem->num_constraints() << " constraints, " << t.spheres.size()
+                  << " collision spheres, " << t.boxes.size() + t.sphere_obstacles.size()
+                  << " obstacles\n";
+        if (t.goal_q && problem->collision) {
+            print_clearance(*problem->collision, problem->straight_motion(),
+                            "straight joint-space motion");
         }
-        if (duration > 0.0) {
-            task.duration = duration;
-        }
-        Ipopt::SmartPtr<planner::Planner> problem = new planner::Planner();
-        problem->set_parameters(task);
-        if (threads < 1) {
-            throw RaptorError("--threads: " + std::to_string(threads) + ", expected >= 1");
-        }
-        problem->dynamics->set_num_threads(threads);
-        if (problem->collision) {
-            problem->collision->set_num_threads(threads);
-        }
-        const Model& model = *task.model;
-        std::cout << "robot " << model.name() << " (" << task.urdf << "): " << model.nv()
-                  << " joints, end effector " << task.end_effector << "\n"
-                  << task.trajectory << " trajectory, T = "
-                  << (task.free_duration ? "free in [" + to_string(task.duration_lower) + ", " +
-                                               to_string(task.duration_upper) + "]"
-                                         : to_string(task.duration))
-                  << " s, N = " << task.instances << ", " << problem->traj->varLength
-                  << " variables, " << problem->num_constraints() << " constraints, "
-                  << task.spheres.size() << " collision spheres, "
-                  << task.boxes.size() + task.sphere_obstacles.size() << " obstacles\n";
-        if (task.goal_q && problem->collision) {
-            examples::print_clearance(*problem->collision, problem->straight_motion(),
-                                      "straight joint-space motion");
-        }
-
-        settings.quiet = quiet;
-        settings.derivative_test = derivative_test;
-        settings.derivative_test_perturbation = perturbation;
-        // Solve, verify on a 1000-sample grid and repair (RepairSettings; --no-repair: off).
-        repair.enabled = repair.enabled && !derivative_test;
-        if (task.free_duration) {
-            // A minimum-time motion rides its limits over whole stretches: the fine-grid repair
-            // needs more rounds than for a fixed duration.
-            repair.max_rounds = std::max(repair.max_rounds, 10);
-        }
-        const Ipopt::ApplicationReturnStatus status = problem->solve(settings, repair);
-        if (examples::report_setup_failure(status)) {
+        options.solver.derivative_test = derivative_test;
+        // Solve, verify on a 1000-sample grid and repair (--no-repair: off).
+        options.repair.enabled = options.repair.enabled && !derivative_test;
+        const Ipopt::ApplicationReturnStatus status = planner::solve_planner(*problem, options);
+        if (report_setup_failure(status)) {
             return 1;
         }
         if (derivative_test) {
             return 0;
         }
-        examples::print_solve_summary(*problem, status);
-        if (task.free_duration) {
+        print_solve_summary(*problem, status);
+        if (t.free_duration) {
             std::cout << "duration T = " << problem->solution(problem->traj->duration_index())
                       << " s\n";
         }
         problem->summarize_constraints();
-        if (task.free_duration) {
+        if (t.free_duration) {
             std::cout << "active limits (the rows that set T):\n";
-            examples::print_active_rows(*problem);
+            print_active_rows(*problem);
         }
         problem->print_fine_grid_verdict();
-
-        const std::string folder = output.empty() ? task.output : output;
-        examples::FineGridLimits limits;
-        limits.q_lower = task.position_lower;
-        limits.q_upper = task.position_upper;
-        limits.velocity = task.velocity_limit;
-        limits.torque = task.torque_limit;
-        limits.spheres = task.spheres;
-        limits.boxes = task.boxes;
-        limits.sphere_obstacles = task.sphere_obstacles;
-        const bool fine_grid_ok = examples::write_solution_files(
-            folder, "trajectory", task.model, problem->make_trajectory(1000, Uniform),
-            problem->solution, limits, task.end_effector,
-            model.name() + ": " + std::filesystem::path(task.file).filename().string());
+        const bool fine_grid_ok = write_solution_files(
+            output.empty() ? t.output : output, "trajectory", t.model,
+            problem->make_trajectory(1000, Uniform), problem->solution,
+            planner::fine_grid_limits(t), t.end_effector,
+            t.model->name() + ": " + std::filesystem::path(t.file).filename().string());
         return status == Ipopt::Solve_Succeeded && problem->ifFeasible && fine_grid_ok ? 0 : 1;
     } catch (const RaptorError& e) {
         std::cerr << "error: " << e.what() << "\n";

@@ -3,6 +3,7 @@
 
 // Umbrella header for the whole public API: #include <RAPTOR/RAPTOR.h>.
 
+#include "DataPaths.h"
 #include "EvaluationCache.h"
 #include "RaptorError.h"
 #include "Utils.h"
@@ -61,6 +62,11 @@
 #include "PayloadIdentification.h"
 #include "Regressor.h"
 #include "SimulatedExperiment.h"
+
+#include "Planner.h"
+#include "PlannerTask.h"
+#include "SolveHelpers.h"
+#include "TrajectoryReport.h"
 
 #include "ArmourBezierCurves.h"
 #include "BezierCurves.h"

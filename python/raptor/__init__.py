@@ -6,12 +6,74 @@ GIL. Errors in the input raise raptor.RaptorError (a ValueError) with RAPTOR's m
 """
 import json
 import os
+import types
 
+import numpy as np
+
+from . import _paths
 from ._raptor import *  # noqa: F401,F403
 from ._raptor import (_Problem, _make_python_constraint, _make_python_cost, _plan_file,
-                      _plan_text, RaptorError)
+                      _plan_text, _set_robots_directory, RaptorError)
+from ._raptor import __version__  # noqa: F401
 
-__all__ = [name for name in dir() if not name.startswith("_")]
+__license__ = _paths.LICENSE  # BSD-3-Clause: the LICENSE file beside this one
+
+# The robot descriptions: installed, share/RAPTOR/Robots found relative to this package (so a
+# moved prefix works and the source checkout is not needed); in the build tree, the source's
+# Robots/. RAPTOR_ROBOTS_DIR in the environment overrides both (robots_directory()).
+_set_robots_directory(_paths.ROBOTS_DIR)
+
+
+def _kinova_module():
+    """raptor.kinova: the Kinova Gen3 data of the installed robot descriptions
+    (Robots/kinova-gen3/gen3.urdf and gen3_planning.json)."""
+    folder = os.path.join(robots_directory(), "kinova-gen3")  # noqa: F405
+    kinova = types.ModuleType("raptor.kinova", "the Kinova Gen3's URDF, user-guide limits, "
+                              "collision spheres and the main example's scene")
+    kinova.urdf = os.path.join(folder, "gen3.urdf")
+    kinova.data_file = os.path.join(folder, "gen3_planning.json")
+    try:
+        with open(kinova.data_file) as f:
+            data = json.load(f)
+    except OSError as e:
+        raise ImportError(f"raptor.kinova: cannot read {kinova.data_file} ({e.strerror}); set "
+                          "RAPTOR_ROBOTS_DIR to the folder of RAPTOR's robot descriptions")
+
+    def array(values):
+        return np.array([float(v) for v in values])  # "inf" / "-inf": JSON has no infinity
+
+    limits = data["user_guide_limits"]
+    kinova.joint_limits_lower = array(limits["position_lower"])
+    kinova.joint_limits_upper = array(limits["position_upper"])
+    kinova.velocity_limits = array(limits["velocity"])
+    kinova.acceleration_limits = array(limits["acceleration"])
+    kinova.torque_limits = array(limits["torque"])
+
+    def collision_spheres():
+        """the project's spheres on the Gen3 (as Examples/Kinova/KinovaCollisionSpheres.h)"""
+        return [CollisionSphere(s["frame"], array(s["center"]), float(s["radius"]),  # noqa: F405
+                                s["name"]) for s in data["collision_spheres"]]
+
+    def default_scene():
+        """the main example's scene: start, goal, T, N, boxes, safety margin"""
+        scene = data["example_scene"]
+        return types.SimpleNamespace(
+            q0=array(scene["q0"]), q_d0=array(scene["q_d0"]), q_dd0=array(scene["q_dd0"]),
+            q_goal=array(scene["q_goal"]), T=float(scene["T"]), N=int(scene["N"]),
+            safety_margin=float(scene["safety_margin"]),
+            boxes=[BoxObstacle(array(b["center"]), array(b["half_sizes"]),  # noqa: F405
+                               np.array(b["rotation"], dtype=float), b["name"])
+                   for b in scene["boxes"]])
+
+    kinova.collision_spheres = collision_spheres
+    kinova.default_scene = default_scene
+    return kinova
+
+
+kinova = _kinova_module()
+
+__all__ = [name for name, value in globals().items() if not name.startswith("_")
+           and (name == "kinova" or not isinstance(value, types.ModuleType))]
 
 
 class Constraint:
@@ -115,14 +177,39 @@ def plan(task, instances=0, duration=0.0, quiet=True, ipopt_options=None, repair
     instants), joint_names, model, duration and warnings."""
     options = dict(ipopt_options or {})
     if isinstance(task, dict):
-        # JSON is YAML: the planner's reader takes it; relative paths are relative to the
-        # working directory.
-        return _plan_text(json.dumps(task, default=_to_list), os.path.join(os.getcwd(), "<dict>"),
+        # Sent as YAML flow text (JSON-like, with .inf / .nan, which JSON lacks); relative paths
+        # are relative to the working directory.
+        return _plan_text(_to_yaml(task, "task"), os.path.join(os.getcwd(), "<dict>"),
                           instances, duration, quiet, options, repair, samples)
     return _plan_file(os.fspath(task), instances, duration, quiet, options, repair, samples)
 
 
-def _to_list(value):
-    if hasattr(value, "tolist"):
-        return value.tolist()
-    raise TypeError(f"task: {value!r} is not a number, list, string or dict")
+def _to_yaml(value, where):
+    """A task dict as YAML flow text: numbers of any kind (Python, NumPy scalars and arrays;
+    infinities as .inf, NaN as .nan, which the planner refuses naming its key), strings, bools,
+    lists, tuples and dicts."""
+    if isinstance(value, dict):
+        return "{" + ", ".join(json.dumps(str(k)) + ": " + _to_yaml(v, f"{where}.{k}")
+                               for k, v in value.items()) + "}"
+    if isinstance(value, str):
+        return json.dumps(value)
+    if isinstance(value, (bool, np.bool_)):
+        return "true" if value else "false"
+    if value is None:
+        return "null"
+    if isinstance(value, (int, np.integer)):
+        return str(int(value))
+    if isinstance(value, (float, np.floating)):
+        x = float(value)
+        if x != x:
+            return ".nan"
+        if x in (float("inf"), float("-inf")):
+            return ".inf" if x > 0 else "-.inf"
+        return repr(x)
+    if isinstance(value, np.ndarray):
+        return _to_yaml(value.tolist(), where)
+    if isinstance(value, (list, tuple)):
+        return "[" + ", ".join(_to_yaml(v, f"{where}[{i}]") for i, v in enumerate(value)) + "]"
+    if hasattr(value, "__fspath__"):
+        return json.dumps(os.fspath(value))
+    raise TypeError(f"{where}: {value!r} is not a number, list, string or dict")

@@ -159,19 +159,17 @@ struct ProblemHandle {
     Ipopt::SmartPtr<PythonProblem> p = new PythonProblem();
 };
 
-py::object plan(planner::PlannerTask task, int instances, double duration, bool quiet,
+py::object plan(const planner::PlannerTask& task_in, int instances, double duration, bool quiet,
                 const py::dict& ipopt_options, bool repair, int samples) {
-    if (instances >= 2) {
-        task.instances = instances;
-    }
-    if (duration > 0.0) {
-        task.duration = duration;
-    }
-    Ipopt::SmartPtr<planner::Planner> problem = new planner::Planner();
-    problem->set_parameters(task);
-    SolverSettings settings = solver_settings(ipopt_options, quiet);
-    RepairSettings r = repair_settings(repair, task.free_duration ? 10 : 4, 1000);
-    const Ipopt::ApplicationReturnStatus status = run_solve(*problem, settings, r);
+    planner::PlanOptions options;
+    options.instances = instances;
+    options.duration = duration;
+    options.solver = solver_settings(ipopt_options, quiet);
+    options.repair = repair_settings(repair, 4, 1000);
+    Ipopt::SmartPtr<planner::Planner> problem = planner::make_planner(task_in, options);
+    const planner::PlannerTask& task = problem->task;
+    const Ipopt::ApplicationReturnStatus status =
+        without_gil([&] { return planner::solve_planner(*problem, options); });
     py::object result = solve_result(*problem, status);
     // The motion on a fine uniform grid, and its torques.
     ViewerSamples s;

@@ -179,6 +179,49 @@ def test_the_urdf_planner_from_a_file_and_from_a_dict():
         raptor.plan(bad)
 
 
+def test_plan_takes_the_dicts_users_write(gen3):
+    # The model's own limit arrays hold +-inf (continuous joints): they round-trip, as do NumPy
+    # scalars and arrays anywhere; NaN is refused with its key named.
+    m = gen3
+    assert np.isinf(m.position_lower).any()
+    task = {
+        "robot": {"urdf": raptor.kinova.urdf, "end_effector": "end_effector_link"},
+        "trajectory": {"type": "polynomial", "degree": np.int64(5), "duration": np.float64(1.0),
+                       "instances": np.int32(8)},
+        "start": {"q": np.zeros(7)},
+        "goal": {"q": np.array([0.5, 0.2, 0, 0.6, 0, 0.3, 0])},
+        "limits": {"position_lower": m.position_lower, "position_upper": m.position_upper,
+                   "velocity": m.velocity_limits, "torque": tuple(m.effort_limits)},
+        "safety_margin": np.float32(0.02),
+        "obstacles": [],
+    }
+    result = raptor.plan(task)
+    assert result.success and result.fine_grid.ok
+    np.testing.assert_allclose(result.samples.q[-1], task["goal"]["q"], atol=1e-6)
+    upper = m.position_upper.copy()
+    upper[1] = float("nan")
+    with pytest.raises(raptor.RaptorError, match=r"limits.position_upper\[1\]: not a finite number"):
+        raptor.plan(dict(task, limits=dict(task["limits"], position_upper=upper)))
+    with pytest.raises(TypeError, match=r"task.goal.q: <object"):
+        raptor.plan(dict(task, goal={"q": object()}))
+
+
+def test_a_json_task_with_infinity_as_json_writes_it():
+    # Python's json (and JavaScript) write Infinity / NaN; the planner reads them too.
+    import json
+    text = json.dumps({
+        "robot": {"urdf": raptor.kinova.urdf, "end_effector": "end_effector_link"},
+        "trajectory": {"type": "polynomial", "degree": 5, "duration": 1.0, "instances": 8},
+        "start": {"q": [0.0] * 7}, "goal": {"q": [0.5, 0.2, 0, 0.6, 0, 0.3, 0]},
+        "limits": {"position_lower": [float("-inf")] * 7, "position_upper": [float("inf")] * 7,
+                   "velocity": [1.5] * 7, "torque": [float("nan")] * 7}})
+    assert "Infinity" in text and "NaN" in text
+    with pytest.raises(raptor.RaptorError, match=r"limits.torque\[0\]: not a finite number"):
+        raptor._plan_text(text, "task.json", 0, 0.0, True, {}, True, 100)
+    ok = raptor._plan_text(text.replace("NaN", "200"), "task.json", 0, 0.0, True, {}, True, 100)
+    assert ok.success
+
+
 def test_fine_grid_verification_of_a_given_solution(gen3):
     p = kinova_problem(gen3)
     scene = K.default_scene()

@@ -8,6 +8,7 @@ int main() {
     RAPTOR::Polynomial traj(1.0, 10, model.nv(), RAPTOR::Chebyshev, 3);
     traj.compute(Eigen::VectorXd::Ones(traj.varLength));
     std::cout << "consumer: " << model.name() << " has " << model.nv()
-              << " joints, q(T) = " << traj.q(traj.N - 1).transpose() << "\n";
-    return model.nv() == 7 ? 0 : 1;
+              << " joints, q(T) = " << traj.q(traj.N - 1).transpose() << "; RAPTOR "
+              << RAPTOR::version() << ", robots in " << RAPTOR::robots_directory() << "\n";
+    return model.nv() == 7 && std::string(RAPTOR::version()) == RAPTOR_EXPECTED_VERSION ? 0 : 1;
 }

@@ -28,11 +28,11 @@ int main(int argc, char** argv) {
     std::string urdf = std::string(RAPTOR_ROBOTS_DIR) + "/kinova-gen3/gen3.urdf";
     std::string output = ".";
     bool derivative_test = false, quiet = false;
-    examples::SolverSettings settings;
+    SolverSettings settings;
     RepairSettings repair;
     for (int k = 1; k < argc; k++) {
         const std::string arg = argv[k];
-        if (examples::parse_linear_solver_flag(argc, argv, k, settings)) {
+        if (parse_linear_solver_flag(argc, argv, k, settings)) {
             continue;
         }
         if (arg == "--no-repair") {
@@ -74,7 +74,7 @@ int main(int argc, char** argv) {
         // Solve, verify on a 1000-sample grid and repair (RepairSettings; --no-repair: off).
         repair.enabled = repair.enabled && !derivative_test;
         const Ipopt::ApplicationReturnStatus status = problem->solve(settings, repair);
-        if (examples::report_setup_failure(status)) {
+        if (report_setup_failure(status)) {
             return 1;
         }
         if (derivative_test) {
@@ -96,10 +96,10 @@ int main(int argc, char** argv) {
         ViewerSamples samples;
         samples.t = Eigen::Vector2d(0.0, 1.0);
         samples.q = {scene.q0, problem->solution};
-        const examples::FineGridLimits limits = Kinova::fine_grid_limits(scene.boxes);
-        examples::write_viewer(
-            output + "/inverse_kinematics.html", model, samples, limits, "end_effector_link",
-            "Kinova Gen3 inverse kinematics: start (t = 0) and solution (t = 1)");
+        const FineGridLimits limits = Kinova::fine_grid_limits(scene.boxes);
+        write_viewer(output + "/inverse_kinematics.html", model, samples, limits,
+                     "end_effector_link",
+                     "Kinova Gen3 inverse kinematics: start (t = 0) and solution (t = 1)");
         return status == Ipopt::Solve_Succeeded && problem->ifFeasible ? 0 : 1;
     } catch (const RaptorError& e) {
         std::cerr << "error: " << e.what() << "\n";

@@ -56,8 +56,8 @@ std::shared_ptr<Trajectories> make_trajectory(const TrajectoryTask& task, const 
     return std::make_shared<ArmourBezierCurves>(tspan, NUM_JOINTS, task.q0, task.q_d0, task.q_dd0);
 }
 
-examples::FineGridLimits fine_grid_limits(const std::vector<BoxObstacle>& boxes) {
-    examples::FineGridLimits limits;
+FineGridLimits fine_grid_limits(const std::vector<BoxObstacle>& boxes) {
+    FineGridLimits limits;
     limits.q_lower = from_array(JOINT_LIMITS_LOWER);
     limits.q_upper = from_array(JOINT_LIMITS_UPPER);
     limits.velocity = from_array(VELOCITY_LIMITS);

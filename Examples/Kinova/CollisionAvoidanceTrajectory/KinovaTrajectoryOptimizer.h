@@ -62,7 +62,7 @@ std::shared_ptr<Trajectories> make_trajectory(const TrajectoryTask& task, int N,
                                               TimeDiscretization grid);
 /// The fine-grid check's limits: the user-guide joint, velocity and torque limits, the
 /// project's collision spheres against these boxes.
-examples::FineGridLimits fine_grid_limits(const std::vector<BoxObstacle>& boxes);
+FineGridLimits fine_grid_limits(const std::vector<BoxObstacle>& boxes);
 /// ... on the given instances.
 std::shared_ptr<Trajectories> make_trajectory(const TrajectoryTask& task, const VecX& tspan);
 

@@ -26,11 +26,11 @@ int main(int argc, char** argv) {
     std::string output = ".";
     bool polynomial = false, derivative_test = false, timing = false, quiet = false;
     int N = 16, threads = 1;
-    examples::SolverSettings settings;
+    SolverSettings settings;
     RepairSettings repair;
     for (int k = 1; k < argc; k++) {
         const std::string arg = argv[k];
-        if (examples::parse_linear_solver_flag(argc, argv, k, settings)) {
+        if (parse_linear_solver_flag(argc, argv, k, settings)) {
             continue;
         }
         if (arg == "--no-repair") {
@@ -80,8 +80,8 @@ int main(int argc, char** argv) {
         }
 
         // The straight joint-space motion runs into the obstacles: its smallest sphere clearance.
-        examples::print_clearance(*problem->collision, problem->straight_motion(),
-                                  "straight joint-space motion");
+        print_clearance(*problem->collision, problem->straight_motion(),
+                        "straight joint-space motion");
 
         settings.quiet = quiet;
         settings.timing = timing;
@@ -90,14 +90,14 @@ int main(int argc, char** argv) {
         // Solve, verify on a 1000-sample grid and repair (RepairSettings; --no-repair: off).
         repair.enabled = repair.enabled && !derivative_test;
         const Ipopt::ApplicationReturnStatus status = problem->solve(settings, repair);
-        if (examples::report_setup_failure(status)) {
+        if (report_setup_failure(status)) {
             return 1;
         }
         if (derivative_test) {
             return 0;
         }
 
-        examples::print_solve_summary(*problem, status);
+        print_solve_summary(*problem, status);
         std::cout << "solution z = " << problem->solution.transpose() << "\n\n";
         problem->summarize_constraints();
         problem->print_fine_grid_verdict();
@@ -107,7 +107,7 @@ int main(int argc, char** argv) {
         }
 
         std::cout << "\n";
-        const bool fine_grid_ok = examples::write_solution_files(
+        const bool fine_grid_ok = write_solution_files(
             output, "trajectory", model, Kinova::make_trajectory(task, 1000, Uniform),
             problem->solution, Kinova::fine_grid_limits(task.boxes), "end_effector_link",
             std::string("Kinova Gen3, ") + (polynomial ? "Polynomial" : "ArmourBezierCurves") +

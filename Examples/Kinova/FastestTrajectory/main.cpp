@@ -23,14 +23,14 @@ int main(int argc, char** argv) {
     std::string output = ".";
     bool derivative_test = false, quiet = false, timing = false;
     Kinova::FastestTask task;
-    examples::SolverSettings settings;
+    SolverSettings settings;
     RepairSettings repair;
     // A minimum-time motion rides its limits over whole stretches, so the fine-grid repair
     // usually needs more rounds than a fixed-duration plan.
     repair.max_rounds = 10;
     for (int k = 1; k < argc; k++) {
         const std::string arg = argv[k];
-        if (examples::parse_linear_solver_flag(argc, argv, k, settings)) {
+        if (parse_linear_solver_flag(argc, argv, k, settings)) {
             continue;
         }
         if (arg == "--no-repair") {
@@ -81,8 +81,8 @@ int main(int argc, char** argv) {
                   << "\n";
         std::cout << "start q0 = " << task.scene.q0.transpose()
                   << "\ngoal      = " << task.scene.q_goal.transpose() << "\n";
-        examples::print_clearance(*problem->collision, problem->straight_motion(),
-                                  "straight joint-space motion");
+        print_clearance(*problem->collision, problem->straight_motion(),
+                        "straight joint-space motion");
 
         // Start from the collision-free 1 s motion (a first, fixed-duration solve).
         problem->initial_guess = problem->feasible_start(settings);
@@ -95,19 +95,19 @@ int main(int argc, char** argv) {
         settings.derivative_test_perturbation = 1e-7;
         repair.enabled = repair.enabled && !derivative_test;
         const Ipopt::ApplicationReturnStatus status = problem->solve(settings, repair);
-        if (examples::report_setup_failure(status)) {
+        if (report_setup_failure(status)) {
             return 1;
         }
         if (derivative_test) {
             return 0;
         }
 
-        examples::print_solve_summary(*problem, status);
+        print_solve_summary(*problem, status);
         const double T = problem->scaled->duration(problem->solution);
         std::cout << "fastest duration T = " << T << " s\n\n";
         problem->summarize_constraints();
         std::cout << "\nactive limits (the rows that set T):\n";
-        examples::print_active_rows(*problem);
+        print_active_rows(*problem);
         problem->print_fine_grid_verdict();
         if (timing) {
             std::cout << "\n";
@@ -115,7 +115,7 @@ int main(int argc, char** argv) {
         }
 
         std::cout << "\n";
-        const bool fine_grid_ok = examples::write_solution_files(
+        const bool fine_grid_ok = write_solution_files(
             output, "trajectory", model,
             std::make_shared<TimeScaled>(
                 std::make_shared<Polynomial>(1.0, 1000, 7, Uniform, task.degree), T),

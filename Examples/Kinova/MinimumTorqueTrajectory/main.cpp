@@ -30,11 +30,11 @@ int main(int argc, char** argv) {
     std::string urdf = std::string(RAPTOR_ROBOTS_DIR) + "/kinova-gen3/gen3.urdf";
     std::string output = ".";
     bool derivative_test = false, quiet = false;
-    examples::SolverSettings settings;
+    SolverSettings settings;
     RepairSettings repair;
     for (int k = 1; k < argc; k++) {
         const std::string arg = argv[k];
-        if (examples::parse_linear_solver_flag(argc, argv, k, settings)) {
+        if (parse_linear_solver_flag(argc, argv, k, settings)) {
             continue;
         }
         if (arg == "--no-repair") {
@@ -72,7 +72,7 @@ int main(int argc, char** argv) {
         // Solve, verify on a 1000-sample grid and repair (RepairSettings; --no-repair: off).
         repair.enabled = repair.enabled && !derivative_test;
         const Ipopt::ApplicationReturnStatus status = problem->solve(settings, repair);
-        if (examples::report_setup_failure(status)) {
+        if (report_setup_failure(status)) {
             return 1;
         }
         if (derivative_test) {
@@ -89,16 +89,16 @@ int main(int argc, char** argv) {
         problem->summarize_constraints();
         problem->print_fine_grid_verdict();
 
-        examples::FineGridLimits limits;
+        FineGridLimits limits;
         limits.q_lower = Eigen::Map<const VecX>(Kinova::JOINT_LIMITS_LOWER, 7);
         limits.q_upper = Eigen::Map<const VecX>(Kinova::JOINT_LIMITS_UPPER, 7);
         limits.velocity = Eigen::Map<const VecX>(Kinova::VELOCITY_LIMITS, 7);
         limits.torque = Eigen::Map<const VecX>(Kinova::TORQUE_LIMITS, 7);
         const auto fine = std::make_shared<Polynomial>(MINIMUM_TORQUE_DURATION, 1000, 7, Uniform,
                                                        MINIMUM_TORQUE_DEGREE);
-        const bool fine_grid_ok = examples::write_solution_files(
-            output, "minimum_torque", model, fine, problem->solution, limits, "end_effector_link",
-            "Kinova Gen3, minimum-torque motion");
+        const bool fine_grid_ok =
+            write_solution_files(output, "minimum_torque", model, fine, problem->solution, limits,
+                                 "end_effector_link", "Kinova Gen3, minimum-torque motion");
         return status == Ipopt::Solve_Succeeded && problem->ifFeasible && fine_grid_ok ? 0 : 1;
     } catch (const RaptorError& e) {
         std::cerr << "error: " << e.what() << "\n";

@@ -67,7 +67,7 @@ Outcome solve(std::shared_ptr<const Model> model, std::shared_ptr<const BasePara
     out.z = problem->solution;
     problem->excitation->conditioning(out.z, out.condition, out.log_det);
     if (!quiet) {
-        examples::print_solve_summary(*problem, out.status);
+        print_solve_summary(*problem, out.status);
         problem->summarize_constraints();
         problem->print_fine_grid_verdict();
     }
@@ -100,7 +100,7 @@ int main(int argc, char** argv) {
     settings.tol = 1e-4;
     for (int k = 1; k < argc; k++) {
         const std::string arg = argv[k];
-        if (examples::parse_linear_solver_flag(argc, argv, k, settings)) {
+        if (parse_linear_solver_flag(argc, argv, k, settings)) {
             continue;
         }
         if (arg == "--criterion" && k + 1 < argc) {

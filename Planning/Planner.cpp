@@ -1,5 +1,22 @@
 #include "Planner.h"
 
+#include <algorithm>
+#include <cmath>
+
+#include "ArmourBezierCurves.h"
+#include "JointLimits.h"
+#include "KinematicsConstraints.h"
+#include "LinearConstraints.h"
+#include "MinimizeDuration.h"
+#include "MinimizeJerk.h"
+#include "Polynomial.h"
+#include "TargetConfiguration.h"
+#include "TargetPose.h"
+#include "TimeScaled.h"
+#include "TorqueLimits.h"
+#include "TrajectoryTerminalConstraints.h"
+#include "VelocityLimits.h"
+
 namespace RAPTOR {
 namespace planner {
 
@@ -37,6 +54,42 @@ bool Planner::build_on_grid(const VecX& tspan) {
     return true;
 }
 
+Ipopt::SmartPtr<Planner> make_planner(PlannerTask task, const PlanOptions& options) {
+    if (options.instances >= 2) {
+        task.instances = options.instances;
+    }
+    if (options.duration > 0.0) {
+        task.duration = options.duration;
+    }
+    if (options.threads < 1) {
+        throw RaptorError("threads: " + std::to_string(options.threads) + ", expected >= 1");
+    }
+    Ipopt::SmartPtr<Planner> problem = new Planner();
+    problem->threads = options.threads;
+    problem->set_parameters(task);
+    return problem;
+}
+
+Ipopt::ApplicationReturnStatus solve_planner(Planner& problem, const PlanOptions& options) {
+    RepairSettings repair = options.repair;
+    if (problem.task.free_duration) {
+        repair.max_rounds = std::max(repair.max_rounds, 10);
+    }
+    return problem.solve(options.solver, repair);
+}
+
+FineGridLimits fine_grid_limits(const PlannerTask& task) {
+    FineGridLimits limits;
+    limits.q_lower = task.position_lower;
+    limits.q_upper = task.position_upper;
+    limits.velocity = task.velocity_limit;
+    limits.torque = task.torque_limit;
+    limits.spheres = task.spheres;
+    limits.boxes = task.boxes;
+    limits.sphere_obstacles = task.sphere_obstacles;
+    return limits;
+}
+
 VecX Planner::straight_motion() const {
     if (!task.goal_q) {
         throw RaptorError("Planner::straight_motion: the task has no goal configuration");
@@ -67,6 +120,7 @@ void Planner::set_parameters(const PlannerTask& task_in) {
     const int n = model->nv();
     traj = grid.size() > 0 ? make_trajectory(grid) : make_trajectory(task.instances, Chebyshev);
     dynamics = std::make_shared<InverseDynamics>(model, traj);
+    dynamics->set_num_threads(threads);
     add_constraint(std::make_shared<JointLimits>(traj, task.position_lower, task.position_upper,
                                                  model->joint_names()));
     add_constraint(std::make_shared<VelocityLimits>(traj, -task.velocity_limit, task.velocity_limit,
@@ -75,6 +129,7 @@ void Planner::set_parameters(const PlannerTask& task_in) {
     if (!task.boxes.empty() || !task.sphere_obstacles.empty()) {
         collision = std::make_shared<CollisionAvoidance>(model, traj, task.spheres, task.boxes,
                                                          task.sphere_obstacles, task.safety_margin);
+        collision->set_num_threads(threads);
         add_constraint(collision);
     }
     const int last = traj->N - 1;

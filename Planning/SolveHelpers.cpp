@@ -5,7 +5,6 @@
 #include <iostream>
 
 namespace RAPTOR {
-namespace examples {
 
 bool parse_linear_solver_flag(int argc, char** argv, int& k, SolverSettings& settings) {
     if (std::string(argv[k]) != "--linear-solver" || k + 1 >= argc) {
@@ -74,7 +73,7 @@ bool write_solution_files(const std::string& folder, const std::string& name,
     std::filesystem::create_directories(folder);
     const std::string base = folder + "/" + name;
     const FineGridReport report = evaluate_on_fine_grid(model, fine, z, limits, base + ".csv");
-    print_report(report);
+    print_fine_grid_report(report);
     const bool ok = fine_grid_ok(report);
     std::cout << "wrote " << base << ".csv\n";
     const std::string png = plot_with_gnuplot(base + ".csv", base + ".png", model->nv(), limits);
@@ -132,5 +131,4 @@ bool fine_grid_ok(const FineGridReport& report) {
     return ok;
 }
 
-}  // namespace examples
 }  // namespace RAPTOR

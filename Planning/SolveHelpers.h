@@ -1,7 +1,9 @@
-#ifndef RAPTOR_EXAMPLES_SOLVE_HELPERS_H
-#define RAPTOR_EXAMPLES_SOLVE_HELPERS_H
+#ifndef RAPTOR_SOLVE_HELPERS_H
+#define RAPTOR_SOLVE_HELPERS_H
 
-// The Ipopt set-up and the reports the example programs share.
+// What a planning program does around a solve: the command-line solver flag, the solve summary,
+// the clearance and active-row reports, and the solution files (CSV, plot, viewer page). The
+// URDF planner (Planner.h), the examples and the Python module's plan() use them.
 
 #include <IpIpoptApplication.hpp>
 
@@ -12,11 +14,6 @@
 #include "TrajectoryViewer.h"
 
 namespace RAPTOR {
-namespace examples {
-
-// The Ipopt set-up is the library's (Optimizer/IpoptSetup.h): RAPTOR's KKT solver by default.
-using RAPTOR::make_ipopt;
-using RAPTOR::SolverSettings;
 
 /// Reads "--linear-solver NAME" at argv[k] (advancing k); false when argv[k] is another flag.
 bool parse_linear_solver_flag(int argc, char** argv, int& k, SolverSettings& settings);
@@ -56,7 +53,6 @@ int print_active_rows(const Optimizer& problem, double tolerance = 1e-4, int sho
 /// >= 0. Prints the verdict.
 bool fine_grid_ok(const FineGridReport& report);
 
-}  // namespace examples
 }  // namespace RAPTOR
 
 #endif

@@ -1,8 +1,11 @@
-#ifndef RAPTOR_EXAMPLES_PLANNER_H
-#define RAPTOR_EXAMPLES_PLANNER_H
+#ifndef RAPTOR_PLANNER_H
+#define RAPTOR_PLANNER_H
 
+#include "InverseDynamics.h"
+#include "IpoptSetup.h"
+#include "Optimizer.h"
 #include "PlannerTask.h"
-#include "RAPTOR.h"
+#include "TrajectoryReport.h"
 
 namespace RAPTOR {
 namespace planner {
@@ -34,7 +37,29 @@ class Planner : public Optimizer {
     VecX grid;
     std::shared_ptr<InverseDynamics> dynamics;
     std::shared_ptr<CollisionAvoidance> collision;
+    /// Threads of dynamics and collision (set before set_parameters; kept on every grid).
+    int threads = 1;
 };
+
+/// What the urdf_planner command line and Python's raptor.plan() change in a task and how they
+/// solve it.
+struct PlanOptions {
+    int instances = 0;      // >= 2: replaces task.instances
+    double duration = 0.0;  // > 0: replaces task.duration (the initial guess with a free one)
+    int threads = 1;        // InverseDynamics and CollisionAvoidance spread over the instances
+    SolverSettings solver;
+    /// The verify-and-repair settings; with a free duration max_rounds is raised to at least 10
+    /// (a minimum-time motion rides its limits over whole stretches).
+    RepairSettings repair;
+};
+
+/// The task's problem with the options applied (RaptorError for threads < 1). Hold it in the
+/// SmartPtr: Optimizer::solve needs it.
+Ipopt::SmartPtr<Planner> make_planner(PlannerTask task, const PlanOptions& options);
+/// Solves it with the options' solver and repair settings (Optimizer::solve).
+Ipopt::ApplicationReturnStatus solve_planner(Planner& problem, const PlanOptions& options);
+/// The task's limits, spheres and obstacles, for the fine-grid report and the solution files.
+FineGridLimits fine_grid_limits(const PlannerTask& task);
 
 }  // namespace planner
 }  // namespace RAPTOR

@@ -1,5 +1,5 @@
-#ifndef RAPTOR_EXAMPLES_PLANNER_TASK_H
-#define RAPTOR_EXAMPLES_PLANNER_TASK_H
+#ifndef RAPTOR_PLANNER_TASK_H
+#define RAPTOR_PLANNER_TASK_H
 
 // A planning task for any URDF arm, read from a YAML file (see README.md for the format).
 

@@ -1,5 +1,5 @@
-#ifndef RAPTOR_EXAMPLES_TRAJECTORY_REPORT_H
-#define RAPTOR_EXAMPLES_TRAJECTORY_REPORT_H
+#ifndef RAPTOR_TRAJECTORY_REPORT_H
+#define RAPTOR_TRAJECTORY_REPORT_H
 
 // What the planning examples do after a solve: evaluate the solution on a fine uniform grid,
 // check limits and obstacles there (not only at the optimization's instances), write a CSV and,
@@ -14,7 +14,6 @@
 #include "Trajectories.h"
 
 namespace RAPTOR {
-namespace examples {
 
 struct FineGridLimits {
     VecX q_lower, q_upper, velocity, torque;  // velocity and torque symmetric; empty: not checked
@@ -39,7 +38,7 @@ FineGridReport evaluate_on_fine_grid(std::shared_ptr<const Model> model,
                                      std::shared_ptr<Trajectories> fine, const VecX& z,
                                      const FineGridLimits& limits, const std::string& csv_path);
 
-void print_report(const FineGridReport& report);
+void print_fine_grid_report(const FineGridReport& report);
 
 /// Writes a gnuplot script next to the CSV and runs it when gnuplot is installed: joint
 /// positions, velocities and torques against their limits. Returns the PNG path, or "" when no
@@ -47,7 +46,6 @@ void print_report(const FineGridReport& report);
 std::string plot_with_gnuplot(const std::string& csv_path, const std::string& png_path, int nv,
                               const FineGridLimits& limits);
 
-}  // namespace examples
 }  // namespace RAPTOR
 
 #endif

@@ -6,8 +6,11 @@
 
 #include <cmath>
 #include <filesystem>
+#include <limits>
+#include <optional>
 
 #include "CollisionGeometry.h"
+#include "DataPaths.h"
 #include "Spatial.h"
 
 namespace RAPTOR {
@@ -59,7 +62,8 @@ class Reader {
     double number(const YAML::Node& node, const std::string& field,
                   bool allow_infinite = false) const {
         try {
-            const double value = node.as<double>();
+            const std::optional<double> special = json_special(node);
+            const double value = special ? *special : node.as<double>();
             if (std::isnan(value) || (!allow_infinite && std::isinf(value))) {
                 fail(field, "not a finite number");
             }
@@ -99,6 +103,24 @@ class Reader {
     }
 
   private:
+    /// JSON writers (Python's json, JavaScript) spell YAML's .inf and .nan Infinity and NaN.
+    static std::optional<double> json_special(const YAML::Node& node) {
+        if (!node.IsScalar() || node.Tag() == "!") {  // "!": a quoted string
+            return std::nullopt;
+        }
+        const std::string& text = node.Scalar();
+        if (text == "Infinity" || text == "+Infinity") {
+            return std::numeric_limits<double>::infinity();
+        }
+        if (text == "-Infinity") {
+            return -std::numeric_limits<double>::infinity();
+        }
+        if (text == "NaN") {
+            return std::numeric_limits<double>::quiet_NaN();
+        }
+        return std::nullopt;
+    }
+
     std::string file_;
 };
 
@@ -131,7 +153,7 @@ PlannerTask read_task(const std::string& path, const std::string* text) {
     // Relative paths are relative to the task file; "ROBOTS/" is the project's Robots folder.
     const std::string robots_prefix = "ROBOTS/";
     if (urdf.rfind(robots_prefix, 0) == 0) {
-        task.urdf = std::string(RAPTOR_ROBOTS_DIR) + "/" + urdf.substr(robots_prefix.size());
+        task.urdf = robots_directory() + "/" + urdf.substr(robots_prefix.size());
     } else if (std::filesystem::path(urdf).is_absolute()) {
         task.urdf = urdf;
     } else {
@@ -469,7 +491,9 @@ PlannerTask load(const std::string& path, const std::string* text) {
 
 }  // namespace
 
-PlannerTask load_task(const std::string& path) { return load(path, nullptr); }
+PlannerTask load_task(const std::string& path) {
+    return load(path, nullptr);
+}
 
 PlannerTask load_task_text(const std::string& text, const std::string& path) {
     return load(path, &text);

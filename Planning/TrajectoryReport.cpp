@@ -10,7 +10,6 @@
 #include "Rnea.h"
 
 namespace RAPTOR {
-namespace examples {
 
 FineGridReport evaluate_on_fine_grid(std::shared_ptr<const Model> model,
                                      std::shared_ptr<Trajectories> fine, const VecX& z,
@@ -97,7 +96,7 @@ FineGridReport evaluate_on_fine_grid(std::shared_ptr<const Model> model,
     return report;
 }
 
-void print_report(const FineGridReport& r) {
+void print_fine_grid_report(const FineGridReport& r) {
     std::cout << "Fine-grid check (" << r.samples
               << " uniform samples; margin = distance inside the limit):\n";
     if (std::isfinite(r.position_margin)) {
@@ -163,5 +162,4 @@ std::string plot_with_gnuplot(const std::string& csv_path, const std::string& pn
     return png_path;
 }
 
-}  // namespace examples
 }  // namespace RAPTOR
