@@ -13,6 +13,11 @@ class AccelerationLimits : public TrajectoryLimits {
                        std::vector<std::string> joint_names = {})
         : TrajectoryLimits("AccelerationLimits", LimitedQuantity::Acceleration, std::move(traj),
                            lower, upper, std::move(joint_names)) {}
+    std::shared_ptr<Constraints> on_grid(Regrid& grid) const override {
+        std::shared_ptr<Trajectories> moved = grid.trajectory(traj);
+        return moved ? std::make_shared<AccelerationLimits>(moved, lower, upper, joint_names)
+                     : nullptr;
+    }
 };
 
 }  // namespace RAPTOR

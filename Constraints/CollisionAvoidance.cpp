@@ -122,17 +122,18 @@ CollisionAvoidance::CollisionAvoidance(std::shared_ptr<const Model> model_in,
                                        std::vector<CollisionSphere> spheres_in,
                                        std::vector<BoxObstacle> boxes_in,
                                        std::vector<SphereObstacle> sphere_obstacles_in,
-                                       double safety_margin_in, bool self_collision)
+                                       double safety_margin_in, bool self_collision_in)
     : Constraints("CollisionAvoidance",
                   collision_rows(model_in, traj_in, spheres_in, boxes_in, sphere_obstacles_in,
-                                 safety_margin_in, self_collision),
+                                 safety_margin_in, self_collision_in),
                   traj_in->varLength),
       model(std::move(model_in)),
       traj(std::move(traj_in)),
       spheres(std::move(spheres_in)),
       boxes(std::move(boxes_in)),
       sphere_obstacles(std::move(sphere_obstacles_in)),
-      safety_margin(safety_margin_in) {
+      safety_margin(safety_margin_in),
+      self_collision(self_collision_in) {
     std::vector<std::vector<int>> columns(spheres.size());
     for (size_t s = 0; s < spheres.size(); s++) {
         if (spheres[s].name.empty()) {
@@ -346,6 +347,17 @@ void CollisionAvoidance::weighted_hessian(const VecX& z, const VecX& lambda, Mat
             H += contributions_[i];
         }
     }
+}
+
+std::shared_ptr<Constraints> CollisionAvoidance::on_grid(Regrid& grid) const {
+    std::shared_ptr<Trajectories> moved = grid.trajectory(traj);
+    if (!moved) {
+        return nullptr;
+    }
+    auto block = std::make_shared<CollisionAvoidance>(
+        model, moved, spheres, boxes, sphere_obstacles, safety_margin, self_collision);
+    block->set_num_threads(num_threads());
+    return block;
 }
 
 void CollisionAvoidance::set_num_threads(int threads) {

@@ -6,6 +6,7 @@
 #include "Constraints.h"
 #include "ForwardKinematics.h"
 #include "ParallelFor.h"
+#include "Regrid.h"
 #include "SignedDistance.h"
 
 namespace RAPTOR {
@@ -47,12 +48,15 @@ class CollisionAvoidance : public Constraints {
         double margin);
 
     void weighted_hessian(const VecX& z, const VecX& lambda, MatX& H) override;
+    /// The same spheres, obstacles, margin, self-collision rule and thread count.
+    std::shared_ptr<Constraints> on_grid(Regrid& grid) const override;
 
     /// Spreads the sphere-centre kinematics (over spheres) and weighted_hessian (over time
     /// instances) over this many threads (1, the default, runs serially; the pool is created
     /// here, once). Results are identical to the serial ones: every piece is computed alone and
     /// the instances' contributions are summed in instance order.
     void set_num_threads(int threads);
+    int num_threads() const { return static_cast<int>(workspaces_.size()); }
 
     /// What a row measures: robot sphere a against obstacle `obstacle` (boxes first, then
     /// sphere obstacles), or against robot sphere b (self collision, obstacle = -1).
@@ -69,6 +73,7 @@ class CollisionAvoidance : public Constraints {
     std::vector<BoxObstacle> boxes;
     std::vector<SphereObstacle> sphere_obstacles;
     double safety_margin;
+    bool self_collision;
     std::vector<Row> rows;
     /// Sphere centres along the trajectory, one ForwardKinematics per sphere.
     std::vector<std::shared_ptr<ForwardKinematics>> centers;

@@ -7,6 +7,10 @@
 
 namespace RAPTOR {
 
+std::shared_ptr<Constraints> Constraints::on_grid(Regrid&) const {
+    return nullptr;
+}
+
 Constraints::Constraints(std::string name_in, int m_in, int varLength_in)
     : name(std::move(name_in)), m(m_in), varLength(varLength_in) {
     if (m < 0 || varLength < 1) {

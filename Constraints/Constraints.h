@@ -2,6 +2,7 @@
 #define RAPTOR_CONSTRAINTS_H
 
 #include <Eigen/Dense>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,8 @@ namespace RAPTOR {
 ///
 /// The optimizer uses weighted_hessian(), which adds sum_k lambda_k d2g_k/dz2 without forming
 /// the per-row Hessians; classes override it when that is cheaper (torque, collision).
+class Regrid;
+
 class Constraints {
   public:
     Constraints(std::string name, int m, int varLength);
@@ -57,6 +60,14 @@ class Constraints {
     /// pass the fine-grid verification: 0, but CollisionAvoidance's safety margin (the spheres
     /// may come closer than the margin between instances, but never touch an obstacle).
     virtual double fine_grid_allowance(int k) const;
+
+    /// This block's counterpart on another time grid of the same span (the same model,
+    /// obstacles, limits and options; shared kinematics and dynamics through `grid`), for
+    /// Optimizer::solve's fine-grid verification and repairs. nullptr (the default) when the
+    /// block cannot be rebuilt: Optimizer::solve then keeps it as it is in a repair and reports
+    /// it by name as not verified between the instances. Every library block overrides it; a
+    /// user block joins the verification by overriding it too (tests/UserBlocks.cpp has one).
+    virtual std::shared_ptr<Constraints> on_grid(Regrid& grid) const;
 
     /// Tightens the bounds of every row with an instance (row_instance >= 0) by this much on
     /// each finite side: the repair for a problem that cannot be refined in time

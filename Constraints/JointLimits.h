@@ -13,6 +13,10 @@ class JointLimits : public TrajectoryLimits {
                 std::vector<std::string> joint_names = {})
         : TrajectoryLimits("JointLimits", LimitedQuantity::Position, std::move(traj), lower, upper,
                            std::move(joint_names)) {}
+    std::shared_ptr<Constraints> on_grid(Regrid& grid) const override {
+        std::shared_ptr<Trajectories> moved = grid.trajectory(traj);
+        return moved ? std::make_shared<JointLimits>(moved, lower, upper, joint_names) : nullptr;
+    }
 };
 
 }  // namespace RAPTOR

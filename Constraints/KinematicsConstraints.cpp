@@ -29,18 +29,19 @@ int kinematics_rows(const std::shared_ptr<Trajectories>& traj, const std::vector
 
 KinematicsConstraints::KinematicsConstraints(std::shared_ptr<const Model> model,
                                              std::shared_ptr<Trajectories> traj,
-                                             const std::string& frame_name,
+                                             const std::string& frame_name_in,
                                              const std::vector<int>& time_indices_in,
                                              std::optional<Eigen::Vector3d> target_position_in,
                                              std::optional<Eigen::Matrix3d> target_rotation_in,
                                              double position_tolerance_in,
                                              double rotation_tolerance_in, const Transform& offset)
-    : Constraints("KinematicsConstraints(" + frame_name + ")",
+    : Constraints("KinematicsConstraints(" + frame_name_in + ")",
                   kinematics_rows(traj, time_indices_in, target_position_in.has_value(),
                                   target_rotation_in.has_value(), position_tolerance_in,
                                   rotation_tolerance_in),
                   traj->varLength),
-      fk(model, traj, frame_name, offset),
+      frame_name(frame_name_in),
+      fk(model, traj, frame_name_in, offset),
       time_indices(time_indices_in),
       target_position(target_position_in),
       target_rotation(target_rotation_in),
@@ -134,6 +135,30 @@ void KinematicsConstraints::fill_bounds() {
         g_lb(k) = -tol;
         g_ub(k) = tol;
     }
+}
+
+std::shared_ptr<Constraints> KinematicsConstraints::on_grid(Regrid& grid) const {
+    std::shared_ptr<Trajectories> moved = grid.trajectory(fk.traj);
+    std::vector<int> indices = grid.instances(*fk.traj, time_indices);
+    if (!moved || indices.empty()) {
+        // Not all of its instants are on the new grid: a trajectory on exactly those.
+        moved = Regrid::trajectory_at(*fk.traj, time_indices);
+        if (!moved) {
+            return nullptr;
+        }
+        indices.clear();
+        for (int i : time_indices) {
+            const double t = fk.traj->tspan(i);
+            int k = 0;
+            while (k + 1 < moved->N && moved->tspan(k) < t) {
+                k++;
+            }
+            indices.push_back(k);
+        }
+    }
+    return std::make_shared<KinematicsConstraints>(
+        fk.model, moved, frame_name, indices, target_position, target_rotation, position_tolerance,
+        rotation_tolerance, fk.frame.offset);
 }
 
 std::string KinematicsConstraints::row_description(int k) const {

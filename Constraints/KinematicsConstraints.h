@@ -6,6 +6,7 @@
 
 #include "Constraints.h"
 #include "ForwardKinematics.h"
+#include "Regrid.h"
 #include "RotationLog.h"
 
 namespace RAPTOR {
@@ -26,7 +27,11 @@ class KinematicsConstraints : public Constraints {
                           const Transform& offset = Transform());
 
     std::string row_description(int k) const override;
+    /// At the same times: the new grid's instances when it holds them all, else a trajectory of
+    /// its own on exactly those times (the rows stay pinned to their instants).
+    std::shared_ptr<Constraints> on_grid(Regrid& grid) const override;
 
+    std::string frame_name;
     ForwardKinematics fk;
     std::vector<int> time_indices;
     std::optional<Eigen::Vector3d> target_position;

@@ -13,6 +13,10 @@ class LinearConstraints : public Constraints {
                       std::string name = "LinearConstraints");
 
     void weighted_hessian(const VecX& z, const VecX& lambda, MatX& H) override;
+    /// Rows on z alone: the same rows on any grid.
+    std::shared_ptr<Constraints> on_grid(Regrid&) const override {
+        return std::make_shared<LinearConstraints>(A, lower, upper, name);
+    }
 
     MatX A;
     VecX lower, upper;

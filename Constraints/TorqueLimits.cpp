@@ -23,6 +23,11 @@ int torque_rows(const std::shared_ptr<InverseDynamics>& dynamics, const VecX& lo
 
 }  // namespace
 
+std::shared_ptr<Constraints> TorqueLimits::on_grid(Regrid& grid) const {
+    std::shared_ptr<InverseDynamics> moved = grid.dynamics(dynamics);
+    return moved ? std::make_shared<TorqueLimits>(moved, lower, upper) : nullptr;
+}
+
 TorqueLimits::TorqueLimits(std::shared_ptr<InverseDynamics> dynamics_in, const VecX& lower_in,
                            const VecX& upper_in)
     : Constraints("TorqueLimits", torque_rows(dynamics_in, lower_in, upper_in),

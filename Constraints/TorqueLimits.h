@@ -5,6 +5,7 @@
 
 #include "Constraints.h"
 #include "InverseDynamics.h"
+#include "Regrid.h"
 
 namespace RAPTOR {
 
@@ -23,6 +24,8 @@ class TorqueLimits : public Constraints {
     std::string row_description(int k) const override;
     int row_instance(int k) const override { return rows[k].first; }
     void weighted_hessian(const VecX& z, const VecX& lambda, MatX& H) override;
+    /// On the counterpart of its InverseDynamics (shared with the other blocks that share it).
+    std::shared_ptr<Constraints> on_grid(Regrid& grid) const override;
 
     std::shared_ptr<InverseDynamics> dynamics;
     VecX lower, upper;

@@ -29,6 +29,13 @@ int count_rows(const std::string& name, const std::shared_ptr<Trajectories>& tra
 
 }  // namespace
 
+std::shared_ptr<Constraints> TrajectoryLimits::on_grid(Regrid& grid) const {
+    std::shared_ptr<Trajectories> moved = grid.trajectory(traj);
+    return moved ? std::make_shared<TrajectoryLimits>(name, quantity, moved, lower, upper,
+                                                      joint_names)
+                 : nullptr;
+}
+
 TrajectoryLimits::TrajectoryLimits(std::string name_in, LimitedQuantity quantity_in,
                                    std::shared_ptr<Trajectories> traj_in, const VecX& lower_in,
                                    const VecX& upper_in, std::vector<std::string> joint_names_in)

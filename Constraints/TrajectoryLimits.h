@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "Constraints.h"
+#include "Regrid.h"
 #include "Trajectories.h"
 
 namespace RAPTOR {
@@ -25,6 +26,7 @@ class TrajectoryLimits : public Constraints {
     std::string row_description(int k) const override;
     int row_instance(int k) const override { return rows[k].first; }
     void weighted_hessian(const VecX& z, const VecX& lambda, MatX& H) override;
+    std::shared_ptr<Constraints> on_grid(Regrid& grid) const override;
 
     std::shared_ptr<Trajectories> traj;
     LimitedQuantity quantity;

@@ -48,6 +48,22 @@ TrajectoryTerminalConstraints::TrajectoryTerminalConstraints(std::string name_in
     finish_pattern();
 }
 
+std::shared_ptr<Trajectories> TrajectoryTerminalConstraints::moved_trajectory(Regrid& grid) const {
+    const int expected = instance == 0 ? 0 : static_cast<int>(grid.tspan().size()) - 1;
+    std::shared_ptr<Trajectories> moved = grid.trajectory(traj);
+    if (moved && grid.instance(*traj, instance) == expected) {
+        return moved;
+    }
+    return Regrid::trajectory_at(*traj, {instance});
+}
+
+std::shared_ptr<Constraints> TrajectoryTerminalConstraints::on_grid(Regrid& grid) const {
+    std::shared_ptr<Trajectories> moved = moved_trajectory(grid);
+    return moved ? std::make_shared<TrajectoryTerminalConstraints>(moved, q_final, q_d_final,
+                                                                   q_dd_final)
+                 : nullptr;
+}
+
 void TrajectoryTerminalConstraints::evaluate(const VecX& z, bool compute_derivatives,
                                              bool compute_hessian) {
     const bool hessian = compute_hessian && !traj->hessian_is_zero();

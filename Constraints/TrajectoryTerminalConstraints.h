@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "Constraints.h"
+#include "Regrid.h"
 #include "Trajectories.h"
 
 namespace RAPTOR {
@@ -17,6 +18,7 @@ class TrajectoryTerminalConstraints : public Constraints {
                                   const VecX& q_d_final = VecX(), const VecX& q_dd_final = VecX());
 
     std::string row_description(int k) const override;
+    std::shared_ptr<Constraints> on_grid(Regrid& grid) const override;
 
     std::shared_ptr<Trajectories> traj;
     VecX q_final, q_d_final, q_dd_final;
@@ -30,6 +32,9 @@ class TrajectoryTerminalConstraints : public Constraints {
 
     void evaluate(const VecX& z, bool compute_derivatives, bool compute_hessian) override;
     void fill_bounds() override;
+    /// The trajectory's counterpart when the new grid has this block's instant where the block
+    /// expects it (its first or last instance), else one on that instant alone.
+    std::shared_ptr<Trajectories> moved_trajectory(Regrid& grid) const;
 };
 
 /// The trajectory's state at its first instance t_0 equals given values (same layout as
@@ -41,6 +46,12 @@ class TrajectoryInitialConstraints : public TrajectoryTerminalConstraints {
                                  const VecX& q_d0 = VecX(), const VecX& q_dd0 = VecX())
         : TrajectoryTerminalConstraints("TrajectoryInitialConstraints", 0, std::move(traj), q0,
                                         q_d0, q_dd0) {}
+    std::shared_ptr<Constraints> on_grid(Regrid& grid) const override {
+        std::shared_ptr<Trajectories> moved = moved_trajectory(grid);
+        return moved ? std::make_shared<TrajectoryInitialConstraints>(moved, q_final, q_d_final,
+                                                                      q_dd_final)
+                     : nullptr;
+    }
 };
 
 }  // namespace RAPTOR

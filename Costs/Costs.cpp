@@ -2,6 +2,10 @@
 
 namespace RAPTOR {
 
+std::shared_ptr<Costs> Costs::on_grid(Regrid&) const {
+    return nullptr;
+}
+
 Costs::Costs(std::string name_in, int varLength_in)
     : name(std::move(name_in)), varLength(varLength_in) {
     if (varLength < 1) {

@@ -5,6 +5,7 @@
 
 #include "Costs.h"
 #include "InverseDynamics.h"
+#include "Regrid.h"
 #include "Trajectories.h"
 
 namespace RAPTOR {
@@ -14,6 +15,10 @@ namespace RAPTOR {
 class MinimizeDuration : public Costs {
   public:
     explicit MinimizeDuration(std::shared_ptr<Trajectories> traj);
+    std::shared_ptr<Costs> on_grid(Regrid& grid) const override {
+        std::shared_ptr<Trajectories> moved = grid.trajectory(traj);
+        return moved ? std::make_shared<MinimizeDuration>(moved) : nullptr;
+    }
 
     std::shared_ptr<Trajectories> traj;
 
@@ -36,6 +41,10 @@ class MinimizeDuration : public Costs {
 class MinimizeDurationAndEffort : public Costs {
   public:
     MinimizeDurationAndEffort(std::shared_ptr<InverseDynamics> dynamics, double effort_weight);
+    std::shared_ptr<Costs> on_grid(Regrid& grid) const override {
+        std::shared_ptr<InverseDynamics> moved = grid.dynamics(dynamics);
+        return moved ? std::make_shared<MinimizeDurationAndEffort>(moved, effort_weight) : nullptr;
+    }
 
     std::shared_ptr<InverseDynamics> dynamics;
     double effort_weight = 0.0;

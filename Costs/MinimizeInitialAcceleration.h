@@ -1,6 +1,7 @@
 #ifndef RAPTOR_MINIMIZE_INITIAL_ACCELERATION_H
 #define RAPTOR_MINIMIZE_INITIAL_ACCELERATION_H
 
+#include "Regrid.h"
 #include "TrajectorySquares.h"
 
 namespace RAPTOR {
@@ -9,6 +10,10 @@ namespace RAPTOR {
 class MinimizeInitialAcceleration : public TrajectorySquares {
   public:
     explicit MinimizeInitialAcceleration(std::shared_ptr<Trajectories> traj);
+    std::shared_ptr<Costs> on_grid(Regrid& grid) const override {
+        std::shared_ptr<Trajectories> moved = grid.trajectory(traj);
+        return moved ? std::make_shared<MinimizeInitialAcceleration>(moved) : nullptr;
+    }
 
   private:
     static std::vector<Residual> residuals_of(const std::shared_ptr<Trajectories>& traj);

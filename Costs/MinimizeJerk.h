@@ -1,6 +1,7 @@
 #ifndef RAPTOR_MINIMIZE_JERK_H
 #define RAPTOR_MINIMIZE_JERK_H
 
+#include "Regrid.h"
 #include "TrajectorySquares.h"
 
 namespace RAPTOR {
@@ -11,6 +12,10 @@ namespace RAPTOR {
 class MinimizeJerk : public TrajectorySquares {
   public:
     explicit MinimizeJerk(std::shared_ptr<Trajectories> traj);
+    std::shared_ptr<Costs> on_grid(Regrid& grid) const override {
+        std::shared_ptr<Trajectories> moved = grid.trajectory(traj);
+        return moved ? std::make_shared<MinimizeJerk>(moved) : nullptr;
+    }
 
   private:
     static std::vector<Residual> residuals_of(const std::shared_ptr<Trajectories>& traj);

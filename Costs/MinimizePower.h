@@ -5,6 +5,7 @@
 
 #include "Costs.h"
 #include "InverseDynamics.h"
+#include "Regrid.h"
 
 namespace RAPTOR {
 
@@ -15,6 +16,10 @@ namespace RAPTOR {
 class MinimizePower : public Costs {
   public:
     explicit MinimizePower(std::shared_ptr<InverseDynamics> dynamics);
+    std::shared_ptr<Costs> on_grid(Regrid& grid) const override {
+        std::shared_ptr<InverseDynamics> moved = grid.dynamics(dynamics);
+        return moved ? std::make_shared<MinimizePower>(moved) : nullptr;
+    }
 
     std::shared_ptr<InverseDynamics> dynamics;
 

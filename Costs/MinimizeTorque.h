@@ -5,6 +5,7 @@
 
 #include "Costs.h"
 #include "InverseDynamics.h"
+#include "Regrid.h"
 
 namespace RAPTOR {
 
@@ -13,6 +14,10 @@ namespace RAPTOR {
 class MinimizeTorque : public Costs {
   public:
     explicit MinimizeTorque(std::shared_ptr<InverseDynamics> dynamics);
+    std::shared_ptr<Costs> on_grid(Regrid& grid) const override {
+        std::shared_ptr<InverseDynamics> moved = grid.dynamics(dynamics);
+        return moved ? std::make_shared<MinimizeTorque>(moved) : nullptr;
+    }
 
     std::shared_ptr<InverseDynamics> dynamics;
 

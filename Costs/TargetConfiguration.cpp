@@ -4,8 +4,19 @@ namespace RAPTOR {
 
 TargetConfiguration::TargetConfiguration(std::shared_ptr<Trajectories> traj, const VecX& q_des,
                                          const std::vector<int>& instances, const VecX& weights)
-    : TrajectorySquares("TargetConfiguration", traj,
-                        residuals_of(traj, q_des, instances, weights)) {}
+    : TrajectorySquares("TargetConfiguration", traj, residuals_of(traj, q_des, instances, weights)),
+      q_des(q_des),
+      instances(instances),
+      weights(weights) {}
+
+std::shared_ptr<Costs> TargetConfiguration::on_grid(Regrid& grid) const {
+    std::shared_ptr<Trajectories> moved = grid.trajectory(traj);
+    const std::vector<int> mapped = grid.instances(*traj, instances);
+    if (!moved || mapped.empty()) {
+        return nullptr;
+    }
+    return std::make_shared<TargetConfiguration>(moved, q_des, mapped, weights);
+}
 
 std::vector<TrajectorySquares::Residual> TargetConfiguration::residuals_of(
     const std::shared_ptr<Trajectories>& traj, const VecX& q_des, const std::vector<int>& instances,

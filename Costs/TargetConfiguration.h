@@ -1,6 +1,7 @@
 #ifndef RAPTOR_TARGET_CONFIGURATION_H
 #define RAPTOR_TARGET_CONFIGURATION_H
 
+#include "Regrid.h"
 #include "TrajectorySquares.h"
 
 namespace RAPTOR {
@@ -12,6 +13,12 @@ class TargetConfiguration : public TrajectorySquares {
   public:
     TargetConfiguration(std::shared_ptr<Trajectories> traj, const VecX& q_des,
                         const std::vector<int>& instances, const VecX& weights = VecX());
+    /// At the same times (nullptr when the new grid does not hold them all).
+    std::shared_ptr<Costs> on_grid(Regrid& grid) const override;
+
+    VecX q_des;
+    std::vector<int> instances;
+    VecX weights;
 
   private:
     static std::vector<Residual> residuals_of(const std::shared_ptr<Trajectories>& traj,

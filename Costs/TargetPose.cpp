@@ -2,13 +2,24 @@
 
 namespace RAPTOR {
 
+std::shared_ptr<Costs> TargetPose::on_grid(Regrid& grid) const {
+    std::shared_ptr<Trajectories> moved = grid.trajectory(fk.traj);
+    const std::vector<int> mapped = grid.instances(*fk.traj, instances);
+    if (!moved || mapped.empty()) {
+        return nullptr;
+    }
+    return std::make_shared<TargetPose>(fk.model, moved, frame, mapped, p_des, R_des,
+                                        position_weight, rotation_weight, fk.frame.offset);
+}
+
 TargetPose::TargetPose(std::shared_ptr<const Model> model, std::shared_ptr<Trajectories> traj,
-                       const std::string& frame, const std::vector<int>& instances_in,
+                       const std::string& frame_in, const std::vector<int>& instances_in,
                        std::optional<Eigen::Vector3d> p_des_in,
                        std::optional<Eigen::Matrix3d> R_des_in, double position_weight_in,
                        double rotation_weight_in, const Transform& offset)
-    : Costs("TargetPose(" + frame + ")", traj ? traj->varLength : 0),
-      fk(model, traj, frame, offset),
+    : Costs("TargetPose(" + frame_in + ")", traj ? traj->varLength : 0),
+      frame(frame_in),
+      fk(model, traj, frame_in, offset),
       instances(instances_in),
       p_des(p_des_in),
       R_des(R_des_in),

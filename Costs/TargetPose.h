@@ -6,6 +6,7 @@
 
 #include "Costs.h"
 #include "ForwardKinematics.h"
+#include "Regrid.h"
 
 namespace RAPTOR {
 
@@ -21,6 +22,10 @@ class TargetPose : public Costs {
                std::optional<Eigen::Vector3d> p_des, std::optional<Eigen::Matrix3d> R_des,
                double position_weight = 1.0, double rotation_weight = 1.0,
                const Transform& offset = Transform());
+    /// At the same times (nullptr when the new grid does not hold them all).
+    std::shared_ptr<Costs> on_grid(Regrid& grid) const override;
+
+    std::string frame;
 
     ForwardKinematics fk;
     std::vector<int> instances;

@@ -41,6 +41,7 @@ class InverseDynamics {
     /// are identical to the serial ones: each instance is computed alone and contributions are
     /// summed in instance order.
     void set_num_threads(int threads);
+    int num_threads() const { return static_cast<int>(workspaces_.size()); }
 
     std::shared_ptr<const Model> model;
     std::shared_ptr<Trajectories> traj;

@@ -7,6 +7,9 @@
 #include <iomanip>
 #include <iostream>
 #include <limits>
+#include <optional>
+
+#include "Regrid.h"
 
 namespace RAPTOR {
 
@@ -409,22 +412,59 @@ void Optimizer::print_timing_table() const {
 
 namespace RAPTOR {
 
-bool Optimizer::build_on_grid(const VecX&) {
-    return false;
+bool Optimizer::build_on_grid(const VecX& tspan) {
+    Regrid grid(tspan);
+    std::shared_ptr<Trajectories> moved = grid.trajectory(previous_traj_);
+    if (!moved) {
+        rebuild_refusal_ =
+            "the trajectory (" + (previous_traj_ ? previous_traj_->name() : std::string("none")) +
+            ") cannot move to another grid: its class does not override Trajectories::on_grid, "
+            "and the problem does not override Optimizer::build_on_grid";
+        return false;
+    }
+    traj = moved;
+    kept_as_is_.clear();
+    for (const auto& block : previous_constraints_) {
+        std::shared_ptr<Constraints> counterpart = block->on_grid(grid);
+        kept_as_is_.push_back(!counterpart);
+        constraints.push_back(counterpart ? counterpart : block);
+    }
+    // The fine-grid check evaluates constraints only; a repair needs the costs (a cost without
+    // the hook is a function of z on its own grid: kept).
+    if (!for_check_) {
+        for (const auto& term : previous_costs_) {
+            std::shared_ptr<Costs> counterpart = term.cost->on_grid(grid);
+            costs.push_back({counterpart ? counterpart : term.cost, term.weight});
+        }
+    }
+    library_rebuild_ = true;
+    return true;
 }
 
-bool Optimizer::rebuild(const VecX& tspan) {
-    std::shared_ptr<Trajectories> saved_traj = traj;
-    std::vector<std::shared_ptr<Constraints>> saved_constraints = std::move(constraints);
-    std::vector<WeightedCost> saved_costs = std::move(costs);
+bool Optimizer::rebuild(const VecX& tspan, bool for_check) {
+    previous_traj_ = traj;
+    previous_constraints_ = std::move(constraints);
+    previous_costs_ = std::move(costs);
     const VecX saved_guess = initial_guess;
     constraints.clear();
     costs.clear();
     prepared_ = false;
-    if (!build_on_grid(tspan)) {
-        traj = std::move(saved_traj);
-        constraints = std::move(saved_constraints);
-        costs = std::move(saved_costs);
+    evaluated_ = costs_evaluated_ = false;
+    library_rebuild_ = false;
+    kept_as_is_.clear();
+    rebuild_refusal_.clear();
+    for_check_ = for_check;
+    bool built = false;
+    try {
+        built = build_on_grid(tspan);
+    } catch (...) {
+        for_check_ = false;
+        restore_previous();
+        throw;
+    }
+    for_check_ = false;
+    if (!built) {
+        restore_previous();
         initial_guess = saved_guess;
         return false;
     }
@@ -434,6 +474,7 @@ bool Optimizer::rebuild(const VecX& tspan) {
                           std::to_string(traj ? traj->tspan.size() : 0) +
                           " instances, the grid asked for " + std::to_string(tspan.size()));
     }
+    kept_as_is_.resize(constraints.size(), false);
     for (size_t b = 0; b < constraints.size() && b < repair_margins_.size(); b++) {
         constraints[b]->repair_margin = repair_margins_[b];
     }
@@ -443,6 +484,17 @@ bool Optimizer::rebuild(const VecX& tspan) {
         block->compute_bounds();
     }
     return true;
+}
+
+void Optimizer::restore_previous() {
+    traj = previous_traj_;
+    constraints = std::move(previous_constraints_);
+    costs = std::move(previous_costs_);
+    previous_constraints_.clear();
+    previous_costs_.clear();
+    prepared_ = false;
+    evaluated_ = costs_evaluated_ = false;
+    kept_as_is_.assign(constraints.size(), false);
 }
 
 FineGridVerdict Optimizer::verify_on_fine_grid(const VecX& z, const RepairSettings& repair) {
@@ -455,18 +507,31 @@ FineGridVerdict Optimizer::verify_on_fine_grid(const VecX& z, const RepairSettin
     const VecX fine = VecX::LinSpaced(repair.samples, grid(0), grid(grid.size() - 1));
     const std::vector<double> margins = std::move(repair_margins_);
     repair_margins_.clear();  // the verdict is against the true bounds
-    const bool built = rebuild(fine);
+    bool built = false;
+    try {
+        built = rebuild(fine, true);
+    } catch (...) {
+        repair_margins_ = margins;
+        throw;
+    }
     repair_margins_ = margins;
     if (!built) {
-        verdict.not_checked = "the problem does not override Optimizer::build_on_grid";
+        verdict.not_checked = rebuild_refusal_.empty()
+                                  ? "the problem's build_on_grid refused the fine grid"
+                                  : rebuild_refusal_;
         return verdict;
     }
+    const bool library = library_rebuild_;
     verdict.checked = true;
     verdict.samples = repair.samples;
     verdict.block_worst.assign(constraints.size(), 0.0);
     std::vector<double> at_instance(repair.samples, 0.0);
     for (size_t b = 0; b < constraints.size(); b++) {
         Constraints& block = *constraints[b];
+        if (kept_as_is_[b]) {
+            verdict.unverified.push_back(block.name);
+            continue;
+        }
         block.compute(z, false, false);
         block.compute_bounds();
         for (int k = 0; k < block.m; k++) {
@@ -508,13 +573,94 @@ FineGridVerdict Optimizer::verify_on_fine_grid(const VecX& z, const RepairSettin
     for (const auto& [excess, time] : stretches) {
         verdict.violation_times.push_back(time);
     }
-    if (!rebuild(grid)) {
+    if (library) {
+        // Built from the problem's own blocks: put those back (a user's handles stay valid).
+        restore_previous();
+    } else if (!rebuild(grid)) {
         throw RaptorError(
             "Optimizer::verify_on_fine_grid: build_on_grid took the fine grid but "
             "refused the problem's own grid");
     }
     evaluate_all(z, false);
     return verdict;
+}
+
+namespace {
+
+bool converged(Ipopt::ApplicationReturnStatus status) {
+    return status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level;
+}
+
+}  // namespace
+
+/// One round's solution, as solve() may return it.
+struct Optimizer::Candidate {
+    int round = 0;
+    VecX z, grid;
+    std::vector<double> margins;
+    Ipopt::ApplicationReturnStatus app_status = Ipopt::Internal_Error;
+    Ipopt::SolverReturn status = Ipopt::UNASSIGNED;
+    double obj_value = 0.0, solve_time = 0.0, max_violation = 0.0;
+    int iterations = 0;
+    std::string max_violation_block, max_violation_where;
+    bool feasible = false;
+    FineGridVerdict verdict;
+
+    /// 0: verified; 1: converged and feasible at its instances; 2: the rest.
+    int rank() const {
+        const bool solved = converged(app_status) && feasible;
+        return solved && verdict.checked && verdict.ok ? 0 : (solved ? 1 : 2);
+    }
+    double violation() const {
+        return std::max(verdict.checked ? verdict.worst : 0.0, max_violation);
+    }
+    /// Later rounds win ties: they were solved on more instances.
+    bool at_least_as_good_as(const Candidate& other) const {
+        if (rank() != other.rank()) {
+            return rank() < other.rank();
+        }
+        return rank() == 0 || violation() <= other.violation();
+    }
+};
+
+Optimizer::Candidate Optimizer::candidate(int round) const {
+    Candidate c;
+    c.round = round;
+    c.z = solution;
+    c.grid = traj ? traj->tspan : VecX();
+    c.margins = repair_margins_;
+    c.app_status = solve_status;
+    c.status = status;
+    c.obj_value = obj_value;
+    c.solve_time = solve_time;
+    c.iterations = iterations;
+    c.max_violation = max_violation;
+    c.max_violation_block = max_violation_block;
+    c.max_violation_where = max_violation_where;
+    c.feasible = ifFeasible;
+    c.verdict = fine_grid;
+    return c;
+}
+
+void Optimizer::return_to(const Candidate& c) {
+    const std::vector<double> margins_now = repair_margins_;
+    repair_margins_ = c.margins;
+    if (!rebuild(c.grid)) {
+        repair_margins_ = margins_now;  // the problem refused a grid it took before: stay
+        return;
+    }
+    solution = c.z;
+    solve_status = c.app_status;
+    status = c.status;
+    obj_value = c.obj_value;
+    solve_time = c.solve_time;
+    iterations = c.iterations;
+    max_violation = c.max_violation;
+    max_violation_block = c.max_violation_block;
+    max_violation_where = c.max_violation_where;
+    ifFeasible = c.feasible;
+    fine_grid = c.verdict;
+    evaluate_all(solution, false);
 }
 
 Ipopt::ApplicationReturnStatus Optimizer::solve(const SolverSettings& settings,
@@ -526,6 +672,7 @@ Ipopt::ApplicationReturnStatus Optimizer::solve(const SolverSettings& settings,
     }
     Ipopt::SmartPtr<Ipopt::IpoptApplication> app = make_ipopt(settings);
     repair_rounds = 0;
+    best_round = 0;
     repair_margins_.clear();
     fine_grid = FineGridVerdict();
     fine_grid.not_checked = "repair off";
@@ -533,8 +680,13 @@ Ipopt::ApplicationReturnStatus Optimizer::solve(const SolverSettings& settings,
     solve_status = app->OptimizeTNLP(this);
     iterations_all_rounds = iterations;
     solve_time_all_rounds = solve_time;
+    std::optional<Candidate> best;
     while (repair.enabled && !is_setup_failure(solve_status) && solution.size() > 0) {
         fine_grid = verify_on_fine_grid(solution, repair);
+        Candidate now = candidate(repair_rounds);
+        if (!best || now.at_least_as_good_as(*best)) {
+            best = std::move(now);
+        }
         if (!fine_grid.checked || fine_grid.ok || repair_rounds >= repair.max_rounds) {
             break;
         }
@@ -577,9 +729,41 @@ Ipopt::ApplicationReturnStatus Optimizer::solve(const SolverSettings& settings,
         solve_status = app->OptimizeTNLP(this);
         iterations_all_rounds += iterations;
         solve_time_all_rounds += solve_time;
+        if (is_setup_failure(solve_status) || solution.size() == 0) {
+            break;
+        }
     }
+    if (best && best->round != repair_rounds) {
+        return_to(*best);
+    }
+    best_round = best ? best->round : repair_rounds;
     final_grid_size = traj ? static_cast<int>(traj->tspan.size()) : 0;
+    if (repair.warn_unverified && repair.enabled && !is_setup_failure(solve_status)) {
+        const std::string gap = unverified_summary();
+        if (!gap.empty()) {
+            std::cerr << "RAPTOR: " << gap << "\n";
+        }
+    }
     return solve_status;
+}
+
+std::string Optimizer::unverified_summary() const {
+    if (!fine_grid.checked) {
+        if (fine_grid.not_checked == "repair off" ||
+            fine_grid.not_checked.rfind("a single instant", 0) == 0) {
+            return "";
+        }
+        return "the solution was NOT verified between the instances: " + fine_grid.not_checked;
+    }
+    if (fine_grid.unverified.empty()) {
+        return "";
+    }
+    std::string names;
+    for (const std::string& name : fine_grid.unverified) {
+        names += (names.empty() ? "" : ", ") + name;
+    }
+    return "not verified between the instances (no on_grid hook; checked at the instances only): " +
+           names;
 }
 
 void Optimizer::print_fine_grid_verdict() const {
@@ -589,7 +773,8 @@ void Optimizer::print_fine_grid_verdict() const {
     }
     std::cout << "fine grid (" << fine_grid.samples << " samples): ";
     if (fine_grid.ok) {
-        std::cout << "every row within its bounds";
+        std::cout << (fine_grid.unverified.empty() ? "every row within its bounds"
+                                                   : "every checked row within its bounds");
     } else {
         std::cout << "VIOLATED in " << fine_grid.failing_rows << " rows, worst by "
                   << fine_grid.worst << " in " << fine_grid.worst_block << " ("
@@ -598,7 +783,16 @@ void Optimizer::print_fine_grid_verdict() const {
     std::cout << "; " << repair_rounds << " repair round" << (repair_rounds == 1 ? "" : "s")
               << " (grid " << initial_grid_size << " -> " << final_grid_size << " instances, "
               << iterations_all_rounds << " iterations and " << solve_time_all_rounds
-              << " s in all)\n";
+              << " s in all)";
+    if (best_round != repair_rounds) {
+        std::cout << "; returned the solution of round " << best_round
+                  << (best_round == 0 ? " (the first solve)" : "")
+                  << ", the best seen (the later rounds were worse)";
+    }
+    std::cout << "\n";
+    if (!fine_grid.unverified.empty()) {
+        std::cout << "  " << unverified_summary() << "\n";
+    }
 }
 
 }  // namespace RAPTOR

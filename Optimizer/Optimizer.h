@@ -22,13 +22,22 @@ struct RepairSettings {
     double tolerance =
         1e-6;  // a row fails when outside its bounds by more than its allowance + this
     int max_added_per_round = 32;  // instances added per round (the worst of each violated stretch)
+    /// Print a warning (std::cerr) after solve() when something was left unverified between the
+    /// instances: blocks that cannot be rebuilt on the fine grid, or a problem that cannot be
+    /// (the Python module turns it off and raises a RuntimeWarning instead).
+    bool warn_unverified = true;
 };
 
 /// What the fine-grid verification found (Optimizer::fine_grid after solve()).
 struct FineGridVerdict {
     bool checked = false;     // false: see not_checked
     std::string not_checked;  // why it was not checked
-    bool ok = false;          // checked and every row within its bounds (plus allowance)
+    /// Constraint blocks left out of the check (checked is still true for the others): blocks
+    /// that could not be rebuilt on the fine grid (Constraints::on_grid returned nullptr: a
+    /// user block without the hook, a Python block without on_grid). Their rows hold at the
+    /// optimization's instances (Ipopt's own check) but nobody looked between them.
+    std::vector<std::string> unverified;
+    bool ok = false;  // checked and every row within its bounds (plus allowance)
     int samples = 0;
     int failing_rows = 0;
     double worst = 0.0;  // the largest violation beyond the allowance (0 when ok)
@@ -97,28 +106,45 @@ class Optimizer : public Ipopt::TNLP {
     bool evaluate_all(const VecX& z, bool compute_derivatives);
 
     /// Builds traj, every constraint block and every cost on the time grid tspan (same span,
-    /// any instants), as set_parameters does on its own grid; the lists are empty when it is
-    /// called. Return false, before changing anything, when the problem cannot take that grid.
-    /// The default returns false: a problem that overrides it gets its solutions verified on a
-    /// fine grid and repaired by solve(). Keep initial_guess as it is (solve() sets it).
+    /// any instants); the lists are empty when it is called. The default rebuilds the problem's
+    /// own trajectory and blocks through their on_grid hooks (Trajectories, Constraints, Costs:
+    /// every library class has one; kinematics and dynamics shared between blocks stay shared
+    /// through one Regrid): a block without the hook is kept as it is (in the fine-grid check it
+    /// is skipped and named in FineGridVerdict::unverified); it returns false only when the
+    /// trajectory cannot move (its class has no on_grid). Override it to take over (a problem
+    /// whose blocks depend on the grid in its own way, or that takes only some grids): build as
+    /// set_parameters does on its own grid, or return false, before changing anything, when the
+    /// problem cannot take that grid (solve() then tightens margins instead). Keep
+    /// initial_guess as it is (solve() sets it).
     virtual bool build_on_grid(const VecX& tspan);
 
     /// Solves with Ipopt (make_ipopt(settings)); then, with repair.enabled, verifies the solution
     /// on a fine grid (verify_on_fine_grid) and, while some row fails between the instances,
     /// adds the instances where it fails worst to the grid (or, when build_on_grid refuses that
     /// grid, tightens the failing blocks' repair_margin by the violation) and re-solves,
-    /// warm-started from the last solution, at most repair.max_rounds times. Afterwards:
-    /// repair_rounds, fine_grid (the final verdict), and the problem on its last grid with
-    /// every block evaluated at the solution. The problem must be held by an Ipopt::SmartPtr
-    /// (Ipopt's OptimizeTNLP takes one). Throws RaptorError when Ipopt cannot be set up.
+    /// warm-started from the last solution, at most repair.max_rounds times. It returns the best
+    /// solution seen, not the last: verified (clean on the fine grid, feasible at its instances,
+    /// Ipopt converged) first; then converged and feasible at its instances, with the smallest
+    /// fine-grid violation; then the smallest violation (a re-solve that fails must not replace
+    /// a better earlier one). Afterwards: repair_rounds, best_round (where the returned solution
+    /// comes from), fine_grid (its verdict), solve_status and the solve's figures of that
+    /// round, and the problem on that round's grid with every block evaluated at the solution.
+    /// The problem must be held by an Ipopt::SmartPtr (Ipopt's OptimizeTNLP takes one). Throws
+    /// RaptorError when Ipopt cannot be set up.
     Ipopt::ApplicationReturnStatus solve(const SolverSettings& settings = SolverSettings(),
                                          const RepairSettings& repair = RepairSettings());
     /// Builds the problem on a uniform grid of repair.samples instants, evaluates every block
-    /// there at z (values only) against its bounds plus its fine_grid_allowance, and rebuilds
-    /// the problem on its own grid. checked = false when build_on_grid refuses.
+    /// there at z (values only) against its bounds plus its fine_grid_allowance, and returns the
+    /// problem to its own grid (the same block objects, unless build_on_grid is overridden:
+    /// then it is rebuilt there). checked = false when the problem cannot be rebuilt;
+    /// unverified names the blocks that could not be.
     FineGridVerdict verify_on_fine_grid(const VecX& z, const RepairSettings& repair);
-    /// "fine grid (1000 samples): inside every bound, after 1 repair round (grid 8 -> 9)".
+    /// "fine grid (1000 samples): inside every bound, after 1 repair round (grid 8 -> 9)", and
+    /// the blocks left unverified, if any.
     void print_fine_grid_verdict() const;
+    /// What was left unverified between the instances after solve(), in one sentence ("" when
+    /// nothing: every block checked, a single instant, or the repair turned off).
+    std::string unverified_summary() const;
     /// Total number of constraint rows.
     int num_constraints() const;
 
@@ -145,6 +171,8 @@ class Optimizer : public Ipopt::TNLP {
     /// sizes before and after, and the final fine-grid verdict.
     Ipopt::ApplicationReturnStatus solve_status = Ipopt::Internal_Error;
     int repair_rounds = 0;
+    /// The round whose solution was returned (0: the first solve; repair_rounds: the last).
+    int best_round = 0;
     int initial_grid_size = 0, final_grid_size = 0;
     int iterations_all_rounds = 0;     // Ipopt iterations summed over the solve and re-solves
     double solve_time_all_rounds = 0;  // seconds, the same
@@ -160,9 +188,17 @@ class Optimizer : public Ipopt::TNLP {
         {"eval_f"}, {"eval_grad_f"}, {"eval_g"}, {"eval_jac_g"}, {"eval_h"}};
 
   private:
-    /// Empties the lists and calls build_on_grid; restores them when it refuses. Applies the
-    /// repair margins to the new blocks.
-    bool rebuild(const VecX& tspan);
+    struct Candidate;
+    /// The current round's solution and figures.
+    Candidate candidate(int round) const;
+    /// Back to a candidate of an earlier round: its grid, margins, solution and figures.
+    void return_to(const Candidate& c);
+    /// Empties the lists (kept in previous_*) and calls build_on_grid; restores them when it
+    /// refuses. Applies the repair margins to the new blocks. for_check: the fine-grid check,
+    /// which needs no costs (the default build_on_grid leaves them out then).
+    bool rebuild(const VecX& tspan, bool for_check = false);
+    /// Puts the lists of before the last rebuild back (the default build_on_grid's case).
+    void restore_previous();
     bool ensure_evaluated(Index n, const Number* x, bool new_x, bool costs_needed = false);
     bool evaluate_constraints(const VecX& z, bool compute_derivatives);
     bool evaluate_costs(const VecX& z, bool compute_derivatives);
@@ -181,6 +217,14 @@ class Optimizer : public Ipopt::TNLP {
     std::vector<VecX> lambda_blocks_;  // one per block, sized once: eval_h does not allocate
     std::chrono::steady_clock::time_point start_;
     std::vector<double> repair_margins_;  // by block position, kept across rebuilds
+    // The problem before the last rebuild (what the default build_on_grid rebuilds from).
+    std::shared_ptr<Trajectories> previous_traj_;
+    std::vector<std::shared_ptr<Constraints>> previous_constraints_;
+    std::vector<WeightedCost> previous_costs_;
+    bool for_check_ = false;        // the rebuild in progress is the fine-grid check's
+    bool library_rebuild_ = false;  // the last rebuild was the default build_on_grid's
+    std::vector<bool> kept_as_is_;  // by block position: the default could not rebuild it
+    std::string rebuild_refusal_;   // why the default build_on_grid refused
 };
 
 }  // namespace RAPTOR

@@ -54,6 +54,11 @@ void print_solve_summary(const Optimizer& problem, Ipopt::ApplicationReturnStatu
                       : " in " + problem.max_violation_block + " (" + problem.max_violation_where +
                             ")")
               << ", feasible: " << (problem.ifFeasible ? "yes" : "no") << "\n";
+    // What the fine-grid check could not look at, where people look (Optimizer::solve).
+    const std::string gap = problem.unverified_summary();
+    if (!gap.empty()) {
+        std::cout << "WARNING: " << gap << "\n";
+    }
 }
 
 double print_clearance(CollisionAvoidance& collision, const VecX& z, const std::string& what) {

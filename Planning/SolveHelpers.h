@@ -38,7 +38,8 @@ bool write_solution_files(const std::string& folder, const std::string& name,
                           const VecX& z, const FineGridLimits& limits,
                           const std::string& end_effector, const std::string& title);
 
-/// Status, iterations, time, objective, largest violation and where, feasibility.
+/// Status, iterations, time, objective, largest violation and where, feasibility; and a WARNING
+/// line when something was left unverified between the instances (Optimizer::unverified_summary).
 void print_solve_summary(const Optimizer& problem, Ipopt::ApplicationReturnStatus status);
 
 /// Prints and returns the smallest sphere clearance of a motion z (negative: it collides).

@@ -42,6 +42,12 @@ class ExcitationCost : public Costs {
                    ExcitationCriterion criterion = ExcitationCriterion::LogDeterminant,
                    double coulomb_smoothing = 0.05);
 
+    /// The excitation is measured on the cost's own instants, whatever the problem's grid: the
+    /// counterpart is the same cost on the same trajectory (not moved).
+    std::shared_ptr<Costs> on_grid(Regrid&) const override {
+        return std::make_shared<ExcitationCost>(traj, base, criterion, coulomb_smoothing);
+    }
+
     std::shared_ptr<Trajectories> traj;
     std::shared_ptr<const BaseParameters> base;
     ExcitationCriterion criterion;

@@ -20,6 +20,9 @@ class ArmourBezierCurves : public Trajectories {
                        const VecX& q_dd0);
 
     std::string name() const override { return "ArmourBezierCurves"; }
+    std::shared_ptr<Trajectories> on_grid(const VecX& tspan) const override {
+        return copy_on_grid(*this, tspan);
+    }
     bool hessian_is_zero() const override { return true; }
     std::vector<int> joint_dependencies(int j) const override { return {j}; }
 

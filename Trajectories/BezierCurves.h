@@ -20,6 +20,9 @@ class BezierCurves : public Trajectories {
     BezierCurves(const VecX& tspan, int Nact, int degree);
 
     std::string name() const override { return "BezierCurves"; }
+    std::shared_ptr<Trajectories> on_grid(const VecX& tspan) const override {
+        return copy_on_grid(*this, tspan);
+    }
     bool hessian_is_zero() const override { return true; }
     std::vector<int> joint_dependencies(int j) const override {
         return z_range(j * (degree + 1), degree + 1);

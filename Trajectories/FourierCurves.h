@@ -21,6 +21,9 @@ class FourierCurves : public Trajectories {
     FourierCurves(const VecX& tspan, int Nact, int degree);
 
     std::string name() const override { return "FourierCurves"; }
+    std::shared_ptr<Trajectories> on_grid(const VecX& tspan) const override {
+        return copy_on_grid(*this, tspan);
+    }
     bool hessian_is_zero() const override { return false; }
     /// Joint j's block, and w when it is part of z.
     std::vector<int> joint_dependencies(int j) const override;
@@ -50,6 +53,9 @@ class FixedFrequencyFourierCurves : public FourierCurves {
     FixedFrequencyFourierCurves(const VecX& tspan, int Nact, int degree, double w);
 
     std::string name() const override { return "FixedFrequencyFourierCurves"; }
+    std::shared_ptr<Trajectories> on_grid(const VecX& tspan) const override {
+        return copy_on_grid(*this, tspan);
+    }
     bool hessian_is_zero() const override { return true; }
 
     double w() const { return fixed_w_; }

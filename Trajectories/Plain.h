@@ -12,6 +12,10 @@ class Plain : public Trajectories {
     explicit Plain(int Nact);
 
     std::string name() const override { return "Plain"; }
+    /// Its one instant t = 0 only (a configuration has nothing between instants).
+    std::shared_ptr<Trajectories> on_grid(const VecX& tspan) const override {
+        return copy_on_grid(*this, tspan);
+    }
     bool hessian_is_zero() const override { return true; }
     std::vector<int> joint_dependencies(int j) const override { return {j}; }
 

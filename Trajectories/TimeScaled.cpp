@@ -69,6 +69,16 @@ VecX TimeScaled::normalized(const VecX& tspan) {
     return tspan / tspan(tspan.size() - 1);
 }
 
+std::shared_ptr<Trajectories> TimeScaled::on_grid(const VecX& tspan_in) const {
+    // T is the duration of the last compute (the solution's, when the optimizer asks).
+    const VecX s = (tspan_in / T).cwiseMin(1.0);
+    std::shared_ptr<Trajectories> moved = path->on_grid(s);
+    if (!moved) {
+        return nullptr;
+    }
+    return std::make_shared<TimeScaled>(std::move(moved), T);
+}
+
 VecX TimeScaled::join(const VecX& z_path, double duration) const {
     check_size("TimeScaled::join", "z_path", z_path.size(), path->varLength);
     VecX z(varLength);

@@ -32,6 +32,9 @@ class TimeScaled : public Trajectories {
     TimeScaled(std::shared_ptr<Trajectories> path, double duration);
 
     std::string name() const override { return "TimeScaled(" + path->name() + ")"; }
+    /// tspan: real times within [0, T] of the last compute (its duration when not yet computed);
+    /// the path moves to the normalized instants tspan / T, the duration entry stays z's.
+    std::shared_ptr<Trajectories> on_grid(const VecX& tspan) const override;
     bool hessian_is_zero() const override { return false; }
     /// q = p(s) does not depend on T: its Hessian is the path's.
     bool position_hessian_is_zero() const override { return path->position_hessian_is_zero(); }

@@ -127,6 +127,37 @@ void Trajectories::allocate_hessians() {
     hessians_allocated_ = true;
 }
 
+std::shared_ptr<Trajectories> Trajectories::on_grid(const VecX&) const {
+    return nullptr;
+}
+
+void Trajectories::set_grid(const VecX& tspan_in) {
+    if (tspan_in.size() < 1) {
+        throw RaptorError(name() + "::on_grid: tspan is empty, expected at least one time");
+    }
+    check_finite(name() + "::on_grid", "tspan", tspan_in);
+    // The span's rounding: a grid built as T * s or as linspace(0, T) may end an ulp past T.
+    const double slack = 1e-12 * std::max(1.0, std::abs(T));
+    for (Eigen::Index i = 0; i < tspan_in.size(); i++) {
+        if (tspan_in(i) < -slack || tspan_in(i) > T + slack ||
+            (i > 0 && !(tspan_in(i) > tspan_in(i - 1)))) {
+            throw RaptorError(name() + "::on_grid: tspan(" + std::to_string(i) +
+                              ") = " + to_string(tspan_in(i)) +
+                              (i > 0 && !(tspan_in(i) > tspan_in(i - 1))
+                                   ? " is not after tspan(" + std::to_string(i - 1) + ")"
+                                   : " is outside the span [0, " + to_string(T) + "]"));
+        }
+    }
+    tspan = tspan_in.cwiseMax(0.0).cwiseMin(T);
+    N = static_cast<int>(tspan.size());
+    allocate(varLength, Nact);
+    pq_pz_pz.resize(0, 0);
+    pq_d_pz_pz.resize(0, 0);
+    pq_dd_pz_pz.resize(0, 0);
+    hessians_allocated_ = false;
+    cache_ = EvaluationCache();
+}
+
 std::vector<int> Trajectories::joint_dependencies(int) const {
     std::vector<int> all(varLength);
     for (int k = 0; k < varLength; k++) {

@@ -2,6 +2,7 @@
 #define RAPTOR_TRAJECTORIES_H
 
 #include <Eigen/Dense>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -78,6 +79,15 @@ class Trajectories {
     /// step fixed at construction) check it.
     virtual int duration_index() const { return -1; }
 
+    /// The same trajectory (class, joints, parameters and span [0, T]; the same z means the same
+    /// motion) sampled at other instants: tspan increasing, within [0, T] (a TimeScaled
+    /// trajectory: real times within [0, T] of its last compute). What Optimizer::solve uses to
+    /// verify a solution between the instances and to refine the grid (Regrid). nullptr when the
+    /// class cannot: the default, for a user class that does not override it; every library
+    /// class does, and so may a user class (its counterpart's results are recomputed on the new
+    /// instants; nothing of this object's results or caches is shared).
+    virtual std::shared_ptr<Trajectories> on_grid(const VecX& tspan) const;
+
     /// Chain rule through instance i with the block structure of the Jacobians:
     ///   out = dy_dq pq_pz(i) + dy_dv pq_d_pz(i) + dy_da pq_dd_pz(i)   (rows x varLength),
     /// where column m of each dy_* (rows x Nact) meets only joint_dependencies(m): rows x nnz
@@ -121,6 +131,18 @@ class Trajectories {
 
     /// Throws unless z has size varLength and finite entries.
     void check_decision_vector(const VecX& z, const char* caller) const;
+
+    /// Moves this trajectory to the instants tspan, keeping its span T (RaptorError unless tspan
+    /// is increasing within [0, T]); results are reallocated and the cache emptied.
+    void set_grid(const VecX& tspan);
+    /// on_grid for a class whose only grid-dependent state is the base's: a copy of self (of its
+    /// own class C) moved to tspan.
+    template <class C>
+    static std::shared_ptr<Trajectories> copy_on_grid(const C& self, const VecX& tspan) {
+        std::shared_ptr<C> copy = std::make_shared<C>(self);
+        copy->set_grid(tspan);
+        return copy;
+    }
 
   private:
     void allocate(int varLength, int Nact);

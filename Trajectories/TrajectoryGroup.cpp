@@ -1,5 +1,7 @@
 #include "TrajectoryGroup.h"
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace RAPTOR {
@@ -90,6 +92,43 @@ std::vector<int> TrajectoryGroup::joint_dependencies(int j) const {
         }
     }
     return out;
+}
+
+std::shared_ptr<Trajectories> TrajectoryGroup::on_grid(const VecX& tspan_in) const {
+    const size_t M = members.size();
+    const double eps = 1e-9 * std::max(1.0, T);
+    std::vector<std::vector<double>> local(M);
+    size_t m = 0;
+    for (Eigen::Index i = 0; i < tspan_in.size(); i++) {
+        const double t = tspan_in(i);
+        if (i > 0 && !(t >= tspan_in(i - 1))) {
+            throw RaptorError("TrajectoryGroup::on_grid: tspan is not non-decreasing at " +
+                              std::to_string(i));
+        }
+        while (m + 1 < M && t > time_offsets[m] + members[m]->T + eps) {
+            m++;
+        }
+        // The joining time repeated: the second one starts the next member, as in the group's
+        // own grid.
+        const double end = time_offsets[m] + members[m]->T;
+        if (m + 1 < M && !local[m].empty() && std::abs(t - end) <= eps &&
+            std::abs(time_offsets[m] + local[m].back() - t) <= eps) {
+            m++;
+        }
+        local[m].push_back(std::min(std::max(t - time_offsets[m], 0.0), members[m]->T));
+    }
+    std::vector<std::shared_ptr<Trajectories>> moved(M);
+    for (size_t k = 0; k < M; k++) {
+        if (local[k].empty()) {
+            return nullptr;
+        }
+        moved[k] = members[k]->on_grid(
+            Eigen::Map<const VecX>(local[k].data(), static_cast<Eigen::Index>(local[k].size())));
+        if (!moved[k]) {
+            return nullptr;
+        }
+    }
+    return std::make_shared<TrajectoryGroup>(moved);
 }
 
 void TrajectoryGroup::compute_grid(const VecX& z, bool compute_derivatives, bool compute_hessian) {

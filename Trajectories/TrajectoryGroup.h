@@ -21,6 +21,10 @@ class TrajectoryGroup : public Trajectories {
     explicit TrajectoryGroup(const std::vector<std::shared_ptr<Trajectories>>& members);
 
     std::string name() const override { return "TrajectoryGroup"; }
+    /// tspan non-decreasing within [0, sum T_m]: each instant goes to the member whose span holds
+    /// it (a time repeated where two members meet: one to each, as in the group's own grid);
+    /// nullptr when a member would get no instant or cannot move.
+    std::shared_ptr<Trajectories> on_grid(const VecX& tspan) const override;
     bool hessian_is_zero() const override;
     std::vector<int> joint_dependencies(int j) const override;
 

@@ -50,6 +50,10 @@ if(RAPTOR_BUILD_TESTS)
     set_tests_properties(example_python_${example} PROPERTIES ENVIRONMENT
       "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};RAPTOR_ROBOTS=${RAPTOR_ROBOTS_DIR}")
   endforeach()
+  # Composed imperatively, it is still verified between its instances and repaired (the
+  # 16-instance optimum fails between them).
+  set_tests_properties(example_python_plan_kinova_box PROPERTIES
+    PASS_REGULAR_EXPRESSION "fine grid \\(1000 samples\\): clean, [1-9][0-9]* repair rounds")
 endif()
 
 # cmake --install puts the module where the PYTHONPATH line of python/README.md finds it, and it

@@ -80,6 +80,7 @@ foreach(constraint_test KinematicsConstraints CollisionAvoidance TrajectoryTermi
 endforeach()
 raptor_add_test(KinovaCollisionSpheres)
 raptor_add_test(KinovaData)
+raptor_add_test(Regrid)
 target_link_libraries(test_KinovaData PRIVATE kinova_trajectory_problem yaml-cpp)
 raptor_add_test(CollisionGeometry)
 raptor_add_test(Costs)

@@ -13,6 +13,8 @@
 #include "KinovaTrajectoryOptimizer.h"
 #include "TrajectoryReport.h"
 
+#include <limits>
+
 using namespace RAPTOR;
 
 namespace {
@@ -57,7 +59,8 @@ class UniformGridsOnly : public Kinova::TrajectoryOptimizer {
     VecX first_grid;
 };
 
-/// Without build_on_grid: nothing can be verified.
+/// Composed as the seed's coding manual teaches (set the trajectory, add blocks), without
+/// build_on_grid: the library rebuilds it on other grids (Optimizer::build_on_grid's default).
 class NoGrid : public Optimizer {
   public:
     NoGrid() {
@@ -67,6 +70,59 @@ class NoGrid : public Optimizer {
         add_cost(std::make_shared<TargetConfiguration>(traj, VecX::Constant(1, 0.5),
                                                        std::vector<int>{4}));
     }
+};
+
+/// The Kinova example problem, rebuilt on other grids by the library instead of by its own
+/// build_on_grid (which calls set_parameters again).
+class LibraryRebuild : public Kinova::TrajectoryOptimizer {
+  public:
+    bool build_on_grid(const VecX& tspan) override { return Optimizer::build_on_grid(tspan); }
+};
+
+/// A user block without on_grid: lower <= z(0) (a bound on the first coefficient).
+class FirstCoefficientAbove : public Constraints {
+  public:
+    FirstCoefficientAbove(int varLength, double lower)
+        : Constraints("FirstCoefficientAbove", 1, varLength), lower_(lower) {
+        declare_row(0, {0});
+        finish_pattern();
+    }
+
+  protected:
+    void evaluate(const VecX& z, bool compute_derivatives, bool) override {
+        g(0) = z(0);
+        if (compute_derivatives) {
+            pg_pz(0, 0) = 1.0;
+        }
+    }
+    void fill_bounds() override {
+        g_lb = VecX::Constant(1, lower_);
+        g_ub = VecX::Constant(1, std::numeric_limits<double>::infinity());
+    }
+
+  private:
+    double lower_;
+};
+
+/// Takes its own first grid and the fine check's, and on every refined grid builds a problem
+/// with two contradicting rows (z(0) = 10 and z(0) <= -9): every re-solve fails, so solve()
+/// must return the first round's solution.
+class FailingResolves : public Kinova::TrajectoryOptimizer {
+  public:
+    bool build_on_grid(const VecX& tspan) override {
+        Kinova::TrajectoryOptimizer::build_on_grid(tspan);
+        if (tspan.size() != first_grid_size && tspan.size() != 1000) {
+            MatX A = MatX::Zero(1, traj->varLength);
+            A(0, 0) = 1.0;
+            add_constraint(std::make_shared<LinearConstraints>(A, VecX::Constant(1, 10.0),
+                                                               VecX::Constant(1, 10.0), "Ten"));
+            add_constraint(std::make_shared<LinearConstraints>(
+                A, VecX::Constant(1, -std::numeric_limits<double>::infinity()),
+                VecX::Constant(1, -9.0), "BelowMinusNine"));
+        }
+        return true;
+    }
+    Eigen::Index first_grid_size = 0;
 };
 
 }  // namespace
@@ -146,12 +202,99 @@ BOOST_AUTO_TEST_CASE(where_the_grid_cannot_grow_the_bounds_are_tightened) {
     BOOST_TEST(independent_ok(independent_check(*problem)));
 }
 
-BOOST_AUTO_TEST_CASE(a_problem_without_build_on_grid_is_not_verified) {
+BOOST_AUTO_TEST_CASE(a_problem_without_build_on_grid_is_verified_by_the_library) {
     Ipopt::SmartPtr<NoGrid> problem = new NoGrid();
     BOOST_TEST(problem->solve(quiet()) == Ipopt::Solve_Succeeded);
-    BOOST_TEST(!problem->fine_grid.checked);
-    BOOST_TEST(problem->fine_grid.not_checked.find("build_on_grid") != std::string::npos);
-    BOOST_TEST(problem->repair_rounds == 0);
+    BOOST_TEST(problem->fine_grid.checked, problem->fine_grid.not_checked);
+    BOOST_TEST(problem->fine_grid.ok);
+    BOOST_TEST(problem->fine_grid.samples == 1000);
+    BOOST_TEST(problem->fine_grid.unverified.empty());
+    BOOST_TEST(problem->unverified_summary().empty());
+}
+
+BOOST_AUTO_TEST_CASE(the_library_rebuild_repairs_as_the_problems_own_builder_does) {
+    // N = 8 goes 8 cm into the wall between the instances; rebuilt by the library (every block's
+    // on_grid) the repair follows the same rounds to the same solution as with the example's own
+    // build_on_grid, and the independent check agrees.
+    Ipopt::SmartPtr<Kinova::TrajectoryOptimizer> own = new Kinova::TrajectoryOptimizer();
+    own->set_parameters(test::kinova(), polynomial_task(8));
+    Ipopt::SmartPtr<LibraryRebuild> library = new LibraryRebuild();
+    library->set_parameters(test::kinova(), polynomial_task(8));
+    BOOST_TEST(own->solve(quiet()) == Ipopt::Solve_Succeeded);
+    BOOST_TEST(library->solve(quiet()) == Ipopt::Solve_Succeeded);
+    BOOST_TEST(library->repair_rounds >= 1);
+    BOOST_TEST(library->repair_rounds == own->repair_rounds);
+    BOOST_TEST(library->final_grid_size == own->final_grid_size);
+    BOOST_TEST(library->fine_grid.checked);
+    BOOST_TEST(library->fine_grid.ok);
+    BOOST_TEST(library->fine_grid.unverified.empty());
+    BOOST_TEST((library->solution - own->solution).cwiseAbs().maxCoeff() < 1e-10);
+    BOOST_TEST(independent_ok(independent_check(*library)));
+    // The first solve did violate between the instances: verified on its own, it fails.
+    Ipopt::SmartPtr<LibraryRebuild> unrepaired = new LibraryRebuild();
+    unrepaired->set_parameters(test::kinova(), polynomial_task(8));
+    RepairSettings off;
+    off.enabled = false;
+    BOOST_TEST(unrepaired->solve(quiet(), off) == Ipopt::Solve_Succeeded);
+    const std::shared_ptr<Constraints> collision = unrepaired->constraints[3];
+    const FineGridVerdict verdict =
+        unrepaired->verify_on_fine_grid(unrepaired->solution, RepairSettings());
+    BOOST_TEST(verdict.checked);
+    BOOST_TEST(!verdict.ok);
+    BOOST_TEST(verdict.block_worst[3] > 0.05);  // CollisionAvoidance
+    // Verified from the problem's own blocks: the same objects are back afterwards.
+    BOOST_TEST(unrepaired->constraints[3] == collision);
+    BOOST_TEST(unrepaired->traj->N == 8);
+}
+
+BOOST_AUTO_TEST_CASE(a_user_block_without_on_grid_is_named_and_the_rest_is_verified) {
+    // The N = 8 collision again, with a user block that has no on_grid: the rest is verified and
+    // repaired, the user block is kept as it is (the same object) and named.
+    Ipopt::SmartPtr<LibraryRebuild> problem = new LibraryRebuild();
+    problem->set_parameters(test::kinova(), polynomial_task(8));
+    auto user = std::make_shared<FirstCoefficientAbove>(problem->traj->varLength, -10.0);
+    problem->add_constraint(user);
+    BOOST_TEST(problem->solve(quiet()) == Ipopt::Solve_Succeeded);
+    BOOST_TEST(problem->fine_grid.checked);
+    BOOST_TEST(problem->fine_grid.ok);
+    BOOST_TEST(problem->repair_rounds >= 1);
+    BOOST_TEST(problem->fine_grid.unverified == std::vector<std::string>{"FirstCoefficientAbove"});
+    BOOST_TEST(problem->constraints.back() == std::shared_ptr<Constraints>(user));
+    BOOST_TEST(problem->unverified_summary().find("FirstCoefficientAbove") != std::string::npos);
+    BOOST_TEST(independent_ok(independent_check(*problem)));
+}
+
+BOOST_AUTO_TEST_CASE(a_repair_never_returns_something_worse_than_it_started_with) {
+    // Round 0 converges but collides between the instances; every re-solve is infeasible (its
+    // problem holds two contradicting rows). The best candidate is round 0's: it is returned,
+    // on its own grid, with its own verdict and status.
+    Ipopt::SmartPtr<FailingResolves> problem = new FailingResolves();
+    problem->set_parameters(test::kinova(), polynomial_task(8));
+    problem->first_grid_size = problem->traj->tspan.size();
+    Ipopt::SmartPtr<Kinova::TrajectoryOptimizer> first = new Kinova::TrajectoryOptimizer();
+    first->set_parameters(test::kinova(), polynomial_task(8));
+    RepairSettings off;
+    off.enabled = false;
+    BOOST_TEST(first->solve(quiet(), off) == Ipopt::Solve_Succeeded);
+    SolverSettings settings = quiet();
+    settings.integer_options["max_iter"] = 200;
+    const auto status = problem->solve(settings);
+    BOOST_TEST_MESSAGE("rounds " << problem->repair_rounds << ", best " << problem->best_round);
+    BOOST_TEST(problem->repair_rounds >= 1);
+    BOOST_TEST(problem->best_round == 0);
+    BOOST_TEST(status == Ipopt::Solve_Succeeded);
+    BOOST_TEST(problem->solve_status == Ipopt::Solve_Succeeded);
+    BOOST_TEST(problem->traj->N == 8);
+    BOOST_TEST(problem->final_grid_size == 8);
+    BOOST_TEST(problem->constraints.size() == first->constraints.size());  // no Impossible rows
+    BOOST_TEST((problem->solution - first->solution).cwiseAbs().maxCoeff() < 1e-10);
+    BOOST_TEST(problem->fine_grid.checked);
+    BOOST_TEST(!problem->fine_grid.ok);                    // round 0's verdict, honestly
+    BOOST_TEST(problem->fine_grid.block_worst[3] > 0.05);  // CollisionAvoidance
+    BOOST_TEST(problem->ifFeasible);
+    for (const auto& block : problem->constraints) {
+        BOOST_TEST(block->max_violation() <= problem->feasibility_tolerance, block->name);
+    }
 }
 
 BOOST_AUTO_TEST_CASE(solve_needs_a_problem_held_by_a_smart_pointer) {

@@ -4,12 +4,16 @@
 // every evaluation, not only the first.
 #define BOOST_TEST_MODULE UserBlocks
 #include <boost/test/unit_test.hpp>
+#include <limits>
 #include <random>
 
 #include "ConstraintChecks.h"
 #include "CostChecks.h"
 #include "OptimizerChecks.h"
 #include "Polynomial.h"
+#include "Regrid.h"
+#include "TargetConfiguration.h"
+#include "TrajectoryTerminalConstraints.h"
 
 using namespace RAPTOR;
 
@@ -95,7 +99,103 @@ VecX random_point(int n, unsigned seed) {
     return test::random_state(n, rng, 1.0);
 }
 
+/// A path constraint a user writes on a trajectory: the sum of the joint positions at every
+/// instance stays at most `ceiling`. It joins the fine-grid verification and the repairs through
+/// on_grid (the same block on the counterpart trajectory) and places its rows in time with
+/// row_instance.
+class PositionSumBelow : public Constraints {
+  public:
+    PositionSumBelow(std::shared_ptr<Trajectories> traj_in, double ceiling_in)
+        : Constraints("PositionSumBelow", traj_in->N, traj_in->varLength),
+          traj(std::move(traj_in)),
+          ceiling(ceiling_in) {
+        std::vector<int> columns;
+        for (int j = 0; j < traj->Nact; j++) {
+            for (int c : traj->joint_dependencies(j)) {
+                columns.push_back(c);
+            }
+        }
+        for (int k = 0; k < m; k++) {
+            declare_row(k, columns);
+        }
+        finish_pattern();
+    }
+    std::shared_ptr<Constraints> on_grid(Regrid& grid) const override {
+        std::shared_ptr<Trajectories> moved = grid.trajectory(traj);
+        return moved ? std::make_shared<PositionSumBelow>(moved, ceiling) : nullptr;
+    }
+    int row_instance(int k) const override { return k; }
+
+    std::shared_ptr<Trajectories> traj;
+    double ceiling;
+
+  protected:
+    void evaluate(const VecX& z, bool compute_derivatives, bool compute_hessian) override {
+        traj->compute(z, compute_derivatives, compute_hessian);
+        for (int i = 0; i < m; i++) {
+            g(i) = traj->q(i).sum();
+            if (compute_derivatives) {
+                pg_pz.row(i) += traj->pq_pz(i).colwise().sum();  // added into: zeroed before
+            }
+        }
+    }
+    void fill_bounds() override {
+        g_lb = VecX::Constant(m, -std::numeric_limits<double>::infinity());
+        g_ub = VecX::Constant(m, ceiling);
+    }
+};
+
+/// Two joints from rest at 0, pulled towards 2 at the interior instances, under the user's
+/// ceiling: at the instances the sum sits at the ceiling, between them it bulges over it.
+class BulgingProblem : public Optimizer {
+  public:
+    BulgingProblem() {
+        traj = std::make_shared<Polynomial>(1.0, 4, 2, Uniform, 5);
+        user = std::make_shared<PositionSumBelow>(traj, 1.0);
+        add_constraint(user);
+        add_constraint(std::make_shared<TrajectoryInitialConstraints>(
+            traj, VecX::Zero(2), VecX::Zero(2), VecX::Zero(2)));
+        add_cost(std::make_shared<TargetConfiguration>(traj, VecX::Constant(2, 2.0),
+                                                       std::vector<int>{1, 2, 3}));
+    }
+    std::shared_ptr<PositionSumBelow> user;
+};
+
 }  // namespace
+
+BOOST_AUTO_TEST_CASE(a_user_block_with_on_grid_is_verified_and_repaired) {
+    SolverSettings quiet;
+    quiet.quiet = true;
+    RepairSettings off;
+    off.enabled = false;
+    Ipopt::SmartPtr<BulgingProblem> first = new BulgingProblem();
+    BOOST_TEST(first->solve(quiet, off) == Ipopt::Solve_Succeeded);
+    const FineGridVerdict between = first->verify_on_fine_grid(first->solution, RepairSettings());
+    BOOST_TEST(between.checked);
+    BOOST_TEST(!between.ok);
+    BOOST_TEST(between.worst_block == "PositionSumBelow");
+    BOOST_TEST(between.unverified.empty());
+    BOOST_TEST(first->constraints[0] == std::shared_ptr<Constraints>(first->user));  // back
+
+    Ipopt::SmartPtr<BulgingProblem> repaired = new BulgingProblem();
+    RepairSettings repair;
+    repair.max_rounds = 10;
+    BOOST_TEST(repaired->solve(quiet, repair) == Ipopt::Solve_Succeeded);
+    BOOST_TEST_MESSAGE("user block: " << repaired->repair_rounds << " rounds, grid "
+                                      << repaired->final_grid_size);
+    BOOST_TEST(repaired->fine_grid.checked);
+    BOOST_TEST(repaired->fine_grid.ok);
+    BOOST_TEST(repaired->repair_rounds >= 1);
+    // Independently, on the verification's claim (1000 uniform samples; between them a sample
+    // check cannot speak: that is certification's job): the sum at the returned solution.
+    Polynomial fine(1.0, 1000, 2, Uniform, 5);
+    fine.compute(repaired->solution, false);
+    double worst = -1e9;
+    for (int i = 0; i < fine.N; i++) {
+        worst = std::max(worst, fine.q(i).sum());
+    }
+    BOOST_TEST(worst <= 1.0 + 1e-6);
+}
 
 BOOST_AUTO_TEST_CASE(a_block_that_adds_into_its_derivatives_is_right_at_every_evaluation) {
     SumOfTermsConstraint block(6);

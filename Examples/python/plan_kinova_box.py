@@ -19,6 +19,8 @@ problem.add_cost(raptor.MinimizeJerk(traj), 1e-4)
 problem.initial_guess = np.zeros(traj.varLength)
 result = problem.solve()
 print(f"{result.status}: {result.iterations} iterations, objective {result.objective:.6g}, worst violation {result.max_violation:.2g}")
+check = result.fine_grid  # every solve is verified on 1000 samples and repaired where it fails
+print(f"fine grid ({check.samples} samples): {'clean' if check.ok else 'VIOLATED'}, {result.repair_rounds} repair rounds, {result.grid_size} instances")
 traj.compute(result.solution, False)
 dynamics.compute(result.solution, False)
 try:
@@ -30,4 +32,4 @@ try:
     plt.savefig(sys.argv[1] if len(sys.argv) > 1 else "kinova_torques.png")
 except ImportError:
     print("matplotlib is not installed: no plot (apt-get install python3-matplotlib)")
-sys.exit(0 if result.success else 1)
+sys.exit(0 if result.success and check.ok else 1)

@@ -7,6 +7,7 @@ GIL. Errors in the input raise raptor.RaptorError (a ValueError) with RAPTOR's m
 import json
 import os
 import types
+import warnings
 
 import numpy as np
 
@@ -84,6 +85,16 @@ class Constraint:
     pattern lists the Jacobian's (row, column) nonzeros (dense when None). It is evaluated
     through the same Optimizer as the C++ blocks, one Python call per evaluation (slower than
     C++). An exception raised inside stops the solve and solve() raises it.
+
+    To be verified between the instances (Problem.solve checks every solution on a fine grid and
+    repairs it), define on_grid(self, grid) -> a new block of the same rows on grid.tspan (a
+    raptor.Regrid: grid.trajectory(t) and grid.dynamics(d) give the counterparts of the
+    trajectories and dynamics the block uses, shared with the other blocks; grid.instance(t, i)
+    maps an instance). Without it the block is left out of that check and named in
+    result.fine_grid.unverified (with a RuntimeWarning); repairs keep it as it is. For the
+    repair to know where a failing row lies in time, define row_instance(self, k) -> the
+    instance (index into the trajectory's tspan) row k samples (-1: none); row_description(self,
+    k) -> str names it in reports.
     """
 
     def __init__(self, name, m, varLength, pattern=None):
@@ -99,7 +110,8 @@ class Constraint:
 
 class Cost:
     """A cost term written in Python: value(z) -> float, gradient(z) -> (L,),
-    hessian(z) -> (L, L). Same rules as Constraint."""
+    hessian(z) -> (L, L). Same rules as Constraint; on_grid(self, grid) is optional (a repair
+    keeps a cost without it as it is: a cost is a function of z on any grid)."""
 
     def __init__(self, name, varLength):
         self.name = name
@@ -115,9 +127,12 @@ class Problem:
     """A trajectory optimization problem composed of blocks.
 
     Either imperatively (set_trajectory, add_constraint, add_cost, initial_guess, z_lower,
-    z_upper), or with build(problem, tspan), a function that does those on a grid of instants:
-    then solve() also verifies the solution on a fine grid and repairs it (re-solves with
-    instances added where rows fail between instances), as the C++ examples do.
+    z_upper), or with build(problem, tspan), a function that does those on a grid of instants.
+    Either way solve() verifies the solution on a fine grid and repairs it (re-solves with
+    instances added where rows fail between instances): imperatively, the library rebuilds the
+    blocks on the other grids itself (every raptor class can; a Python block that defines
+    on_grid joins); with build, build is called for each grid instead. What could not be
+    checked is in result.fine_grid.unverified and raises a RuntimeWarning.
     """
 
     def __init__(self, build=None, tspan=None):
@@ -162,12 +177,20 @@ class Problem:
         objective, iterations, solve_time, max_violation (and its block and row), feasible,
         blocks (per-block worst violation), fine_grid (the verification's verdict) and more.
         The GIL is released while Ipopt runs."""
-        return self._problem.solve(dict(ipopt_options or {}), quiet, repair, repair_rounds,
-                                   samples)
+        result = self._problem.solve(dict(ipopt_options or {}), quiet, repair, repair_rounds,
+                                     samples)
+        _warn_unverified(result)
+        return result
 
     def verify_on_fine_grid(self, z, samples=1000):
         """Every block evaluated at z on `samples` uniform instants (needs build)."""
         return self._problem.verify_on_fine_grid(z, samples)
+
+
+def _warn_unverified(result):
+    """A RuntimeWarning when something was left unverified between the instances."""
+    if result.unverified:
+        warnings.warn(f"raptor: {result.unverified}", RuntimeWarning, stacklevel=3)
 
 
 def plan(task, instances=0, duration=0.0, quiet=True, ipopt_options=None, repair=True,
@@ -179,9 +202,12 @@ def plan(task, instances=0, duration=0.0, quiet=True, ipopt_options=None, repair
     if isinstance(task, dict):
         # Sent as YAML flow text (JSON-like, with .inf / .nan, which JSON lacks); relative paths
         # are relative to the working directory.
-        return _plan_text(_to_yaml(task, "task"), os.path.join(os.getcwd(), "<dict>"),
-                          instances, duration, quiet, options, repair, samples)
-    return _plan_file(os.fspath(task), instances, duration, quiet, options, repair, samples)
+        result = _plan_text(_to_yaml(task, "task"), os.path.join(os.getcwd(), "<dict>"),
+                            instances, duration, quiet, options, repair, samples)
+    else:
+        result = _plan_file(os.fspath(task), instances, duration, quiet, options, repair, samples)
+    _warn_unverified(result)
+    return result
 
 
 def _to_yaml(value, where):

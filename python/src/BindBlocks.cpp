@@ -54,7 +54,72 @@ void check_shape(const std::string& who, const char* what, Eigen::Index rows, Ei
     }
 }
 
+/// A Python block's on_grid(grid): the block it returns (a raptor.Constraint / raptor.Cost, whose
+/// Python object the new C++ block then owns, or a C++ block), nullptr without the method or for
+/// None. The GIL is taken: the solve runs without it.
+template <typename Block, typename PythonBlock>
+std::shared_ptr<Block> python_on_grid(py::handle self, Regrid& grid) {
+    py::gil_scoped_acquire gil;
+    try {
+        if (!py::hasattr(self, "on_grid")) {
+            return nullptr;
+        }
+        py::object fresh =
+            self.attr("on_grid")(py::cast(&grid, py::return_value_policy::reference));
+        if (fresh.is_none()) {
+            return nullptr;
+        }
+        const bool written_in_python = py::hasattr(fresh, "_block");
+        std::shared_ptr<Block> block = (written_in_python ? fresh.attr("_block") : fresh)
+                                           .template cast<std::shared_ptr<Block>>();
+        if (auto* python_block = dynamic_cast<PythonBlock*>(block.get())) {
+            // The C++ block now owns its Python object (released with the GIL held); the
+            // object's own reference to the block goes, so that the two make no cycle.
+            python_block->owner =
+                std::shared_ptr<py::object>(new py::object(std::move(fresh)), [](py::object* o) {
+                    py::gil_scoped_acquire again;
+                    delete o;
+                });
+            if (written_in_python) {
+                py::delattr(*python_block->owner, "_block");
+            }
+        }
+        return block;
+    } catch (...) {
+        record_python_error();
+        throw;
+    }
+}
+
 }  // namespace
+
+std::shared_ptr<Constraints> PythonConstraint::on_grid(Regrid& grid) const {
+    return python_on_grid<Constraints, PythonConstraint>(self_, grid);
+}
+
+int PythonConstraint::row_instance(int k) const {
+    {
+        py::gil_scoped_acquire gil;
+        if (!py::hasattr(self_, "row_instance")) {
+            return Constraints::row_instance(k);
+        }
+    }
+    return call_python<int>(self_, "row_instance", k);
+}
+
+std::string PythonConstraint::row_description(int k) const {
+    {
+        py::gil_scoped_acquire gil;
+        if (!py::hasattr(self_, "row_description")) {
+            return Constraints::row_description(k);
+        }
+    }
+    return call_python<std::string>(self_, "row_description", k);
+}
+
+std::shared_ptr<Costs> PythonCost::on_grid(Regrid& grid) const {
+    return python_on_grid<Costs, PythonCost>(self_, grid);
+}
 
 PythonConstraint::PythonConstraint(py::handle self, std::string name, int m, int varLength,
                                    const std::vector<std::pair<int, int>>& pattern)
@@ -258,6 +323,18 @@ void bind_blocks(py::module_& m) {
         py::arg("model"), py::arg("radius"), py::arg("spacing"));
 
     // Constraint blocks.
+    py::class_<Regrid>(m, "Regrid",
+                       "A change of time grid, given to a block's on_grid(grid) during a solve's "
+                       "fine-grid check and repairs (valid during that call only)")
+        .def_property_readonly("tspan", &Regrid::tspan, "the new instants")
+        .def("trajectory", &Regrid::trajectory, py::arg("old"),
+             "the counterpart of a trajectory on the new instants (shared by all blocks)")
+        .def("dynamics", &Regrid::dynamics, py::arg("old"),
+             "the counterpart of an InverseDynamics (shared by all blocks)")
+        .def("instance", &Regrid::instance, py::arg("old"), py::arg("i"),
+             "where old's instance i lies in the new grid (same time), or -1")
+        .def("instances", &Regrid::instances, py::arg("old"), py::arg("indices"));
+
     py::class_<Constraints, std::shared_ptr<Constraints>>(m, "Constraints",
                                                           "A block of rows g_lb <= g(z) <= g_ub")
         .def_readonly("name", &Constraints::name)

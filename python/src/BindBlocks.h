@@ -26,6 +26,16 @@ class PythonConstraint : public Constraints {
     PythonConstraint(py::handle self, std::string name, int m, int varLength,
                      const std::vector<std::pair<int, int>>& pattern);
     void weighted_hessian(const VecX& z, const VecX& lambda, MatX& H) override;
+    /// The Python object's on_grid(grid) (a raptor.Regrid, valid during the call) when it has
+    /// one: a new raptor.Constraint or a C++ block; None or no method: nullptr (not verified).
+    std::shared_ptr<Constraints> on_grid(Regrid& grid) const override;
+    /// The Python object's row_instance(k) / row_description(k) when it has them (where the
+    /// fine-grid check places a failing row in time, what it says of it), else the base's.
+    int row_instance(int k) const override;
+    std::string row_description(int k) const override;
+
+    /// Owns the Python object of a block made by on_grid (nobody else does).
+    std::shared_ptr<py::object> owner;
 
   protected:
     void evaluate(const VecX& z, bool compute_derivatives, bool compute_hessian) override;
@@ -39,6 +49,10 @@ class PythonConstraint : public Constraints {
 class PythonCost : public Costs {
   public:
     PythonCost(py::handle self, std::string name, int varLength);
+    /// As PythonConstraint::on_grid (a repair keeps the cost as it is without it).
+    std::shared_ptr<Costs> on_grid(Regrid& grid) const override;
+
+    std::shared_ptr<py::object> owner;
 
   protected:
     void evaluate(const VecX& z, bool compute_derivatives, bool compute_hessian) override;

@@ -13,7 +13,8 @@ class PythonProblem : public Optimizer {
   public:
     bool build_on_grid(const VecX& tspan) override {
         if (!builder_) {
-            return false;
+            // Composed imperatively: the library rebuilds the blocks (their on_grid hooks).
+            return Optimizer::build_on_grid(tspan);
         }
         py::gil_scoped_acquire gil;
         try {
@@ -46,6 +47,7 @@ py::object verdict(const FineGridVerdict& v) {
     out["worst_where"] = v.worst_where;
     out["worst_time"] = v.worst_time;
     out["block_worst"] = v.block_worst;
+    out["unverified"] = v.unverified;
     return name_space(out);
 }
 
@@ -73,6 +75,8 @@ py::object solve_result(Optimizer& p, Ipopt::ApplicationReturnStatus status) {
     out["solve_time"] = p.solve_time;
     out["solve_time_all_rounds"] = p.solve_time_all_rounds;
     out["repair_rounds"] = p.repair_rounds;
+    out["best_round"] = p.best_round;
+    out["unverified"] = p.unverified_summary();
     out["grid_size"] = p.final_grid_size;
     out["max_violation"] = p.max_violation;
     out["max_violation_block"] = p.max_violation_block;
@@ -121,6 +125,7 @@ SolverSettings solver_settings(const py::dict& options, bool quiet) {
 
 RepairSettings repair_settings(bool repair, int max_rounds, int samples) {
     RepairSettings r;
+    r.warn_unverified = false;  // raptor.Problem.solve raises a RuntimeWarning instead
     r.enabled = repair;
     r.max_rounds = max_rounds;
     r.samples = samples;

@@ -53,6 +53,8 @@ void bind_trajectories(py::module_& m) {
         .def_property_readonly("hessian_is_zero", &Trajectories::hessian_is_zero)
         .def_property_readonly("duration_index", &Trajectories::duration_index)
         .def("joint_dependencies", &Trajectories::joint_dependencies, py::arg("joint"))
+        .def("on_grid", &Trajectories::on_grid, py::arg("tspan"),
+             "the same trajectory on other instants of its span (None when it cannot)")
         .def(
             "compute",
             [](Trajectories& t, py::handle z, bool derivatives, bool hessian) {
