@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "AccelerationLimits.h"
 #include "ArmourBezierCurves.h"
 #include "JointLimits.h"
 #include "KinematicsConstraints.h"
@@ -83,6 +84,7 @@ FineGridLimits fine_grid_limits(const PlannerTask& task) {
     limits.q_lower = task.position_lower;
     limits.q_upper = task.position_upper;
     limits.velocity = task.velocity_limit;
+    limits.acceleration = task.acceleration_limit;
     limits.torque = task.torque_limit;
     limits.spheres = task.spheres;
     limits.boxes = task.boxes;
@@ -125,6 +127,10 @@ void Planner::set_parameters(const PlannerTask& task_in) {
                                                  model->joint_names()));
     add_constraint(std::make_shared<VelocityLimits>(traj, -task.velocity_limit, task.velocity_limit,
                                                     model->joint_names()));
+    if (task.acceleration_limit.size() > 0) {
+        add_constraint(std::make_shared<AccelerationLimits>(
+            traj, -task.acceleration_limit, task.acceleration_limit, model->joint_names()));
+    }
     add_constraint(std::make_shared<TorqueLimits>(dynamics, task.torque_limit));
     if (!task.boxes.empty() || !task.sphere_obstacles.empty()) {
         collision = std::make_shared<CollisionAvoidance>(model, traj, task.spheres, task.boxes,

@@ -19,7 +19,8 @@ namespace planner {
 ///  - polynomial with duration: free: the same on TimeScaled(Polynomial on [0, 1]), T bounded by
 ///    duration_bounds, cost T + effort_weight * integral |tau|^2 dt (MinimizeDurationAndEffort).
 /// Always: joint position, velocity and torque limits, and collision avoidance of the task's
-/// spheres against its obstacles with its safety margin.
+/// spheres against its obstacles with its safety margin; acceleration limits when the task has
+/// them (by default with a free duration, where the robot's are known).
 class Planner : public Optimizer {
   public:
     void set_parameters(const PlannerTask& task);

@@ -126,6 +126,55 @@ class Reader {
 
 }  // namespace
 
+VecX known_acceleration_limits(const std::string& urdf, const Model& model, std::string& source) {
+    namespace fs = std::filesystem;
+    const fs::path path(urdf);
+    const std::string stem = path.stem().string();
+    std::vector<fs::path> candidates = {path.parent_path() / (stem + "_planning.json")};
+    if (stem.find('_') != std::string::npos) {
+        candidates.push_back(path.parent_path() /
+                             (stem.substr(0, stem.find('_')) + "_planning.json"));
+    }
+    source = candidates.front().string();
+    for (const fs::path& file : candidates) {
+        std::error_code error;
+        if (!fs::is_regular_file(file, error)) {
+            continue;
+        }
+        YAML::Node data;
+        try {
+            data = YAML::LoadFile(file.string());
+        } catch (const YAML::Exception& e) {
+            throw RaptorError(file.string() + ": not valid JSON: " + e.what());
+        }
+        const YAML::Node names = data["joint_names"];
+        YAML::Node values;
+        for (const char* section : {"user_guide_limits", "datasheet_limits"}) {
+            if (data[section] && data[section]["acceleration"]) {
+                values = data[section]["acceleration"];
+            }
+        }
+        if (!names || !values || !names.IsSequence() || !values.IsSequence() ||
+            names.size() != values.size()) {
+            throw RaptorError(file.string() +
+                              ": expected joint_names and an acceleration list of the same length");
+        }
+        const double inf = std::numeric_limits<double>::infinity();
+        VecX limits = VecX::Constant(model.nv(), inf);
+        for (size_t k = 0; k < names.size(); k++) {
+            const std::string name = names[k].as<std::string>();
+            for (int j = 0; j < model.nv(); j++) {
+                if (model.joint_names()[j] == name) {
+                    limits(j) = values[k].as<double>();
+                }
+            }
+        }
+        source = file.string();
+        return (limits.array() < inf).any() ? limits : VecX();
+    }
+    return VecX();
+}
+
 std::vector<CollisionSphere> automatic_spheres(const Model& model, double radius, double spacing) {
     return segment_spheres(model, radius, spacing);
 }
@@ -310,6 +359,37 @@ PlannerTask read_task(const std::string& path, const std::string* text) {
         }
         if (limits["torque"]) {
             task.torque_limit = read.vector(limits["torque"], "limits.torque", n);
+        }
+        if (limits["acceleration"]) {
+            const YAML::Node a = limits["acceleration"];
+            if (a.IsScalar() && a.Scalar() == "none") {
+                task.acceleration_source = "none (the task says so)";
+            } else {
+                task.acceleration_limit = read.vector(a, "limits.acceleration", n, true);
+                task.acceleration_source = "the task file";
+                for (int j = 0; j < n; j++) {
+                    if (!(task.acceleration_limit(j) > 0)) {
+                        read.fail("limits.acceleration[" + std::to_string(j) + "]",
+                                  to_string(task.acceleration_limit(j)) + ", expected > 0");
+                    }
+                }
+            }
+        }
+    }
+    // A free duration rides the limits: without acceleration limits the fastest motion
+    // accelerates far beyond what the motors give. Where the robot's are known (its planning
+    // data beside the URDF), they apply unless the task says otherwise.
+    if (task.free_duration && task.acceleration_source.empty()) {
+        std::string source;
+        task.acceleration_limit = known_acceleration_limits(task.urdf, model, source);
+        if (task.acceleration_limit.size() > 0) {
+            task.acceleration_source = source;
+        } else {
+            task.acceleration_source = "none known";
+            task.warnings.push_back(
+                "no acceleration limits are known for this robot (no " + source +
+                "): the fastest motion is bounded by the velocity and torque limits alone; give "
+                "limits.acceleration");
         }
     }
     for (int j = 0; j < n; j++) {

@@ -36,6 +36,12 @@ struct PlannerTask {
     double position_tolerance = 1e-3, rotation_tolerance = 1e-2;
 
     VecX position_lower, position_upper, velocity_limit, torque_limit;
+    /// limits.acceleration (symmetric; +inf: that joint unbounded): empty for none. With a free
+    /// duration it defaults to the robot's known limits (known_acceleration_limits); a fixed
+    /// duration gets them only from the task file. acceleration_source says where they came
+    /// from ("the task file", the data file's path, "none known", "none (the task says so)").
+    VecX acceleration_limit;
+    std::string acceleration_source;
     std::vector<BoxObstacle> boxes;
     std::vector<SphereObstacle> sphere_obstacles;
     std::vector<CollisionSphere> spheres;
@@ -51,6 +57,14 @@ PlannerTask load_task(const std::string& path);
 /// The same from YAML (or JSON) text; `path` names it in messages and relative paths (the URDF,
 /// package folders) are relative to its folder (the working directory for a bare name).
 PlannerTask load_task_text(const std::string& text, const std::string& path);
+
+/// The acceleration limits (dim nv, +inf where unknown) of a robot whose planning data lie beside
+/// its URDF, `<stem>_planning.json` or, for a variant, `<first word of stem>_planning.json`
+/// (Robots/kinova-gen3/gen3_planning.json, Robots/franka-panda/panda_planning.json): its
+/// joint_names and the acceleration list of user_guide_limits or datasheet_limits, matched to
+/// the model's DOFs by name. Empty when there is no such file or it names none of the DOFs;
+/// source: the file read (or the first one looked for).
+VecX known_acceleration_limits(const std::string& urdf, const Model& model, std::string& source);
 
 /// Spheres along each body's segments: from the body's frame origin to each child joint and to
 /// each frame welded to it, at most `spacing` apart, all of `radius`; a body with no segment gets

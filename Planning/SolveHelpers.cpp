@@ -129,7 +129,7 @@ bool fine_grid_ok(const FineGridReport& report) {
     // Between the optimization's instances the spheres may come closer than the safety margin,
     // but must not touch an obstacle; limits must hold to the solver's tolerance.
     const bool ok = report.position_margin >= -1e-6 && report.velocity_margin >= -1e-6 &&
-                    report.torque_margin >= -1e-6 &&
+                    report.acceleration_margin >= -1e-6 && report.torque_margin >= -1e-6 &&
                     (!std::isfinite(report.min_clearance) || report.min_clearance >= 0.0);
     std::cout << "fine grid: "
               << (ok ? "inside all limits and clear of every obstacle" : "VIOLATED") << "\n";

@@ -17,8 +17,8 @@ FineGridReport evaluate_on_fine_grid(std::shared_ptr<const Model> model,
     const double inf = std::numeric_limits<double>::infinity();
     FineGridReport report;
     report.samples = fine->N;
-    report.position_margin = report.velocity_margin = report.torque_margin = report.min_clearance =
-        inf;
+    report.position_margin = report.velocity_margin = report.acceleration_margin =
+        report.torque_margin = report.min_clearance = inf;
     fine->compute(z, false, false);
     Rnea rnea(model);
     std::vector<std::unique_ptr<FrameKinematics>> centers;
@@ -59,6 +59,11 @@ FineGridReport evaluate_on_fine_grid(std::shared_ptr<const Model> model,
                 limits.velocity(j) - std::abs(v(j)) < report.velocity_margin) {
                 report.velocity_margin = limits.velocity(j) - std::abs(v(j));
                 report.velocity_where = at(i, j);
+            }
+            if (limits.acceleration.size() > 0 && std::isfinite(limits.acceleration(j)) &&
+                limits.acceleration(j) - std::abs(a(j)) < report.acceleration_margin) {
+                report.acceleration_margin = limits.acceleration(j) - std::abs(a(j));
+                report.acceleration_where = at(i, j);
             }
             if (limits.torque.size() > 0 &&
                 limits.torque(j) - std::abs(rnea.tau(j)) < report.torque_margin) {
@@ -106,6 +111,10 @@ void print_fine_grid_report(const FineGridReport& r) {
     if (std::isfinite(r.velocity_margin)) {
         std::cout << "  velocity margin   " << r.velocity_margin << " rad/s (" << r.velocity_where
                   << ")\n";
+    }
+    if (std::isfinite(r.acceleration_margin)) {
+        std::cout << "  acceleration margin " << r.acceleration_margin << " rad/s^2 ("
+                  << r.acceleration_where << ")\n";
     }
     if (std::isfinite(r.torque_margin)) {
         std::cout << "  torque margin     " << r.torque_margin << " N m (" << r.torque_where

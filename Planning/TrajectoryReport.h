@@ -16,7 +16,9 @@
 namespace RAPTOR {
 
 struct FineGridLimits {
-    VecX q_lower, q_upper, velocity, torque;  // velocity and torque symmetric; empty: not checked
+    /// velocity, acceleration and torque symmetric; empty: not checked (infinite entries: that
+    /// joint not checked).
+    VecX q_lower, q_upper, velocity, acceleration, torque;
     std::vector<CollisionSphere> spheres;
     std::vector<BoxObstacle> boxes;
     std::vector<SphereObstacle> sphere_obstacles;
@@ -26,9 +28,10 @@ struct FineGridLimits {
 /// limit is exceeded by that much) and the smallest sphere-obstacle clearance.
 struct FineGridReport {
     int samples = 0;
-    double position_margin = 0.0, velocity_margin = 0.0, torque_margin = 0.0;
+    double position_margin = 0.0, velocity_margin = 0.0, acceleration_margin = 0.0,
+           torque_margin = 0.0;
     double min_clearance = 0.0;
-    std::string position_where, velocity_where, torque_where, clearance_where;
+    std::string position_where, velocity_where, acceleration_where, torque_where, clearance_where;
 };
 
 /// Evaluates `fine` (the same trajectory class on a fine uniform grid) at z, with torques from

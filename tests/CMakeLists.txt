@@ -188,6 +188,7 @@ foreach(case "missing_goal:missing_goal.yaml: goal: missing" "unknown_frame:robo
         "bad_obstacle:obstacles.0..box.half_sizes: missing" "bad_trajectory_type:trajectory.type: 'spline'"
         "goal_not_a_map:goal: expected a map" "bad_instances:trajectory.instances: 1e.300, expected a whole number"
         "free_duration_armour:trajectory.duration: free needs type: polynomial"
+        "bad_acceleration:limits.acceleration.2.: 0, expected > 0"
         "bad_duration_bounds:trajectory.duration_bounds: expected .lo, hi. with 0 < lo < hi, got .2, 0.5."
         "unknown_locked_joint:robot.locked_joints: .*panda_mimic.urdf: locked_joints: unknown joint 'panda_finger_joint3'"
         "locked_mimic_alone:robot.locked_joints: .*panda_mimic.urdf: locked_joints: 'panda_finger_joint2' mimics 'panda_finger_joint1', which is not locked: lock 'panda_finger_joint1' instead")
@@ -265,6 +266,15 @@ set_tests_properties(example_kinova_exciting_trajectory_derivatives PROPERTIES
   PASS_REGULAR_EXPRESSION "No errors detected by derivative checker")
 add_test(NAME example_kinova_identification
   COMMAND kinova_identification --output ${CMAKE_CURRENT_BINARY_DIR}/out_identification)
+# A user's log (here simulated with another payload, 1.5 kg) is not graded against the shipped
+# simulation's 1.2 kg truth: the estimate and its standard errors, exit 0; --truth simulated
+# grades it against what --simulate used.
+set(RAPTOR_OTHER_PAYLOAD ${CMAKE_CURRENT_BINARY_DIR}/out_identification/payload_1.5kg.csv)
+add_test(NAME example_kinova_identification_user_data COMMAND sh -c
+  "mkdir -p '${CMAKE_CURRENT_BINARY_DIR}/out_identification' && $<TARGET_FILE:kinova_identification> --simulate '${RAPTOR_OTHER_PAYLOAD}' --payload-mass 1.5 && $<TARGET_FILE:kinova_identification> --data '${RAPTOR_OTHER_PAYLOAD}' --output '${CMAKE_CURRENT_BINARY_DIR}/out_identification/user' && $<TARGET_FILE:kinova_identification> --data '${RAPTOR_OTHER_PAYLOAD}' --truth simulated --payload-mass 1.5 --output '${CMAKE_CURRENT_BINARY_DIR}/out_identification/user' | grep -E 'true 1.5000|graded'")
+set_tests_properties(example_kinova_identification_user_data PROPERTIES
+  PASS_REGULAR_EXPRESSION "mass   1\\.50[0-9]* kg \\+- [0-9.]+\n.*true 1\\.5000, error 0\\.[0-9]+%.*graded against the simulation's known answer: within"
+  FAIL_REGULAR_EXPRESSION "true 1\\.2000")
 add_test(NAME example_kinova_identification_derivatives
   COMMAND kinova_identification --derivative-test)
 set_tests_properties(example_kinova_identification_derivatives PROPERTIES

@@ -30,6 +30,10 @@ constexpr double ACCELERATION_LIMITS[NUM_JOINTS] = {297.94 * DEG, 297.94 * DEG, 
                                                     572.95 * DEG};
 /// Torque limits (N m): 0.9 times the hard limits, symmetric.
 constexpr double TORQUE_LIMITS[NUM_JOINTS] = {90.0, 90.0, 90.0, 90.0, 45.0, 45.0, 45.0};
+/// Armature (reflected motor inertia, kg m^2): the project's estimate from the gear ratio and
+/// rotor inertia of the large and small actuators, which the identification example's simulated
+/// Gen3 uses. The URDF has no armature: torques computed from it alone leave out a_j * q_dd_j.
+constexpr double ARMATURE_ESTIMATE[NUM_JOINTS] = {0.43, 0.43, 0.43, 0.43, 0.24, 0.24, 0.24};
 
 }  // namespace Kinova
 }  // namespace RAPTOR

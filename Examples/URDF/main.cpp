@@ -73,7 +73,16 @@ int main(int argc, char** argv) {
                   << " s, N = " << t.instances << ", " << problem->traj->varLength << " variables, "
                   << problem->num_constraints() << " constraints, " << t.spheres.size()
                   << " collision spheres, " << t.boxes.size() + t.sphere_obstacles.size()
-                  << " obstacles\n";
+                  << " obstacles\n"
+                  << "limits: positions, velocities, torques"
+                  << (t.acceleration_limit.size() > 0
+                          ? ", accelerations (from " + t.acceleration_source + ")"
+                      : t.acceleration_source.empty() ? ""
+                                                      : "; accelerations: " + t.acceleration_source)
+                  << "; torques include "
+                  << (t.model->armature().cwiseAbs().maxCoeff() > 0.0 ? "the model's armature"
+                                                                      : "no armature")
+                  << "\n";
         if (t.goal_q && problem->collision) {
             print_clearance(*problem->collision, problem->straight_motion(),
                             "straight joint-space motion");

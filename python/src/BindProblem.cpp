@@ -200,6 +200,8 @@ py::object plan(const planner::PlannerTask& task_in, int instances, double durat
     result.attr("joint_names") = task.model->joint_names();
     result.attr("model") = std::make_shared<Model>(*task.model);
     result.attr("warnings") = task.warnings;
+    result.attr("acceleration_limits") = task.acceleration_limit;
+    result.attr("acceleration_source") = task.acceleration_source;
     if (task.free_duration) {
         result.attr("duration") = problem->solution(problem->traj->duration_index());
     } else {

@@ -206,6 +206,40 @@ def test_plan_takes_the_dicts_users_write(gen3):
         raptor.plan(dict(task, goal={"q": object()}))
 
 
+def test_a_free_duration_keeps_the_robots_known_acceleration_limits():
+    # The Gen3's user-guide limits lie beside its URDF (gen3_planning.json): a free-duration task
+    # holds them by default on every sample; with limits.acceleration: none it does not (the
+    # fastest motion then accelerates far beyond them); a robot without such data warns.
+    task = {
+        "robot": {"urdf": "ROBOTS/kinova-gen3/gen3.urdf", "end_effector": "end_effector_link"},
+        "trajectory": {"type": "polynomial", "degree": 7, "duration": "free",
+                       "duration_bounds": [0.1, 5.0], "instances": 16},
+        "start": {"q": [0, 0.8, 0, 1.5, 0, 0.8, 0]}, "goal": {"q": [0.9, 0.8, 0, 1.5, 0, 0.8, 0]},
+        "limits": {"position_lower": raptor.kinova.joint_limits_lower,
+                   "position_upper": raptor.kinova.joint_limits_upper,
+                   "velocity": raptor.kinova.velocity_limits, "torque": raptor.kinova.torque_limits},
+    }
+    limited = raptor.plan(task)
+    assert limited.success and limited.fine_grid.ok
+    assert limited.acceleration_source.endswith("kinova-gen3/gen3_planning.json")
+    np.testing.assert_array_equal(limited.acceleration_limits, raptor.kinova.acceleration_limits)
+    ratio = np.abs(limited.samples.q_dd).max(axis=0) / raptor.kinova.acceleration_limits
+    assert ratio.max() <= 1.0 + 1e-6
+    free = raptor.plan(dict(task, limits=dict(task["limits"], acceleration="none")))
+    assert free.success and free.acceleration_source == "none (the task says so)"
+    assert (np.abs(free.samples.q_dd).max(axis=0) / raptor.kinova.acceleration_limits).max() > 2
+    assert free.duration < limited.duration
+    # A robot whose acceleration limits nobody wrote down: planned without, and told so.
+    unknown = raptor.plan({
+        "robot": {"urdf": os.path.join(SOURCE, "tests", "data", "tree_robot.urdf"),
+                  "end_effector": "tip"},
+        "trajectory": {"type": "polynomial", "duration": "free", "instances": 8},
+        "start": {"q": [0, 0, 0]}, "goal": {"q": [0.3, 0.1, 0.2]},
+        "limits": {"velocity": [1, 1, 1], "torque": [100, 100, 100]}})
+    assert unknown.acceleration_source == "none known" and len(unknown.acceleration_limits) == 0
+    assert any("no acceleration limits are known" in w for w in unknown.warnings)
+
+
 def test_a_json_task_with_infinity_as_json_writes_it():
     # Python's json (and JavaScript) write Infinity / NaN; the planner reads them too.
     import json

@@ -3,11 +3,11 @@
 
 // The fastest collision-free motion of the main scene (KinovaTrajectoryOptimizer.h's default
 // scene: 0.9 rad about the base, past the wall, between floor and ceiling beam), rest to rest,
-// within the user-guide joint position, velocity and torque limits. The duration T is a decision
-// variable: TimeScaled wraps a polynomial built on the normalized span [0, 1]. The initial guess
-// is the collision-free T = 1 s motion of the main example's Polynomial variant (the same
-// polynomial: on [0, 1] its coefficients are the path's), which the solve then speeds up.
-// In a header so that tests/Optimizer.cpp checks its assembled derivatives too.
+// within the user-guide joint position, velocity, acceleration and torque limits. The duration T is
+// a decision variable: TimeScaled wraps a polynomial built on the normalized span [0, 1]. The
+// initial guess is the collision-free T = 1 s motion of the main example's Polynomial variant (the
+// same polynomial: on [0, 1] its coefficients are the path's), which the solve then speeds up. In a
+// header so that tests/Optimizer.cpp checks its assembled derivatives too.
 
 #include <IpIpoptApplication.hpp>
 #include <memory>
@@ -30,6 +30,9 @@ struct FastestTask {
     /// 0: minimize T alone (MinimizeDuration); > 0: T + w * integral |tau|^2 dt
     /// (MinimizeDurationAndEffort).
     double effort_weight = 0.0;
+    /// The user guide's acceleration limits (KinovaConstants.h); off only to compare: without
+    /// them the fastest motion accelerates at 5-17 times those limits.
+    bool acceleration_limits = true;
 };
 
 class FastestTrajectoryProblem : public Optimizer {
@@ -54,6 +57,11 @@ class FastestTrajectoryProblem : public Optimizer {
             Eigen::Map<const VecX>(JOINT_LIMITS_UPPER, NUM_JOINTS), model->joint_names()));
         add_constraint(
             std::make_shared<VelocityLimits>(traj, -velocity, velocity, model->joint_names()));
+        if (task.acceleration_limits) {
+            const VecX acceleration = Eigen::Map<const VecX>(ACCELERATION_LIMITS, NUM_JOINTS);
+            add_constraint(std::make_shared<AccelerationLimits>(traj, -acceleration, acceleration,
+                                                                model->joint_names()));
+        }
         add_constraint(std::make_shared<TorqueLimits>(
             dynamics, Eigen::Map<const VecX>(TORQUE_LIMITS, NUM_JOINTS)));
         collision = std::make_shared<CollisionAvoidance>(model, traj, collision_spheres(),

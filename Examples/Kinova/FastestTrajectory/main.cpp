@@ -21,7 +21,7 @@ using namespace RAPTOR;
 int main(int argc, char** argv) {
     std::string urdf = std::string(RAPTOR_ROBOTS_DIR) + "/kinova-gen3/gen3.urdf";
     std::string output = ".";
-    bool derivative_test = false, quiet = false, timing = false;
+    bool derivative_test = false, quiet = false, timing = false, with_armature = false;
     Kinova::FastestTask task;
     SolverSettings settings;
     RepairSettings repair;
@@ -53,6 +53,10 @@ int main(int argc, char** argv) {
             task.T_guess = std::atof(argv[++k]);
         } else if (arg == "--degree" && k + 1 < argc) {
             task.degree = std::atoi(argv[++k]);
+        } else if (arg == "--no-acceleration-limits") {
+            task.acceleration_limits = false;
+        } else if (arg == "--armature") {
+            with_armature = true;
         } else if (arg == "--effort-weight" && k + 1 < argc) {
             task.effort_weight = std::atof(argv[++k]);
         } else {
@@ -60,14 +64,20 @@ int main(int argc, char** argv) {
                 << "unknown argument '" << arg << "'\n"
                 << "usage: " << argv[0]
                 << " [--effort-weight W] [--degree D] [--N instances] [--uniform] [--T-guess T] "
-                   "[--repair-rounds K] [--urdf PATH] "
+                   "[--repair-rounds K] [--no-acceleration-limits] [--armature] [--urdf PATH] "
                    "[--output DIR] [--derivative-test] [--timing] [--quiet] [--no-repair] "
                    "[--linear-solver raptor|mumps]\n";
             return 2;
         }
     }
     try {
-        const auto model = std::make_shared<const Model>(Model::from_urdf(urdf));
+        // The URDF has no armature; --armature adds the project's estimate (KinovaConstants.h),
+        // so that the torque limits hold with the motors' own inertia.
+        const Model loaded = Model::from_urdf(urdf);
+        const auto model = std::make_shared<const Model>(
+            with_armature
+                ? loaded.with_armature(Eigen::Map<const VecX>(Kinova::ARMATURE_ESTIMATE, 7))
+                : loaded);
         Ipopt::SmartPtr<Kinova::FastestTrajectoryProblem> problem =
             new Kinova::FastestTrajectoryProblem();
         problem->set_parameters(model, task);
@@ -78,6 +88,12 @@ int main(int argc, char** argv) {
                   << (task.effort_weight > 0.0
                           ? "T + " + to_string(task.effort_weight) + " * integral |tau|^2 dt"
                           : std::string("T"))
+                  << "\n"
+                  << "limits: user-guide positions, velocities, "
+                  << (task.acceleration_limits ? "accelerations, " : "(accelerations off), ")
+                  << "torques; torques with "
+                  << (with_armature ? "the armature estimate (0.43 / 0.24 kg m^2)"
+                                    : "no armature (the URDF's)")
                   << "\n";
         std::cout << "start q0 = " << task.scene.q0.transpose()
                   << "\ngoal      = " << task.scene.q_goal.transpose() << "\n";
@@ -115,11 +131,15 @@ int main(int argc, char** argv) {
         }
 
         std::cout << "\n";
+        FineGridLimits limits = Kinova::fine_grid_limits(task.scene.boxes);
+        if (task.acceleration_limits) {
+            limits.acceleration = Eigen::Map<const VecX>(Kinova::ACCELERATION_LIMITS, 7);
+        }
         const bool fine_grid_ok = write_solution_files(
             output, "trajectory", model,
             std::make_shared<TimeScaled>(
                 std::make_shared<Polynomial>(1.0, 1000, 7, Uniform, task.degree), T),
-            problem->solution, Kinova::fine_grid_limits(task.scene.boxes), "end_effector_link",
+            problem->solution, limits, "end_effector_link",
             "Kinova Gen3, the fastest motion around the boxes (T = " + to_string(T) + " s)");
         return status == Ipopt::Solve_Succeeded && problem->ifFeasible && fine_grid_ok ? 0 : 1;
     } catch (const RaptorError& e) {

@@ -5,8 +5,11 @@
 // trajectory's settings, and the simulated robot with a known answer (a payload, friction,
 // armature and torque offsets) with the logger's noise.
 
+#include <filesystem>
 #include <fstream>
 #include <sstream>
+
+#include <unistd.h>
 
 #include "KinovaCollisionSpheres.h"
 #include "KinovaConstants.h"
@@ -64,16 +67,23 @@ struct SimulatedGen3 {
     std::string urdf;                    // the Gen3 with the payload and the friction, as URDF text
     std::shared_ptr<const Model> model;  // ... loaded, with the armature
 
+    /// payload_mass: 1.2 kg for the shipped data set; another to simulate another payload.
+    /// The model is loaded from a scratch URDF in the temporary folder, named after the process
+    /// (tests run in parallel, with other masses).
     explicit SimulatedGen3(const std::string& gen3_urdf = std::string(RAPTOR_ROBOTS_DIR) +
                                                           "/kinova-gen3/gen3.urdf",
-                           const std::string& scratch_path = "/tmp/raptor_gen3_true_payload.urdf") {
-        payload_in_flange.mass = 1.2;
+                           double payload_mass = 1.2) {
+        const std::string scratch_path =
+            (std::filesystem::temp_directory_path() /
+             ("raptor_gen3_true_payload_" + std::to_string(::getpid()) + ".urdf"))
+                .string();
+        payload_in_flange.mass = payload_mass;
         payload_in_flange.com = Eigen::Vector3d(0.015, -0.01, 0.06);
         payload_in_flange.inertia_com = Eigen::Vector3d(2.2e-3, 1.8e-3, 1.2e-3).asDiagonal();
         payload_in_flange.inertia_com(0, 1) = payload_in_flange.inertia_com(1, 0) = 2e-4;
         coulomb = (VecX(7) << 1.4, 1.6, 1.2, 1.3, 0.8, 0.7, 0.75).finished();
         viscous = (VecX(7) << 3.0, 2.8, 2.2, 2.5, 1.2, 1.1, 1.0).finished();
-        armature = (VecX(7) << 0.43, 0.43, 0.43, 0.43, 0.24, 0.24, 0.24).finished();
+        armature = from_array7(ARMATURE_ESTIMATE);
         offsets = (VecX(7) << 0.3, -0.5, 0.2, 0.1, -0.15, 0.05, 0.1).finished();
         IdentifiedChanges changes;
         changes.payload_parent = "end_effector_link";

@@ -3,18 +3,21 @@
 // joint's friction, armature and offset, from accelerations and from momentum; torque prediction
 // on held-out data; the identified URDF written and loaded back.
 //
-//   kinova_identification [--data CSV] [--cutoff 4] [--window 20] [--output DIR]
-//                         [--derivative-test]
-//   kinova_identification --simulate CSV [--excitation FILE] [--noise SCALE]
+//   kinova_identification [--data CSV [--truth simulated [--payload-mass M]]] [--cutoff 4]
+//                         [--window 20] [--output DIR] [--derivative-test]
+//   kinova_identification --simulate CSV [--excitation FILE] [--noise SCALE] [--payload-mass M]
 //   kinova_identification --noise-study [--excitation FILE]
 //
 // The default data set (data/gen3_payload.csv) was simulated by --simulate: the Gen3 carrying a
 // 1.2 kg payload along the exciting trajectory data/excitation.txt (kinova_exciting_trajectory),
-// 10 s at 100 Hz, with the logger noise of KinovaIdentification.h. The known answer is printed
-// next to the estimates.
+// 10 s at 100 Hz, with the logger noise of KinovaIdentification.h. On it the known answer is
+// printed next to the estimates and graded (the exit code). With --data (a user's log) only the
+// estimates, their standard errors and the held-out prediction errors are reported: the truth
+// of the simulation is not the user's robot; --truth simulated grades a file --simulate wrote.
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <optional>
 
 #include "KinovaIdentification.h"
 #include "RAPTOR.h"
@@ -26,11 +29,13 @@ namespace {
 const std::string kDataDir = RAPTOR_SYSTEM_IDENTIFICATION_DATA_DIR;
 constexpr double kSampleRate = 100.0;
 
-JointSamples simulate(const std::string& excitation_path, double noise_scale, unsigned seed) {
+JointSamples simulate(const std::string& excitation_path, double noise_scale, unsigned seed,
+                      double payload_mass = 1.2) {
     double T = 0.0;
     int harmonics = 0;
     const VecX z = Kinova::read_excitation(excitation_path, T, harmonics);
-    const Kinova::SimulatedGen3 truth;
+    const Kinova::SimulatedGen3 truth(std::string(RAPTOR_ROBOTS_DIR) + "/kinova-gen3/gen3.urdf",
+                                      payload_mass);
     FixedFrequencyFourierCurves traj(T, 2, 7, Uniform, harmonics, 2.0 * M_PI / T);
     return simulate_experiment(truth.model, traj, z, T, kSampleRate, truth.offsets,
                                Kinova::logger_noise(noise_scale, seed));
@@ -38,43 +43,61 @@ JointSamples simulate(const std::string& excitation_path, double noise_scale, un
 
 struct Identified {
     PayloadEstimate payload;
-    double mass_error = 0.0, com_error = 0.0;  // relative, metres
+    double mass_error = 0.0, com_error = 0.0;  // relative, metres; against a known truth only
 };
 
 Identified identify(std::shared_ptr<const Model> model, const ObservationRows& rows,
-                    const Kinova::SimulatedGen3& truth) {
+                    const Kinova::SimulatedGen3* truth) {
     Identified out;
     out.payload = identify_payload(model, model->nb() - 1, rows);
-    const RigidBodyInertia t = truth.payload_in_last_body(*model);
-    out.mass_error = std::abs(out.payload.inertia.mass - t.mass) / t.mass;
-    out.com_error = (out.payload.inertia.com - t.com).norm();
+    if (truth != nullptr) {
+        const RigidBodyInertia t = truth->payload_in_last_body(*model);
+        out.mass_error = std::abs(out.payload.inertia.mass - t.mass) / t.mass;
+        out.com_error = (out.payload.inertia.com - t.com).norm();
+    }
     return out;
 }
 
-void print_payload(const char* method, const Identified& id, const Kinova::SimulatedGen3& truth,
+/// The estimate with its standard errors; with a truth, the truth and the error beside it.
+void print_payload(const char* method, const Identified& id, const Kinova::SimulatedGen3* truth,
                    const Model& model) {
     const PayloadEstimate& p = id.payload;
-    const RigidBodyInertia t = truth.payload_in_last_body(model);
     std::cout << std::fixed << std::setprecision(4) << method << " (" << p.iterations
               << " Ipopt iterations, " << std::setprecision(3) << p.solve_time << " s):\n"
               << std::setprecision(4) << "  mass   " << p.inertia.mass << " kg +- "
-              << p.standard_error(0) << "   (true " << t.mass << ", error " << std::setprecision(2)
-              << 100 * id.mass_error << "%)\n"
-              << std::setprecision(4) << "  com    " << p.inertia.com.transpose() << " m +- "
-              << p.com_standard_error.transpose() << "\n         (true " << t.com.transpose()
-              << ", error " << std::setprecision(2) << 1000 * id.com_error << " mm)\n"
-              << std::setprecision(5) << "  I_com  diag "
-              << p.inertia.inertia_com.diagonal().transpose() << " kg m^2 (true "
-              << t.inertia_com.diagonal().transpose() << ")\n";
+              << p.standard_error(0);
+    if (truth != nullptr) {
+        const RigidBodyInertia t = truth->payload_in_last_body(model);
+        std::cout << "   (true " << t.mass << ", error " << std::setprecision(2)
+                  << 100 * id.mass_error << "%)\n"
+                  << std::setprecision(4) << "  com    " << p.inertia.com.transpose() << " m +- "
+                  << p.com_standard_error.transpose() << "\n         (true " << t.com.transpose()
+                  << ", error " << std::setprecision(2) << 1000 * id.com_error << " mm)\n"
+                  << std::setprecision(5) << "  I_com  diag "
+                  << p.inertia.inertia_com.diagonal().transpose() << " kg m^2 (true "
+                  << t.inertia_com.diagonal().transpose() << ")\n";
+    } else {
+        std::cout << "\n  com    " << p.inertia.com.transpose() << " m +- "
+                  << p.com_standard_error.transpose() << "\n"
+                  << std::setprecision(5) << "  I_com  diag "
+                  << p.inertia.inertia_com.diagonal().transpose() << " kg m^2\n";
+    }
     std::cout << std::setprecision(3)
-              << "  joint   Coulomb (true)     viscous (true)     "
-                 "armature (true)    offset (true)\n";
+              << (truth != nullptr ? "  joint   Coulomb (true)     viscous (true)     "
+                                     "armature (true)    offset (true)\n"
+                                   : "  joint   Coulomb     viscous     armature     offset\n");
     for (int j = 0; j < 7; j++) {
         const VecX phi = p.joint_parameters.segment(4 * j, 4);
-        std::cout << "  " << j + 1 << "      " << std::setw(6) << phi(0) << " (" << truth.coulomb(j)
-                  << ")     " << std::setw(6) << phi(1) << " (" << truth.viscous(j) << ")      "
-                  << std::setw(6) << phi(2) << " (" << truth.armature(j) << ")      "
-                  << std::setw(6) << phi(3) << " (" << truth.offsets(j) << ")\n";
+        std::cout << "  " << j + 1 << "      " << std::setw(6) << phi(0);
+        if (truth != nullptr) {
+            std::cout << " (" << truth->coulomb(j) << ")     " << std::setw(6) << phi(1) << " ("
+                      << truth->viscous(j) << ")      " << std::setw(6) << phi(2) << " ("
+                      << truth->armature(j) << ")      " << std::setw(6) << phi(3) << " ("
+                      << truth->offsets(j) << ")\n";
+        } else {
+            std::cout << "      " << std::setw(6) << phi(1) << "      " << std::setw(6) << phi(2)
+                      << "       " << std::setw(6) << phi(3) << "\n";
+        }
     }
 }
 
@@ -88,8 +111,8 @@ int noise_study(const std::string& excitation_path) {
                  "momentum |\n|---|---|---|---|---|---|---|\n";
     for (double scale : {0.5, 1.0, 2.0, 4.0, 8.0, 16.0}) {
         const JointSamples samples = estimate_derivatives(simulate(excitation_path, scale, 7), 4.0);
-        const Identified a = identify(model, dynamics_rows(regressor, samples), truth);
-        const Identified m = identify(model, momentum_rows(regressor, samples, 20), truth);
+        const Identified a = identify(model, dynamics_rows(regressor, samples), &truth);
+        const Identified m = identify(model, momentum_rows(regressor, samples, 20), &truth);
         const MeasurementNoise noise = Kinova::logger_noise(scale);
         std::cout << std::setprecision(3) << "| " << scale << " | " << noise.torque_std << " | "
                   << noise.position_resolution << " | " << 100 * a.mass_error << "% | "
@@ -103,14 +126,19 @@ int noise_study(const std::string& excitation_path) {
 
 int main(int argc, char** argv) {
     std::string data = kDataDir + "/gen3_payload.csv", excitation = kDataDir + "/excitation.txt";
-    std::string output = ".", simulate_to;
-    double cutoff = 4.0, noise_scale = 1.0;
+    std::string output = ".", simulate_to, truth_name;
+    double cutoff = 4.0, noise_scale = 1.0, payload_mass = 1.2;
     int window = 20;
-    bool study = false, derivative_test = false;
+    bool study = false, derivative_test = false, user_data = false;
     for (int k = 1; k < argc; k++) {
         const std::string arg = argv[k];
         if (arg == "--data" && k + 1 < argc) {
             data = argv[++k];
+            user_data = true;
+        } else if (arg == "--truth" && k + 1 < argc) {
+            truth_name = argv[++k];
+        } else if (arg == "--payload-mass" && k + 1 < argc) {
+            payload_mass = std::atof(argv[++k]);
         } else if (arg == "--simulate" && k + 1 < argc) {
             simulate_to = argv[++k];
         } else if (arg == "--excitation" && k + 1 < argc) {
@@ -129,21 +157,28 @@ int main(int argc, char** argv) {
             study = true;
         } else {
             std::cerr << "usage: " << argv[0]
-                      << " [--data CSV] [--cutoff HZ] [--window SAMPLES] [--output DIR] |"
-                         " --simulate CSV [--excitation FILE] [--noise SCALE] |"
+                      << " [--data CSV [--truth simulated [--payload-mass M]]] [--cutoff HZ] "
+                         "[--window SAMPLES] [--output DIR] |"
+                         " --simulate CSV [--excitation FILE] [--noise SCALE] [--payload-mass M] |"
                          " --noise-study [--excitation FILE]\n";
             return 2;
         }
+    }
+    if (!truth_name.empty() && truth_name != "simulated") {
+        std::cerr << "--truth: '" << truth_name
+                  << "', expected simulated (the robot of --simulate, KinovaIdentification.h)\n";
+        return 2;
     }
     try {
         if (study) {
             return noise_study(excitation);
         }
         if (!simulate_to.empty()) {
-            const JointSamples samples = simulate(excitation, noise_scale, 7);
+            const JointSamples samples = simulate(excitation, noise_scale, 7, payload_mass);
             const MeasurementNoise noise = Kinova::logger_noise(noise_scale);
             std::ostringstream comment;
-            comment << "Simulated Kinova Gen3 with a 1.2 kg payload (Examples/Kinova/"
+            comment << "Simulated Kinova Gen3 with a " << payload_mass
+                    << " kg payload (Examples/Kinova/"
                        "SystemIdentification/KinovaIdentification.h) along "
                     << std::filesystem::path(excitation).filename().string() << ", " << kSampleRate
                     << " Hz.\nNoise: torque " << noise.torque_std << " N m rms, read in "
@@ -155,7 +190,13 @@ int main(int argc, char** argv) {
         }
         const std::string urdf = std::string(RAPTOR_ROBOTS_DIR) + "/kinova-gen3/gen3.urdf";
         const auto model = std::make_shared<const Model>(Model::from_urdf(urdf));
-        const Kinova::SimulatedGen3 truth;
+        // Graded against a known answer only where there is one: the shipped simulated data set,
+        // or a user's file with --truth simulated (what --simulate wrote).
+        std::optional<Kinova::SimulatedGen3> known;
+        if (!user_data || !truth_name.empty()) {
+            known.emplace(urdf, user_data ? payload_mass : 1.2);
+        }
+        const Kinova::SimulatedGen3* truth = known ? &*known : nullptr;
         const JointSamples raw = read_joint_samples(data, model->nv());
         const JointSamples samples = estimate_derivatives(raw, cutoff);
         const int training = static_cast<int>(0.7 * samples.size());
@@ -172,24 +213,31 @@ int main(int argc, char** argv) {
         const ObservationRows test_rows = dynamics_rows(regressor, held_out);
         const LinearFit fit = fit_base_parameters(base, rows);
         const PredictionError base_error = prediction_error(base, test_rows, fit.estimate);
-        const VecX true_base = base.base_parameters(model_parameters(*truth.model, truth.offsets));
-        double worst_z = 0.0;
-        for (int k = 0; k < base.num_base(); k++) {
-            worst_z =
-                std::max(worst_z, std::abs(fit.estimate(k) - true_base(k)) / fit.standard_error(k));
-        }
         std::cout << std::setprecision(3) << "(a) " << base.num_base()
                   << " base parameters by weighted least squares: held-out torque error "
                   << 100 * base_error.total_relative << "% (per joint rms "
-                  << base_error.rms.transpose() << " N m); largest |estimate - truth| = " << worst_z
-                  << " standard errors\n";
+                  << base_error.rms.transpose() << " N m)";
+        VecX true_base;
+        if (truth != nullptr) {
+            true_base = base.base_parameters(model_parameters(*truth->model, truth->offsets));
+            double worst_z = 0.0;
+            for (int k = 0; k < base.num_base(); k++) {
+                worst_z = std::max(
+                    worst_z, std::abs(fit.estimate(k) - true_base(k)) / fit.standard_error(k));
+            }
+            std::cout << "; largest |estimate - truth| = " << worst_z << " standard errors";
+        }
+        std::cout << "\n";
         for (int k = 0; k < base.num_base(); k++) {
             const std::string d = base.describe(k);
             if (d.find("bracelet_link.m") == 0 || d.find("joint_2.coulomb") == 0 ||
                 d.find("joint_2.viscous") == 0) {
                 std::cout << "    " << std::setw(60) << std::left << d << std::right << " "
-                          << fit.estimate(k) << " +- " << fit.standard_error(k) << " (true "
-                          << true_base(k) << ")\n";
+                          << fit.estimate(k) << " +- " << fit.standard_error(k);
+                if (truth != nullptr) {
+                    std::cout << " (true " << true_base(k) << ")";
+                }
+                std::cout << "\n";
             }
         }
         std::cout << "\n";
@@ -249,8 +297,15 @@ int main(int argc, char** argv) {
                   << std::setprecision(3) << 100 * std::sqrt(err / norm)
                   << "% (the published model without payload or friction: "
                   << 100 * std::sqrt(err_nominal / norm) << "%)\n";
+        if (truth == nullptr) {
+            // A user's data: nothing to grade against; the estimates and the held-out errors
+            // above are the result.
+            return 0;
+        }
         const bool ok = by_acceleration.mass_error < 0.02 && by_acceleration.com_error < 0.005 &&
                         by_momentum.mass_error < 0.02 && by_momentum.com_error < 0.005;
+        std::cout << "graded against the simulation's known answer: " << (ok ? "within" : "OUTSIDE")
+                  << " 2% mass and 5 mm centre of mass\n";
         return ok ? 0 : 1;
     } catch (const RaptorError& e) {
         std::cerr << "error: " << e.what() << "\n";
