@@ -16,6 +16,10 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 option(RAPTOR_BUILD_TESTS "Build the unit tests" ON)
+# The library's sources compiled in batches of 10 (CMake unity build): its files share the Eigen-
+# heavy headers, and parsing them once per batch halves the library's build (3.5 -> 1.6 min on 2
+# cores, measured). OFF compiles file by file.
+option(RAPTOR_UNITY_BUILD "Compile the library and the Python module as unity batches" ON)
 option(RAPTOR_BUILD_EXAMPLES "Build the examples" ON)
 # AddressSanitizer + UndefinedBehaviorSanitizer on everything built here (CI builds the tests
 # this way in a second folder, with clang: g++ takes 6x longer to compile Eigen code with
@@ -117,6 +121,9 @@ else()
   message(STATUS "Ipopt has no HSLLoader.h: RAPTOR's KKT solver cannot be registered, MUMPS only")
 endif()
 set_target_properties(raptor PROPERTIES EXPORT_NAME raptor)
+if(RAPTOR_UNITY_BUILD)
+  set_target_properties(raptor PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 10)
+endif()
 # robots_directory() (Utils/DataPaths.h) looks here at run time: the source tree while it
 # exists, then the installed copy.
 set_property(SOURCE Utils/DataPaths.cpp APPEND PROPERTY COMPILE_DEFINITIONS

@@ -7,6 +7,9 @@ pybind11_add_module(_raptor NO_EXTRAS src/Module.cpp src/BindModel.cpp src/BindT
 # The library alone: the bindings hold no logic of their own and include nothing from Examples/.
 target_link_libraries(_raptor PRIVATE RAPTOR::raptor)
 target_include_directories(_raptor PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+if(RAPTOR_UNITY_BUILD)
+  set_target_properties(_raptor PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 5)
+endif()
 target_compile_options(_raptor PRIVATE -Wall -Wextra)
 set_target_properties(_raptor PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${RAPTOR_PYTHON_PACKAGE_DIR})
 configure_file(raptor/__init__.py ${RAPTOR_PYTHON_PACKAGE_DIR}/__init__.py COPYONLY)

@@ -2,10 +2,26 @@ find_package(Boost 1.74 REQUIRED COMPONENTS unit_test_framework)
 
 set(RAPTOR_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
 
+# The shared derivative checks (TrajectoryChecks.h, ConstraintChecks.h, CostChecks.h,
+# OptimizerChecks.h): their bodies compiled once, not in every test file that uses them (half of
+# such a file's compile time).
+add_library(raptor_test_checks STATIC TrajectoryChecks.cpp ConstraintChecks.cpp CostChecks.cpp
+  OptimizerChecks.cpp)
+target_link_libraries(raptor_test_checks PUBLIC RAPTOR::raptor Boost::unit_test_framework)
+target_compile_definitions(raptor_test_checks PUBLIC BOOST_TEST_DYN_LINK
+  PRIVATE RAPTOR_ROBOTS_DIR="${RAPTOR_ROBOTS_DIR}" RAPTOR_TEST_DATA_DIR="${RAPTOR_TEST_DATA_DIR}")
+target_include_directories(raptor_test_checks PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(raptor_test_checks PRIVATE -Wall -Wextra $<$<CONFIG:Release>:-O1>)
+
 # One test executable per source file, named after it (tests/Model.cpp -> test_Model).
 function(raptor_add_test name)
   add_executable(test_${name} ${name}.cpp ${ARGN})
-  target_link_libraries(test_${name} PRIVATE RAPTOR::raptor Boost::unit_test_framework)
+  target_link_libraries(test_${name} PRIVATE RAPTOR::raptor raptor_test_checks Boost::unit_test_framework)
+  # The test drivers at -O1 (the library they test stays -O3): a test file's own code is
+  # checks and comparisons, and -O1 compiles it in two thirds of the time.
+  # (GCC's -Wmaybe-uninitialized misfires inside Eigen at -O1; -O3 builds keep it.)
+  target_compile_options(test_${name} PRIVATE $<$<CONFIG:Release>:-O1>
+    $<$<AND:$<CONFIG:Release>,$<CXX_COMPILER_ID:GNU>>:-Wno-maybe-uninitialized>)
   target_compile_options(test_${name} PRIVATE -Wall -Wextra)
   target_compile_definitions(test_${name} PRIVATE BOOST_TEST_DYN_LINK
     RAPTOR_ROBOTS_DIR="${RAPTOR_ROBOTS_DIR}" RAPTOR_TEST_DATA_DIR="${RAPTOR_TEST_DATA_DIR}"
@@ -260,10 +276,14 @@ target_link_libraries(test_Repair PRIVATE kinova_trajectory_problem)
 # (a coarse grid; the full T = 10 s, N = 128 solve takes minutes and is run by hand, see
 # Examples/Kinova/SystemIdentification/README.md); identification from the shipped data set,
 # which must recover the payload (exit status), and the payload problem's derivative checker.
-add_test(NAME example_kinova_exciting_trajectory_derivatives
-  COMMAND kinova_exciting_trajectory --derivative-test --N 16 --harmonics 2)
-set_tests_properties(example_kinova_exciting_trajectory_derivatives PROPERTIES
-  PASS_REGULAR_EXPRESSION "No errors detected by derivative checker")
+# The checker's two halves apart (the cost's Hessian makes it the suite's longest test: in two
+# halves ctest -j2 runs them side by side).
+foreach(order first-order only-second-order)
+  add_test(NAME example_kinova_exciting_trajectory_derivatives_${order}
+    COMMAND kinova_exciting_trajectory --derivative-test-order ${order} --N 16 --harmonics 2)
+  set_tests_properties(example_kinova_exciting_trajectory_derivatives_${order} PROPERTIES
+    PASS_REGULAR_EXPRESSION "No errors detected by derivative checker")
+endforeach()
 add_test(NAME example_kinova_identification
   COMMAND kinova_identification --output ${CMAKE_CURRENT_BINARY_DIR}/out_identification)
 # A user's log (here simulated with another payload, 1.5 kg) is not graded against the shipped
@@ -279,3 +299,23 @@ add_test(NAME example_kinova_identification_derivatives
   COMMAND kinova_identification --derivative-test)
 set_tests_properties(example_kinova_identification_derivatives PROPERTIES
   PASS_REGULAR_EXPRESSION "No errors detected by derivative checker.*No errors detected by derivative checker")
+
+# The longest tests start first, so that ctest -j2 balances on a fresh clone (no timing history):
+# COST is ctest's estimate in seconds (measured under the sanitizers, where they take longest).
+foreach(entry
+    "example_kinova_exciting_trajectory_derivatives_first-order:100"
+    "example_kinova_exciting_trajectory_derivatives_only-second-order:100"
+    "example_urdf_planner_panda_derivatives:60" "example_kinova_fastest_trajectory:60"
+    "example_collision_avoidance_trajectory_polynomial_derivatives:50"
+    "example_urdf_planner_panda_fastest_derivatives:45"
+    "example_kinova_fastest_trajectory_derivatives:45" "Viewer:25" "Repair:24"
+    "example_urdf_planner_panda_mimic_fingers_derivatives:15" "Optimizer:15"
+    "ExcitationCost:13" "packaging:12" "example_urdf_planner_panda_fastest:11"
+    "KktSolverInIpopt:10")
+  string(REPLACE ":" ";" parts "${entry}")
+  list(GET parts 0 name)
+  list(GET parts 1 cost)
+  if(TEST ${name})
+    set_tests_properties(${name} PROPERTIES COST ${cost})
+  endif()
+endforeach()

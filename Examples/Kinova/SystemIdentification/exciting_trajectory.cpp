@@ -5,7 +5,8 @@
 // torque limits and with the arm's spheres 2 cm above the table.
 //
 //   kinova_exciting_trajectory [--criterion logdet|condition] [--compare] [--N 128]
-//   [--harmonics 5] [--output DIR] [--derivative-test] [--quiet] [--linear-solver raptor|mumps]
+//   [--harmonics 5] [--output DIR] [--derivative-test] [--derivative-test-order
+//   first-order|only-second-order] [--quiet] [--linear-solver raptor|mumps]
 //
 // Prints the achieved condition number, -log det, the solve time and iterations, checks the
 // limits on a 1000-sample grid, and writes DIR/excitation.txt (T, harmonics, z), which
@@ -131,6 +132,10 @@ int main(int argc, char** argv) {
             output = argv[++k];
         } else if (arg == "--derivative-test") {
             derivative_test = true;
+        } else if (arg == "--derivative-test-order" && k + 1 < argc) {
+            // first-order or only-second-order: the checker's two halves, run apart (ctest)
+            derivative_test = true;
+            settings.derivative_test_order = argv[++k];
         } else if (arg == "--quiet") {
             quiet = true;
         } else {
