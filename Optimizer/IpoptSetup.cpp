@@ -86,7 +86,7 @@ Ipopt::SmartPtr<Ipopt::IpoptApplication> make_ipopt(const SolverSettings& settin
         set(options, name, value);
     }
     if (settings.derivative_test) {
-        set(options, "derivative_test", settings.derivative_test_order);
+        set(options, "derivative_test", "second-order");
         set(options, "derivative_test_perturbation", settings.derivative_test_perturbation);
         set(options, "point_perturbation_radius", 0.1);
         set(options, "max_iter", 0);

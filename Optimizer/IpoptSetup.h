@@ -16,9 +16,6 @@ struct SolverSettings {
     bool timing = false;           // Ipopt's print_timing_statistics
     bool derivative_test = false;  // second-order derivative checker at the start, no iterations
     double derivative_test_perturbation = 1e-8;  // Ipopt's default
-    /// Ipopt's derivative_test value with derivative_test on: "second-order" (the Jacobian and
-    /// the Hessian), "first-order" or "only-second-order" (to run the two halves apart).
-    std::string derivative_test_order = "second-order";
     /// "raptor": RAPTOR's KktSolver inside Ipopt (the default; see Optimizer/README.md);
     /// "mumps": Ipopt's MUMPS; any other name is passed to Ipopt's linear_solver as it is.
     /// The environment variable RAPTOR_LINEAR_SOLVER, when set, overrides this field.

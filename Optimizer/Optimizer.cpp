@@ -113,6 +113,7 @@ void Optimizer::prepare() {
     }
     H_ = MatX::Zero(n_, n_);
     z_ = VecX::Zero(n_);
+    jacobian_memory_.clear();
     evaluated_ = costs_evaluated_ = false;
     prepared_ = true;
 }
@@ -284,6 +285,13 @@ bool Optimizer::eval_jac_g(Index n, const Number* x, bool new_x, Index, Index ne
         }
         return true;
     }
+    const Eigen::Map<const VecX> z(x, n);
+    for (const auto& [point, stored] : jacobian_memory_) {
+        if (point == z) {
+            std::copy(stored.begin(), stored.end(), values);
+            return true;
+        }
+    }
     if (!ensure_evaluated(n, x, new_x)) {
         return false;
     }
@@ -292,6 +300,12 @@ bool Optimizer::eval_jac_g(Index n, const Number* x, bool new_x, Index, Index ne
         for (const auto& [row, col] : block->jacobian_pattern) {
             values[e++] = block->pg_pz(row, col);
         }
+    }
+    if (jacobian_memory > 0) {
+        if (static_cast<int>(jacobian_memory_.size()) >= jacobian_memory) {
+            jacobian_memory_.erase(jacobian_memory_.begin());
+        }
+        jacobian_memory_.emplace_back(z, std::vector<double>(values, values + nele_jac));
     }
     return true;
 }
@@ -483,6 +497,13 @@ bool Optimizer::rebuild(const VecX& tspan, bool for_check) {
     for (const auto& block : constraints) {
         block->compute_bounds();
     }
+    // The old problem is needed only to return to it after the library's fine-grid check; kept
+    // otherwise, it would hold a 1000-instance problem's blocks alive after the solve.
+    if (!(for_check && library_rebuild_)) {
+        previous_traj_.reset();
+        previous_constraints_.clear();
+        previous_costs_.clear();
+    }
     return true;
 }
 
@@ -671,6 +692,13 @@ Ipopt::ApplicationReturnStatus Optimizer::solve(const SolverSettings& settings,
             "OptimizeTNLP takes one and would delete a problem that is not)");
     }
     Ipopt::SmartPtr<Ipopt::IpoptApplication> app = make_ipopt(settings);
+    // Ipopt's second-order derivative checker asks for the Jacobian at the same n perturbed
+    // points once per constraint row: n m evaluations (56,000 on the exciting-trajectory
+    // problem) where n + 1 suffice.
+    const int memory_before = jacobian_memory;
+    if (settings.derivative_test && traj) {
+        jacobian_memory = std::max(jacobian_memory, traj->varLength + 2);
+    }
     repair_rounds = 0;
     best_round = 0;
     repair_margins_.clear();
@@ -738,6 +766,8 @@ Ipopt::ApplicationReturnStatus Optimizer::solve(const SolverSettings& settings,
     }
     best_round = best ? best->round : repair_rounds;
     final_grid_size = traj ? static_cast<int>(traj->tspan.size()) : 0;
+    jacobian_memory = memory_before;
+    jacobian_memory_.clear();
     if (repair.warn_unverified && repair.enabled && !is_setup_failure(solve_status)) {
         const std::string gap = unverified_summary();
         if (!gap.empty()) {

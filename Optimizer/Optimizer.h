@@ -178,6 +178,12 @@ class Optimizer : public Ipopt::TNLP {
     double solve_time_all_rounds = 0;  // seconds, the same
     FineGridVerdict fine_grid;
 
+    /// eval_jac_g keeps the Jacobians of this many recent points and serves a point it has seen
+    /// from them (0, the default: it does not; memory grows in the callback while it fills).
+    /// solve() sets it for Ipopt's second-order derivative checker, which asks for the Jacobian
+    /// at the same n perturbed points once per constraint row.
+    int jacobian_memory = 0;
+
     /// Per-callback timing, printed by print_timing_table().
     struct CallbackTiming {
         const char* name;
@@ -217,6 +223,7 @@ class Optimizer : public Ipopt::TNLP {
     std::vector<VecX> lambda_blocks_;  // one per block, sized once: eval_h does not allocate
     std::chrono::steady_clock::time_point start_;
     std::vector<double> repair_margins_;  // by block position, kept across rebuilds
+    std::vector<std::pair<VecX, std::vector<double>>> jacobian_memory_;  // (point, values)
     // The problem before the last rebuild (what the default build_on_grid rebuilds from).
     std::shared_ptr<Trajectories> previous_traj_;
     std::vector<std::shared_ptr<Constraints>> previous_constraints_;

@@ -276,14 +276,10 @@ target_link_libraries(test_Repair PRIVATE kinova_trajectory_problem)
 # (a coarse grid; the full T = 10 s, N = 128 solve takes minutes and is run by hand, see
 # Examples/Kinova/SystemIdentification/README.md); identification from the shipped data set,
 # which must recover the payload (exit status), and the payload problem's derivative checker.
-# The checker's two halves apart (the cost's Hessian makes it the suite's longest test: in two
-# halves ctest -j2 runs them side by side).
-foreach(order first-order only-second-order)
-  add_test(NAME example_kinova_exciting_trajectory_derivatives_${order}
-    COMMAND kinova_exciting_trajectory --derivative-test-order ${order} --N 16 --harmonics 2)
-  set_tests_properties(example_kinova_exciting_trajectory_derivatives_${order} PROPERTIES
-    PASS_REGULAR_EXPRESSION "No errors detected by derivative checker")
-endforeach()
+add_test(NAME example_kinova_exciting_trajectory_derivatives
+  COMMAND kinova_exciting_trajectory --derivative-test --N 16 --harmonics 2)
+set_tests_properties(example_kinova_exciting_trajectory_derivatives PROPERTIES
+  PASS_REGULAR_EXPRESSION "No errors detected by derivative checker")
 add_test(NAME example_kinova_identification
   COMMAND kinova_identification --output ${CMAKE_CURRENT_BINARY_DIR}/out_identification)
 # A user's log (here simulated with another payload, 1.5 kg) is not graded against the shipped
@@ -303,14 +299,9 @@ set_tests_properties(example_kinova_identification_derivatives PROPERTIES
 # The longest tests start first, so that ctest -j2 balances on a fresh clone (no timing history):
 # COST is ctest's estimate in seconds (measured under the sanitizers, where they take longest).
 foreach(entry
-    "example_kinova_exciting_trajectory_derivatives_first-order:100"
-    "example_kinova_exciting_trajectory_derivatives_only-second-order:100"
-    "example_urdf_planner_panda_derivatives:60" "example_kinova_fastest_trajectory:60"
-    "example_collision_avoidance_trajectory_polynomial_derivatives:50"
-    "example_urdf_planner_panda_fastest_derivatives:45"
-    "example_kinova_fastest_trajectory_derivatives:45" "Viewer:25" "Repair:24"
-    "example_urdf_planner_panda_mimic_fingers_derivatives:15" "Optimizer:15"
-    "ExcitationCost:13" "packaging:12" "example_urdf_planner_panda_fastest:11"
+    "example_kinova_fastest_trajectory:60" "Viewer:25" "Repair:24" "Optimizer:20"
+    "example_kinova_exciting_trajectory_derivatives:20" "example_urdf_planner_panda_derivatives:15"
+    "example_urdf_planner_panda_fastest:15" "packaging:14" "ExcitationCost:13"
     "KktSolverInIpopt:10")
   string(REPLACE ":" ";" parts "${entry}")
   list(GET parts 0 name)

@@ -96,6 +96,41 @@ BOOST_AUTO_TEST_CASE(new_x_evaluates_the_chain_once) {
     BOOST_TEST(std::abs(g2(m - nlp.collision->m) - g(m - nlp.collision->m)) < 0.1);
 }
 
+BOOST_AUTO_TEST_CASE(jacobian_memory_serves_points_it_has_seen) {
+    // jacobian_memory (what solve() turns on for Ipopt's derivative checker): a point seen
+    // before gets the same values; the blocks themselves stay where they were last evaluated, and
+    // every other callback still evaluates at its own point.
+    const auto model = test::kinova();
+    Kinova::TrajectoryOptimizer nlp, fresh;
+    nlp.set_parameters(model, small_task(true));
+    fresh.set_parameters(model, small_task(true));
+    Index n, m, nnz_jac, nnz_h;
+    Ipopt::TNLP::IndexStyleEnum style;
+    nlp.get_nlp_info(n, m, nnz_jac, nnz_h, style);
+    fresh.get_nlp_info(n, m, nnz_jac, nnz_h, style);
+    nlp.jacobian_memory = 2;
+    std::mt19937 rng(3);
+    const VecX z1 = nlp.straight_motion(), z2 = z1 + 1e-3 * test::random_state(n, rng),
+               z3 = z1 - 1e-3 * test::random_state(n, rng);
+    std::vector<double> j1(nnz_jac), j2(nnz_jac), again(nnz_jac), reference(nnz_jac);
+    nlp.eval_jac_g(n, z1.data(), true, m, nnz_jac, nullptr, nullptr, j1.data());
+    nlp.eval_jac_g(n, z2.data(), true, m, nnz_jac, nullptr, nullptr, j2.data());
+    nlp.collision->pg_pz.setZero();  // the blocks' results are not read for a remembered point
+    nlp.eval_jac_g(n, z1.data(), true, m, nnz_jac, nullptr, nullptr, again.data());
+    BOOST_TEST(again == j1);
+    fresh.eval_jac_g(n, z1.data(), true, m, nnz_jac, nullptr, nullptr, reference.data());
+    BOOST_TEST(j1 == reference);
+    // eval_g at z1 evaluates there (the blocks were at z2).
+    VecX g(m), g_fresh(m);
+    nlp.eval_g(n, z1.data(), true, m, g.data());
+    fresh.eval_g(n, z1.data(), true, m, g_fresh.data());
+    BOOST_TEST((g - g_fresh).cwiseAbs().maxCoeff() == 0.0);
+    // Two points kept: a third pushes out the first, which is evaluated again (and equal).
+    nlp.eval_jac_g(n, z3.data(), true, m, nnz_jac, nullptr, nullptr, again.data());
+    nlp.eval_jac_g(n, z1.data(), true, m, nnz_jac, nullptr, nullptr, again.data());
+    BOOST_TEST(again == reference);
+}
+
 namespace {
 /// A block that produces NaN at one row: the optimizer must refuse the point and say where.
 class NanBlock : public Constraints {

@@ -132,10 +132,7 @@ int main(int argc, char** argv) {
             output = argv[++k];
         } else if (arg == "--derivative-test") {
             derivative_test = true;
-        } else if (arg == "--derivative-test-order" && k + 1 < argc) {
-            // first-order or only-second-order: the checker's two halves, run apart (ctest)
-            derivative_test = true;
-            settings.derivative_test_order = argv[++k];
+
         } else if (arg == "--quiet") {
             quiet = true;
         } else {
