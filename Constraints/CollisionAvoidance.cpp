@@ -15,19 +15,6 @@ bool adjacent(const Model& model, int a, int b) {
     return a == b || (a >= 0 && model.parents()[a] == b) || (b >= 0 && model.parents()[b] == a);
 }
 
-std::vector<std::pair<int, int>> self_pairs(const Model& model,
-                                            const std::vector<CollisionSphere>& spheres) {
-    std::vector<std::pair<int, int>> pairs;
-    for (size_t a = 0; a < spheres.size(); a++) {
-        for (size_t b = a + 1; b < spheres.size(); b++) {
-            if (!adjacent(model, body_of(model, spheres[a]), body_of(model, spheres[b]))) {
-                pairs.emplace_back(static_cast<int>(a), static_cast<int>(b));
-            }
-        }
-    }
-    return pairs;
-}
-
 /// Farthest a sphere centre can get from the base frame's origin, over all configurations: the
 /// lengths of the rigid offsets along its chain add up (rotations keep lengths). Infinite when a
 /// prismatic joint is on the chain.
@@ -49,15 +36,21 @@ std::vector<std::pair<int, int>> CollisionAvoidance::reachable_pairs(
     const Model& model, const std::vector<CollisionSphere>& spheres,
     const std::vector<BoxObstacle>& boxes, const std::vector<SphereObstacle>& obstacles,
     double margin) {
+    return reachable_pairs(model, spheres, Obstacles{boxes, obstacles, {}}, margin);
+}
+
+std::vector<std::pair<int, int>> CollisionAvoidance::reachable_pairs(
+    const Model& model, const std::vector<CollisionSphere>& spheres, const Obstacles& obstacles,
+    double margin, const AllowedCollisions& allowed) {
     std::vector<std::pair<int, int>> pairs;
-    const int nb = static_cast<int>(boxes.size());
-    const int no = nb + static_cast<int>(obstacles.size());
+    const int no = obstacles.size();
     for (int s = 0; s < static_cast<int>(spheres.size()); s++) {
         const double farthest = reach(model, spheres[s]);
         for (int o = 0; o < no; o++) {
-            const double from_origin =
-                o < nb ? signed_distance(Eigen::Vector3d::Zero(), boxes[o])
-                       : signed_distance(Eigen::Vector3d::Zero(), obstacles[o - nb]);
+            if (allowed.allowed(spheres[s].frame, obstacles.name(o))) {
+                continue;
+            }
+            const double from_origin = obstacles.signed_distance(o, Eigen::Vector3d::Zero());
             // dist(c, o) >= dist(0, o) - |c|: rows that stay above the margin everywhere are left
             // out.
             if (from_origin - farthest - spheres[s].radius > margin + 1e-9) {
@@ -69,14 +62,30 @@ std::vector<std::pair<int, int>> CollisionAvoidance::reachable_pairs(
     return pairs;
 }
 
+std::vector<std::pair<int, int>> CollisionAvoidance::self_pairs(
+    const Model& model, const std::vector<CollisionSphere>& spheres,
+    const CollisionSettings& settings) {
+    std::vector<std::pair<int, int>> pairs;
+    for (size_t a = 0; a < spheres.size(); a++) {
+        for (size_t b = a + 1; b < spheres.size(); b++) {
+            const int body_a = body_of(model, spheres[a]), body_b = body_of(model, spheres[b]);
+            if (body_a == body_b ||
+                (settings.skip_adjacent_bodies && adjacent(model, body_a, body_b)) ||
+                settings.allowed.allowed(spheres[a].frame, spheres[b].frame)) {
+                continue;
+            }
+            pairs.emplace_back(static_cast<int>(a), static_cast<int>(b));
+        }
+    }
+    return pairs;
+}
+
 namespace {
 
 int collision_rows(const std::shared_ptr<const Model>& model,
                    const std::shared_ptr<Trajectories>& traj,
-                   const std::vector<CollisionSphere>& spheres,
-                   const std::vector<BoxObstacle>& boxes,
-                   const std::vector<SphereObstacle>& obstacles, double margin,
-                   bool self_collision) {
+                   const std::vector<CollisionSphere>& spheres, const Obstacles& obstacles,
+                   const CollisionSettings& settings) {
     const std::string who = "CollisionAvoidance";
     if (!model || !traj) {
         throw RaptorError(who + ": model or trajectory is null");
@@ -84,8 +93,8 @@ int collision_rows(const std::shared_ptr<const Model>& model,
     if (spheres.empty()) {
         throw RaptorError(who + ": no robot spheres");
     }
-    if (!std::isfinite(margin)) {
-        throw RaptorError(who + ": safety margin is " + to_string(margin));
+    if (!std::isfinite(settings.safety_margin)) {
+        throw RaptorError(who + ": safety margin is " + to_string(settings.safety_margin));
     }
     for (size_t s = 0; s < spheres.size(); s++) {
         model->frame_id(spheres[s].frame);  // throws for an unknown frame
@@ -94,25 +103,21 @@ int collision_rows(const std::shared_ptr<const Model>& model,
                               ") needs a finite centre and a radius >= 0");
         }
     }
-    for (size_t o = 0; o < boxes.size(); o++) {
-        const BoxObstacle& box = boxes[o];
-        if (!box.center.allFinite() || !(box.half_sizes.minCoeff() > 0.0) ||
-            !box.half_sizes.allFinite() ||
-            (box.rotation.transpose() * box.rotation - Eigen::Matrix3d::Identity()).norm() > 1e-9) {
-            throw RaptorError(who + ": box " + std::to_string(o) + " (" + box.name +
-                              ") needs a finite centre, half-sizes > 0 and a rotation matrix");
-        }
-    }
-    for (size_t o = 0; o < obstacles.size(); o++) {
-        if (!obstacles[o].center.allFinite() || !(obstacles[o].radius >= 0.0)) {
-            throw RaptorError(who + ": sphere obstacle " + std::to_string(o) + " (" +
-                              obstacles[o].name + ") needs a finite centre and a radius >= 0");
-        }
-    }
+    obstacles.validate(who);
     const size_t per_instance =
-        CollisionAvoidance::reachable_pairs(*model, spheres, boxes, obstacles, margin).size() +
-        (self_collision ? self_pairs(*model, spheres).size() : 0);
+        CollisionAvoidance::reachable_pairs(*model, spheres, obstacles, settings.safety_margin,
+                                            settings.allowed)
+            .size() +
+        (settings.self_collision ? CollisionAvoidance::self_pairs(*model, spheres, settings).size()
+                                 : 0);
     return static_cast<int>(per_instance) * traj->N;
+}
+
+CollisionSettings settings_of(double safety_margin, bool self_collision) {
+    CollisionSettings settings;
+    settings.safety_margin = safety_margin;
+    settings.self_collision = self_collision;
+    return settings;
 }
 
 }  // namespace
@@ -123,17 +128,24 @@ CollisionAvoidance::CollisionAvoidance(std::shared_ptr<const Model> model_in,
                                        std::vector<BoxObstacle> boxes_in,
                                        std::vector<SphereObstacle> sphere_obstacles_in,
                                        double safety_margin_in, bool self_collision_in)
+    : CollisionAvoidance(std::move(model_in), std::move(traj_in), std::move(spheres_in),
+                         Obstacles{std::move(boxes_in), std::move(sphere_obstacles_in), {}},
+                         settings_of(safety_margin_in, self_collision_in)) {}
+
+CollisionAvoidance::CollisionAvoidance(std::shared_ptr<const Model> model_in,
+                                       std::shared_ptr<Trajectories> traj_in,
+                                       std::vector<CollisionSphere> spheres_in,
+                                       Obstacles obstacles_in, CollisionSettings settings_in)
     : Constraints("CollisionAvoidance",
-                  collision_rows(model_in, traj_in, spheres_in, boxes_in, sphere_obstacles_in,
-                                 safety_margin_in, self_collision_in),
+                  collision_rows(model_in, traj_in, spheres_in, obstacles_in, settings_in),
                   traj_in->varLength),
       model(std::move(model_in)),
       traj(std::move(traj_in)),
       spheres(std::move(spheres_in)),
-      boxes(std::move(boxes_in)),
-      sphere_obstacles(std::move(sphere_obstacles_in)),
-      safety_margin(safety_margin_in),
-      self_collision(self_collision_in) {
+      obstacles(std::move(obstacles_in)),
+      settings(std::move(settings_in)),
+      safety_margin(settings.safety_margin),
+      self_collision(settings.self_collision) {
     std::vector<std::vector<int>> columns(spheres.size());
     for (size_t s = 0; s < spheres.size(); s++) {
         if (spheres[s].name.empty()) {
@@ -147,9 +159,10 @@ CollisionAvoidance::CollisionAvoidance(std::shared_ptr<const Model> model_in,
             columns[s].insert(columns[s].end(), deps.begin(), deps.end());
         }
     }
-    const auto reachable = reachable_pairs(*model, spheres, boxes, sphere_obstacles, safety_margin);
+    const auto reachable =
+        reachable_pairs(*model, spheres, obstacles, safety_margin, settings.allowed);
     const auto pairs =
-        self_collision ? self_pairs(*model, spheres) : std::vector<std::pair<int, int>>();
+        self_collision ? self_pairs(*model, spheres, settings) : std::vector<std::pair<int, int>>();
     for (int i = 0; i < traj->N; i++) {
         for (const auto& [s, o] : reachable) {
             declare_row(static_cast<int>(rows.size()), columns[s]);
@@ -214,11 +227,7 @@ double CollisionAvoidance::row_distance(const Row& row, Eigen::Vector3d& gradien
                                    ""};
         return signed_distance(c, other, &gradient, &hessian) - r;
     }
-    const int nb = static_cast<int>(boxes.size());
-    return (row.obstacle < nb
-                ? signed_distance(c, boxes[row.obstacle], &gradient, &hessian)
-                : signed_distance(c, sphere_obstacles[row.obstacle - nb], &gradient, &hessian)) -
-           r;
+    return obstacles.signed_distance(row.obstacle, c, &gradient, &hessian) - r;
 }
 
 void CollisionAvoidance::evaluate(const VecX& z, bool compute_derivatives, bool compute_hessian) {
@@ -354,8 +363,7 @@ std::shared_ptr<Constraints> CollisionAvoidance::on_grid(Regrid& grid) const {
     if (!moved) {
         return nullptr;
     }
-    auto block = std::make_shared<CollisionAvoidance>(
-        model, moved, spheres, boxes, sphere_obstacles, safety_margin, self_collision);
+    auto block = std::make_shared<CollisionAvoidance>(model, moved, spheres, obstacles, settings);
     block->set_num_threads(num_threads());
     return block;
 }
@@ -376,14 +384,8 @@ void CollisionAvoidance::fill_bounds() {
 std::string CollisionAvoidance::row_description(int k) const {
     const Row& row = rows[k];
     std::string what = "sphere " + spheres[row.a].name + " vs ";
-    const int nb = static_cast<int>(boxes.size());
-    if (row.obstacle < 0) {
-        what += "sphere " + spheres[row.b].name + " (self collision)";
-    } else if (row.obstacle < nb) {
-        what += "box " + boxes[row.obstacle].name;
-    } else {
-        what += "sphere obstacle " + sphere_obstacles[row.obstacle - nb].name;
-    }
+    what += row.obstacle < 0 ? "sphere " + spheres[row.b].name + " (self collision)"
+                             : obstacles.description(row.obstacle);
     return what + " at time instance " + std::to_string(row.instance) +
            " (t = " + to_string(traj->tspan(row.instance)) + ")";
 }

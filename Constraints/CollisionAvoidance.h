@@ -3,6 +3,7 @@
 
 #include <memory>
 
+#include "AllowedCollisions.h"
 #include "Constraints.h"
 #include "ForwardKinematics.h"
 #include "ParallelFor.h"
@@ -19,21 +20,44 @@ struct CollisionSphere {
     std::string name;
 };
 
-/// The arm, covered by spheres, keeps clear of obstacles (oriented boxes and spheres) and,
-/// optionally, of itself. Rows, instance by instance:
+/// Which pairs get rows, beyond the spheres and obstacles themselves.
+struct CollisionSettings {
+    /// m: every row is >= this.
+    double safety_margin = 0.0;
+    /// Rows for pairs of robot spheres (see skip_adjacent_bodies and allowed).
+    bool self_collision = false;
+    /// Pairs never checked: link against link (by the spheres' frame names) and link against
+    /// obstacle (by the obstacle's name). An SRDF's <disable_collisions> and a scene's allowed
+    /// collision matrix (read_srdf, PlanningScene) are of this kind.
+    AllowedCollisions allowed;
+    /// Self pairs on parent and child bodies are skipped: the rule without an SRDF. An SRDF lists
+    /// the pairs it disables, its adjacent ones among them; set this to false to check exactly
+    /// the pairs it leaves. Spheres on one body (fixed links merged) are never paired: their
+    /// distance is constant.
+    bool skip_adjacent_bodies = true;
+};
+
+/// The arm, covered by spheres, keeps clear of obstacles (oriented boxes, spheres and cylinders)
+/// and, optionally, of itself. Rows, instance by instance:
 ///   for each robot sphere s and obstacle o:   dist(c_s(t_i), o) - r_s              >= margin
-///   (self_collision) for each pair of spheres on non-adjacent bodies (neither the same body
-///   nor parent and child):                   |c_a(t_i) - c_b(t_i)| - r_a - r_b    >= margin
-/// with the signed distances of SignedDistance.h (negative inside a box). Sphere-obstacle pairs
-/// that no configuration can bring within the margin (obstacle out of reach) get no rows. Gradients
-/// and Hessians are exact: the distance's own (gradient n, Hessian nonzero along edges, at corners
-/// and for spheres) chained through each sphere centre's position Jacobian and Hessian.
+///   (self_collision) for each pair of spheres on different bodies that CollisionSettings
+///   leaves checked:                           |c_a(t_i) - c_b(t_i)| - r_a - r_b    >= margin
+/// with the signed distances of SignedDistance.h (negative inside a box or a cylinder).
+/// Sphere-obstacle pairs that no configuration can bring within the margin (obstacle out of
+/// reach) and pairs in CollisionSettings::allowed get no rows. Gradients and Hessians are exact:
+/// the distance's own (gradient n, Hessian nonzero along edges, at corners, on a cylinder's side
+/// and rims and for spheres) chained through each sphere centre's position Jacobian and Hessian.
 class CollisionAvoidance : public Constraints {
   public:
     CollisionAvoidance(std::shared_ptr<const Model> model, std::shared_ptr<Trajectories> traj,
                        std::vector<CollisionSphere> spheres, std::vector<BoxObstacle> boxes,
                        std::vector<SphereObstacle> sphere_obstacles = {},
                        double safety_margin = 0.0, bool self_collision = false);
+    /// Any obstacles, with the pairs to check chosen by settings (required: with a default, a
+    /// call passing {} for the boxes above would be ambiguous).
+    CollisionAvoidance(std::shared_ptr<const Model> model, std::shared_ptr<Trajectories> traj,
+                       std::vector<CollisionSphere> spheres, Obstacles obstacles,
+                       CollisionSettings settings);
 
     std::string row_description(int k) const override;
     int row_instance(int k) const override { return rows[k].instance; }
@@ -46,6 +70,15 @@ class CollisionAvoidance : public Constraints {
         const Model& model, const std::vector<CollisionSphere>& spheres,
         const std::vector<BoxObstacle>& boxes, const std::vector<SphereObstacle>& obstacles,
         double margin);
+    /// The same over any obstacles, leaving out the (sphere frame, obstacle name) pairs that
+    /// `allowed` holds.
+    static std::vector<std::pair<int, int>> reachable_pairs(
+        const Model& model, const std::vector<CollisionSphere>& spheres, const Obstacles& obstacles,
+        double margin, const AllowedCollisions& allowed = AllowedCollisions());
+    /// The (a, b) pairs of robot spheres that get self-collision rows under these settings.
+    static std::vector<std::pair<int, int>> self_pairs(const Model& model,
+                                                       const std::vector<CollisionSphere>& spheres,
+                                                       const CollisionSettings& settings);
 
     void weighted_hessian(const VecX& z, const VecX& lambda, MatX& H) override;
     /// The same spheres, obstacles, margin, self-collision rule and thread count.
@@ -58,8 +91,9 @@ class CollisionAvoidance : public Constraints {
     void set_num_threads(int threads);
     int num_threads() const { return static_cast<int>(workspaces_.size()); }
 
-    /// What a row measures: robot sphere a against obstacle `obstacle` (boxes first, then
-    /// sphere obstacles), or against robot sphere b (self collision, obstacle = -1).
+    /// What a row measures: robot sphere a against obstacle `obstacle` (an Obstacles index:
+    /// boxes first, then sphere obstacles, then cylinders), or against robot sphere b (self
+    /// collision, obstacle = -1).
     struct Row {
         int instance;
         int a;
@@ -70,10 +104,10 @@ class CollisionAvoidance : public Constraints {
     std::shared_ptr<const Model> model;
     std::shared_ptr<Trajectories> traj;
     std::vector<CollisionSphere> spheres;
-    std::vector<BoxObstacle> boxes;
-    std::vector<SphereObstacle> sphere_obstacles;
-    double safety_margin;
-    bool self_collision;
+    Obstacles obstacles;
+    CollisionSettings settings;
+    double safety_margin;  // settings.safety_margin
+    bool self_collision;   // settings.self_collision
     std::vector<Row> rows;
     /// Sphere centres along the trajectory, one ForwardKinematics per sphere.
     std::vector<std::shared_ptr<ForwardKinematics>> centers;

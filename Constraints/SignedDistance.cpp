@@ -1,5 +1,10 @@
 #include "SignedDistance.h"
 
+#include <cmath>
+
+#include "RaptorError.h"
+#include "Utils.h"
+
 namespace RAPTOR {
 
 double signed_distance(const Eigen::Vector3d& point, const BoxObstacle& box,
@@ -49,6 +54,107 @@ double signed_distance(const Eigen::Vector3d& point, const SphereObstacle& spher
                        : Eigen::Matrix3d::Zero();
     }
     return length - sphere.radius;
+}
+
+double signed_distance(const Eigen::Vector3d& point, const CylinderObstacle& cylinder,
+                       Eigen::Vector3d* gradient, Eigen::Matrix3d* hessian) {
+    const Eigen::Vector3d x = cylinder.rotation.transpose() * (point - cylinder.center);
+    const double rho = std::hypot(x(0), x(1));
+    const Eigen::Vector3d u =
+        rho > 0.0 ? Eigen::Vector3d(x(0) / rho, x(1) / rho, 0.0) : Eigen::Vector3d::UnitX();
+    const Eigen::Vector3d axis(0.0, 0.0, x(2) >= 0.0 ? 1.0 : -1.0);
+    const double e_r = rho - cylinder.radius;
+    const double e_z = std::abs(x(2)) - cylinder.half_length;
+    // Hessian of rho: the curvature of the radial direction, (I_xy - u u^T) / rho.
+    Eigen::Matrix3d rho_hessian = Eigen::Matrix3d::Zero();
+    if (rho > 0.0) {
+        rho_hessian.topLeftCorner<2, 2>() =
+            (Eigen::Matrix2d::Identity() - u.head<2>() * u.head<2>().transpose()) / rho;
+    }
+    double d;
+    Eigen::Vector3d n;
+    Eigen::Matrix3d H = Eigen::Matrix3d::Zero();
+    if (e_r > 0.0 && e_z > 0.0) {
+        d = std::hypot(e_r, e_z);
+        const double m_r = e_r / d, m_z = e_z / d;
+        n = m_r * u + m_z * axis;
+        // J^T (I - m m^T) J / d with J = [u^T; axis^T]: (I - m m^T) = t t^T, t = (-m_z, m_r).
+        const Eigen::Vector3d t = -m_z * u + m_r * axis;
+        H = t * t.transpose() / d + m_r * rho_hessian;
+    } else if (e_r > 0.0 || (e_z <= 0.0 && e_r >= e_z)) {
+        d = e_r;  // outside through the side, or inside nearer the side
+        n = u;
+        H = rho_hessian;
+    } else {
+        d = e_z;  // outside through a cap, or inside nearer a cap
+        n = axis;
+    }
+    if (gradient != nullptr) {
+        *gradient = cylinder.rotation * n;
+    }
+    if (hessian != nullptr) {
+        *hessian = cylinder.rotation * H * cylinder.rotation.transpose();
+    }
+    return d;
+}
+
+double Obstacles::signed_distance(int o, const Eigen::Vector3d& point, Eigen::Vector3d* gradient,
+                                  Eigen::Matrix3d* hessian) const {
+    const int nb = static_cast<int>(boxes.size()), ns = static_cast<int>(spheres.size());
+    if (o < nb) {
+        return RAPTOR::signed_distance(point, boxes[o], gradient, hessian);
+    }
+    if (o < nb + ns) {
+        return RAPTOR::signed_distance(point, spheres[o - nb], gradient, hessian);
+    }
+    return RAPTOR::signed_distance(point, cylinders[o - nb - ns], gradient, hessian);
+}
+
+const std::string& Obstacles::name(int o) const {
+    const int nb = static_cast<int>(boxes.size()), ns = static_cast<int>(spheres.size());
+    if (o < nb) {
+        return boxes[o].name;
+    }
+    if (o < nb + ns) {
+        return spheres[o - nb].name;
+    }
+    return cylinders[o - nb - ns].name;
+}
+
+std::string Obstacles::description(int o) const {
+    const int nb = static_cast<int>(boxes.size()), ns = static_cast<int>(spheres.size());
+    return std::string(o < nb ? "box " : o < nb + ns ? "sphere obstacle " : "cylinder ") + name(o);
+}
+
+void Obstacles::validate(const std::string& who) const {
+    const auto is_rotation = [](const Eigen::Matrix3d& R) {
+        return R.allFinite() && (R.transpose() * R - Eigen::Matrix3d::Identity()).norm() <= 1e-9;
+    };
+    for (size_t o = 0; o < boxes.size(); o++) {
+        const BoxObstacle& box = boxes[o];
+        if (!box.center.allFinite() || !(box.half_sizes.minCoeff() > 0.0) ||
+            !box.half_sizes.allFinite() || !is_rotation(box.rotation)) {
+            throw RaptorError(who + ": box " + std::to_string(o) + " (" + box.name +
+                              ") needs a finite centre, half-sizes > 0 and a rotation matrix");
+        }
+    }
+    for (size_t o = 0; o < spheres.size(); o++) {
+        if (!spheres[o].center.allFinite() || !(spheres[o].radius >= 0.0) ||
+            !std::isfinite(spheres[o].radius)) {
+            throw RaptorError(who + ": sphere obstacle " + std::to_string(o) + " (" +
+                              spheres[o].name + ") needs a finite centre and a radius >= 0");
+        }
+    }
+    for (size_t o = 0; o < cylinders.size(); o++) {
+        const CylinderObstacle& c = cylinders[o];
+        if (!c.center.allFinite() || !(c.radius > 0.0) || !(c.half_length > 0.0) ||
+            !std::isfinite(c.radius) || !std::isfinite(c.half_length) || !is_rotation(c.rotation)) {
+            throw RaptorError(who + ": cylinder " + std::to_string(o) + " (" + c.name +
+                              ") needs a finite centre, radius > 0, half_length > 0 (radius " +
+                              to_string(c.radius) + ", half_length " + to_string(c.half_length) +
+                              ") and a rotation matrix");
+        }
+    }
 }
 
 }  // namespace RAPTOR

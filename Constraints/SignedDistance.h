@@ -3,6 +3,8 @@
 
 #include <Eigen/Dense>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace RAPTOR {
 
@@ -21,6 +23,17 @@ struct SphereObstacle {
     std::string name = "sphere";
 };
 
+/// A solid cylinder: centre and axes (rotation; the cylinder's axis is the rotation's z column)
+/// in the base frame, radius, and half its length along the axis (MoveIt's cylinder primitive
+/// has dimensions [height, radius]).
+struct CylinderObstacle {
+    Eigen::Vector3d center = Eigen::Vector3d::Zero();
+    Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
+    double radius = 0.05;
+    double half_length = 0.05;
+    std::string name = "cylinder";
+};
+
 /// Signed distance from a point to a box (negative inside), its gradient and Hessian w.r.t. the
 /// point. In box coordinates x, with e = |x| - half_sizes:
 ///   outside: d = |max(e, 0)|, gradient sign(x) max(e, 0) / d, Hessian (I - n n^T) / d on the
@@ -35,6 +48,48 @@ double signed_distance(const Eigen::Vector3d& point, const BoxObstacle& box,
 /// c|, Hessian (I - n n^T) / |p - c|.
 double signed_distance(const Eigen::Vector3d& point, const SphereObstacle& sphere,
                        Eigen::Vector3d* gradient = nullptr, Eigen::Matrix3d* hessian = nullptr);
+
+/// Signed distance from a point to a solid cylinder (negative inside), its gradient and Hessian
+/// w.r.t. the point. In cylinder coordinates x, with rho = |(x, y)| and u = (x, y, 0) / rho the
+/// radial direction, it is the box distance of the 2D point (rho, z) to the rectangle
+/// [0, radius] x [-h, h]: with e = (rho - radius, |z| - h),
+///   side (e_r > 0 >= e_z):  d = e_r, gradient u, Hessian (I_xy - u u^T) / rho;
+///   cap (e_z > 0 >= e_r):   d = e_z, gradient +-z, Hessian 0;
+///   rim (both > 0):         d = |e|, gradient (e_r u +- e_z z) / d,
+///                           Hessian J^T (I - m m^T) J / d + (e_r / d) (I_xy - u u^T) / rho,
+///                           m = e / d, J = [u^T; +-z^T];
+///   inside (both <= 0):     d = max(e_r, e_z), the nearer of the side and the caps.
+/// On the axis (rho = 0, inside only) u is taken along x and the Hessian is 0 (measure zero).
+double signed_distance(const Eigen::Vector3d& point, const CylinderObstacle& cylinder,
+                       Eigen::Vector3d* gradient = nullptr, Eigen::Matrix3d* hessian = nullptr);
+
+/// Obstacles of the three kinds in the base frame. An obstacle index o runs over the boxes
+/// first, then the spheres, then the cylinders.
+struct Obstacles {
+    Obstacles() = default;
+    explicit Obstacles(std::vector<BoxObstacle> boxes_in,
+                       std::vector<SphereObstacle> spheres_in = {},
+                       std::vector<CylinderObstacle> cylinders_in = {})
+        : boxes(std::move(boxes_in)),
+          spheres(std::move(spheres_in)),
+          cylinders(std::move(cylinders_in)) {}
+
+    std::vector<BoxObstacle> boxes;
+    std::vector<SphereObstacle> spheres;
+    std::vector<CylinderObstacle> cylinders;
+
+    int size() const { return static_cast<int>(boxes.size() + spheres.size() + cylinders.size()); }
+    bool empty() const { return size() == 0; }
+    /// Signed distance from the point to obstacle o, with its gradient and Hessian.
+    double signed_distance(int o, const Eigen::Vector3d& point, Eigen::Vector3d* gradient = nullptr,
+                           Eigen::Matrix3d* hessian = nullptr) const;
+    const std::string& name(int o) const;
+    /// "box NAME", "sphere obstacle NAME" or "cylinder NAME".
+    std::string description(int o) const;
+    /// Throws a RaptorError naming `who` and the obstacle when one has a non-finite pose, a size
+    /// that is not positive (radius >= 0 for spheres) or a rotation that is not orthonormal.
+    void validate(const std::string& who) const;
+};
 
 }  // namespace RAPTOR
 

@@ -166,6 +166,8 @@ class Model {
     /// The joints welded at load (ModelOptions::locked_joints and the mimics they locked), with
     /// their values.
     const std::map<std::string, double>& locked_joints() const { return locked_joints_; }
+    /// The URDF's fixed joints (type="fixed"), in the order of the tree walk.
+    const std::vector<std::string>& fixed_joint_names() const { return fixed_joint_names_; }
     /// What the load accepted but a user should know (an ignored mimic tag on a fixed joint, an
     /// inconsistent inertia accepted by ModelOptions); each was also printed on stderr.
     const std::vector<std::string>& warnings() const { return warnings_; }
@@ -210,6 +212,7 @@ class Model {
     std::vector<Frame> frames_;
     std::vector<CollisionShape> collision_shapes_;
     std::map<std::string, double> locked_joints_;
+    std::vector<std::string> fixed_joint_names_;
     std::vector<std::string> warnings_;
 
     friend class ModelBuilder;

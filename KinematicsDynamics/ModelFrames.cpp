@@ -32,6 +32,7 @@ void ModelBuilder::add_link(const urdf::ModelInterface& urdf, const urdf::Link& 
         const Transform X_body_joint =
             X_body_link * to_transform(joint->parent_to_joint_origin_transform);
         if (joint->type == urdf::Joint::FIXED) {
+            model_.fixed_joint_names_.push_back(joint->name);
             add_link(urdf, *child, body, X_body_joint);
             continue;
         }

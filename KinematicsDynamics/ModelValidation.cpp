@@ -55,7 +55,19 @@ void ModelBuilder::check_inertial(const urdf::Link& link) {
         fail(where + "negative mass " + RAPTOR::to_string(in.mass));
     }
     if (in.mass == 0.0 && I.cwiseAbs().maxCoeff() > 0.0) {
-        fail(where + "zero mass but non-zero inertia");
+        // A massless frame link with a placeholder inertia, common in vendor files: without mass
+        // the inertia has no physical meaning, and the link adds nothing to the dynamics.
+        const std::string what = where + "zero mass but non-zero inertia (largest entry " +
+                                 RAPTOR::to_string(I.cwiseAbs().maxCoeff()) + ")";
+        if (!options_.accept_inconsistent_inertia) {
+            fail(what +
+                 " (ModelOptions::accept_inconsistent_inertia loads it as a massless link, "
+                 "with a warning)");
+        }
+        warn(what +
+             ", loaded as a massless link with zero inertia "
+             "(ModelOptions::accept_inconsistent_inertia)");
+        return;
     }
     const Eigen::Vector3d moments = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(I).eigenvalues();
     const double tol = 1e-9 * scale;

@@ -89,6 +89,7 @@ FineGridLimits fine_grid_limits(const PlannerTask& task) {
     limits.spheres = task.spheres;
     limits.boxes = task.boxes;
     limits.sphere_obstacles = task.sphere_obstacles;
+    limits.cylinders = task.cylinders;
     return limits;
 }
 
@@ -132,9 +133,12 @@ void Planner::set_parameters(const PlannerTask& task_in) {
             traj, -task.acceleration_limit, task.acceleration_limit, model->joint_names()));
     }
     add_constraint(std::make_shared<TorqueLimits>(dynamics, task.torque_limit));
-    if (!task.boxes.empty() || !task.sphere_obstacles.empty()) {
-        collision = std::make_shared<CollisionAvoidance>(model, traj, task.spheres, task.boxes,
-                                                         task.sphere_obstacles, task.safety_margin);
+    if (!task.boxes.empty() || !task.sphere_obstacles.empty() || !task.cylinders.empty()) {
+        CollisionSettings settings;
+        settings.safety_margin = task.safety_margin;
+        collision = std::make_shared<CollisionAvoidance>(
+            model, traj, task.spheres, Obstacles{task.boxes, task.sphere_obstacles, task.cylinders},
+            settings);
         collision->set_num_threads(threads);
         add_constraint(collision);
     }

@@ -12,119 +12,12 @@
 #include "CollisionGeometry.h"
 #include "DataPaths.h"
 #include "Spatial.h"
+#include "detail/YamlReader.h"
 
 namespace RAPTOR {
 namespace planner {
 
-namespace {
-
-class Reader {
-  public:
-    explicit Reader(std::string file) : file_(std::move(file)) {}
-
-    [[noreturn]] void fail(const std::string& field, const std::string& reason) const {
-        throw RaptorError(file_ + ": " + field + ": " + reason);
-    }
-
-    YAML::Node required(const YAML::Node& node, const std::string& key,
-                        const std::string& field) const {
-        if (!node.IsMap()) {
-            const size_t dot = field.rfind('.');
-            fail(dot == std::string::npos ? "top level" : field.substr(0, dot),
-                 "expected a map (with " + key + ")");
-        }
-        if (!node[key]) {
-            fail(field, "missing");
-        }
-        return node[key];
-    }
-
-    /// An optional map-valued entry: empty when absent, a RaptorError when not a map.
-    YAML::Node section(const YAML::Node& node, const std::string& key,
-                       const std::string& field) const {
-        const YAML::Node value = node.IsMap() ? node[key] : YAML::Node();
-        if (value && !value.IsMap()) {
-            fail(field, "expected a map");
-        }
-        return value;
-    }
-
-    /// A whole number within [lo, hi] (checked before the conversion to int).
-    int integer(const YAML::Node& node, const std::string& field, int lo, int hi) const {
-        const double value = number(node, field);
-        if (value != std::floor(value) || value < lo || value > hi) {
-            fail(field, to_string(value) + ", expected a whole number in [" + std::to_string(lo) +
-                            ", " + std::to_string(hi) + "]");
-        }
-        return static_cast<int>(value);
-    }
-
-    double number(const YAML::Node& node, const std::string& field,
-                  bool allow_infinite = false) const {
-        try {
-            const std::optional<double> special = json_special(node);
-            const double value = special ? *special : node.as<double>();
-            if (std::isnan(value) || (!allow_infinite && std::isinf(value))) {
-                fail(field, "not a finite number");
-            }
-            return value;
-        } catch (const YAML::Exception&) {
-            fail(field, "expected a number");
-        }
-    }
-
-    VecX vector(const YAML::Node& node, const std::string& field, int size,
-                bool allow_infinite = false) const {
-        if (!node.IsSequence()) {
-            fail(field, "expected a list of " + std::to_string(size) + " numbers");
-        }
-        if (static_cast<int>(node.size()) != size) {
-            fail(field, "has " + std::to_string(node.size()) + " values, expected " +
-                            std::to_string(size));
-        }
-        VecX out(size);
-        for (int k = 0; k < size; k++) {
-            out(k) = number(node[k], field + "[" + std::to_string(k) + "]", allow_infinite);
-        }
-        return out;
-    }
-
-    std::string text(const YAML::Node& node, const std::string& field) const {
-        try {
-            return node.as<std::string>();
-        } catch (const YAML::Exception&) {
-            fail(field, "expected a string");
-        }
-    }
-
-    Eigen::Matrix3d rotation(const YAML::Node& node, const std::string& field) const {
-        const VecX rpy = vector(node, field, 3);
-        return rpy_to_rotation(rpy(0), rpy(1), rpy(2));
-    }
-
-  private:
-    /// JSON writers (Python's json, JavaScript) spell YAML's .inf and .nan Infinity and NaN.
-    static std::optional<double> json_special(const YAML::Node& node) {
-        if (!node.IsScalar() || node.Tag() == "!") {  // "!": a quoted string
-            return std::nullopt;
-        }
-        const std::string& text = node.Scalar();
-        if (text == "Infinity" || text == "+Infinity") {
-            return std::numeric_limits<double>::infinity();
-        }
-        if (text == "-Infinity") {
-            return -std::numeric_limits<double>::infinity();
-        }
-        if (text == "NaN") {
-            return std::numeric_limits<double>::quiet_NaN();
-        }
-        return std::nullopt;
-    }
-
-    std::string file_;
-};
-
-}  // namespace
+using detail::Reader;
 
 VecX known_acceleration_limits(const std::string& urdf, const Model& model, std::string& source) {
     namespace fs = std::filesystem;
@@ -412,7 +305,7 @@ PlannerTask read_task(const std::string& path, const std::string* text) {
             const std::string field = "obstacles[" + std::to_string(k) + "]";
             const YAML::Node o = obstacles[k];
             if (!o.IsMap()) {
-                read.fail(field, "expected a map with box or sphere");
+                read.fail(field, "expected a map with box, sphere or cylinder");
             }
             const std::string name =
                 o["name"] ? read.text(o["name"], field + ".name") : "obstacle_" + std::to_string(k);
@@ -444,8 +337,29 @@ PlannerTask read_task(const std::string& path, const std::string* text) {
                     read.fail(field + ".sphere.radius", "must be > 0");
                 }
                 task.sphere_obstacles.push_back(s);
+            } else if (o["cylinder"]) {
+                CylinderObstacle c;
+                c.name = name;
+                const std::string at = field + ".cylinder";
+                c.center = read.vector(read.required(o["cylinder"], "center", at + ".center"),
+                                       at + ".center", 3);
+                c.radius = read.number(read.required(o["cylinder"], "radius", at + ".radius"),
+                                       at + ".radius");
+                const double length = read.number(
+                    read.required(o["cylinder"], "length", at + ".length"), at + ".length");
+                c.half_length = length / 2;
+                if (read.section(o, "cylinder", at)["rpy"]) {
+                    c.rotation = read.rotation(o["cylinder"]["rpy"], at + ".rpy");
+                }
+                if (!(c.radius > 0)) {
+                    read.fail(at + ".radius", "must be > 0");
+                }
+                if (!(length > 0)) {
+                    read.fail(at + ".length", "must be > 0");
+                }
+                task.cylinders.push_back(c);
             } else {
-                read.fail(field, "needs box or sphere");
+                read.fail(field, "needs box, sphere or cylinder");
             }
         }
     }

@@ -44,6 +44,7 @@ struct PlannerTask {
     std::string acceleration_source;
     std::vector<BoxObstacle> boxes;
     std::vector<SphereObstacle> sphere_obstacles;
+    std::vector<CylinderObstacle> cylinders;
     std::vector<CollisionSphere> spheres;
     double safety_margin = 0.02;
     std::string output = ".";

@@ -22,6 +22,7 @@ void write_viewer(const std::string& path, std::shared_ptr<const Model> model,
     scene.spheres = limits.spheres;
     scene.boxes = limits.boxes;
     scene.sphere_obstacles = limits.sphere_obstacles;
+    scene.cylinders = limits.cylinders;
     scene.q_lower = limits.q_lower;
     scene.q_upper = limits.q_upper;
     scene.velocity = limits.velocity;

@@ -87,6 +87,9 @@ FineGridReport evaluate_on_fine_grid(std::shared_ptr<const Model> model,
             for (const auto& ball : limits.sphere_obstacles) {
                 check(signed_distance(centers[s]->position, ball), ball.name);
             }
+            for (const auto& cylinder : limits.cylinders) {
+                check(signed_distance(centers[s]->position, cylinder), cylinder.name);
+            }
         }
         if (csv) {
             csv << fine->tspan(i);

@@ -22,6 +22,7 @@ struct FineGridLimits {
     std::vector<CollisionSphere> spheres;
     std::vector<BoxObstacle> boxes;
     std::vector<SphereObstacle> sphere_obstacles;
+    std::vector<CylinderObstacle> cylinders;
 };
 
 /// Worst cases on the fine grid: how far inside each limit the trajectory stays (negative: the

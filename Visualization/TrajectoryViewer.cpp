@@ -351,7 +351,8 @@ ViewerResult write_trajectory_html(const std::string& path, const ViewerScene& s
     }
     Rnea rnea(scene.model);
     const VecX zero = VecX::Zero(nv);
-    const bool obstacles = !scene.boxes.empty() || !scene.sphere_obstacles.empty();
+    const bool obstacles =
+        !scene.boxes.empty() || !scene.sphere_obstacles.empty() || !scene.cylinders.empty();
     Json poses, q, qd, tau, clearance;
     poses.raw("[");
     q.raw("[");
@@ -390,6 +391,13 @@ ViewerResult write_trajectory_html(const std::string& path, const ViewerScene& s
                     }
                 }
                 for (const SphereObstacle& b : scene.sphere_obstacles) {
+                    const double d = signed_distance(c, b) - s.radius;
+                    if (d < best) {
+                        best = d;
+                        pair = s.name + " vs " + b.name;
+                    }
+                }
+                for (const CylinderObstacle& b : scene.cylinders) {
                     const double d = signed_distance(c, b) - s.radius;
                     if (d < best) {
                         best = d;
@@ -461,6 +469,16 @@ ViewerResult write_trajectory_html(const std::string& path, const ViewerScene& s
         data.raw(b > 0 ? "," : "").raw("{\"name\":").text(ball.name);
         data.raw(",\"center\":").vector(ball.center).raw(",\"radius\":").number(ball.radius);
         data.raw("}");
+    }
+    data.raw("],\"cylinders\":[");
+    for (size_t b = 0; b < scene.cylinders.size(); b++) {
+        const CylinderObstacle& cylinder = scene.cylinders[b];
+        const Eigen::Quaterniond r(cylinder.rotation);
+        data.raw(b > 0 ? "," : "").raw("{\"name\":").text(cylinder.name);
+        data.raw(",\"center\":").vector(cylinder.center);
+        data.raw(",\"quat\":").vector(Eigen::Vector4d(r.x(), r.y(), r.z(), r.w()));
+        data.raw(",\"radius\":").number(cylinder.radius);
+        data.raw(",\"length\":").number(2 * cylinder.half_length).raw("}");
     }
     data.raw("],\"clearance\":").raw(obstacles ? clearance.str() : "null");
     data.raw(",\"warnings\":[");

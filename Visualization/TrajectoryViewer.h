@@ -24,6 +24,7 @@ struct ViewerScene {
     std::vector<CollisionSphere> spheres;
     std::vector<BoxObstacle> boxes;
     std::vector<SphereObstacle> sphere_obstacles;
+    std::vector<CylinderObstacle> cylinders;
     /// The frame whose path is drawn as a line (empty: the last frame).
     std::string end_effector;
     /// Limits drawn with the curves, dim nv (empty: the model's; +-inf: none).

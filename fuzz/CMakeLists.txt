@@ -8,3 +8,9 @@ target_link_options(fuzz_urdf PRIVATE -fsanitize=fuzzer)
 add_executable(fuzz_planner_task FuzzPlannerTask.cpp)
 target_link_libraries(fuzz_planner_task PRIVATE RAPTOR::raptor)
 target_link_options(fuzz_planner_task PRIVATE -fsanitize=fuzzer)
+
+add_executable(fuzz_moveit_files FuzzMoveItFiles.cpp)
+target_link_libraries(fuzz_moveit_files PRIVATE RAPTOR::raptor)
+target_link_options(fuzz_moveit_files PRIVATE -fsanitize=fuzzer)
+target_compile_definitions(fuzz_moveit_files PRIVATE
+  RAPTOR_FUZZ_PANDA_URDF="${PROJECT_SOURCE_DIR}/benchmarks/data/motionbenchmaker/panda/panda.urdf")

@@ -99,6 +99,21 @@ raptor_add_test(KinovaData)
 raptor_add_test(Regrid)
 target_link_libraries(test_KinovaData PRIVATE kinova_trajectory_problem yaml-cpp)
 raptor_add_test(CollisionGeometry)
+raptor_add_test(SignedDistance)
+
+# MotionBenchMaker (benchmarks/data/motionbenchmaker): the problems extracted once into the build
+# tree; the readers' tests load real scenes and requests from it.
+set(RAPTOR_MBM_DIR ${PROJECT_SOURCE_DIR}/benchmarks/data/motionbenchmaker)
+set(RAPTOR_MBM_PROBLEMS ${PROJECT_BINARY_DIR}/motionbenchmaker/problems)
+if(NOT EXISTS ${RAPTOR_MBM_PROBLEMS}/box_panda/scene0001.yaml)
+  file(ARCHIVE_EXTRACT INPUT ${RAPTOR_MBM_DIR}/panda/problems.tar.bz2
+    DESTINATION ${PROJECT_BINARY_DIR}/motionbenchmaker)
+endif()
+foreach(moveit_test PlanningScene MotionPlanRequest Srdf)
+  raptor_add_test(${moveit_test})
+  target_compile_definitions(test_${moveit_test} PRIVATE RAPTOR_MBM_DIR="${RAPTOR_MBM_DIR}"
+    RAPTOR_MBM_PROBLEMS="${RAPTOR_MBM_PROBLEMS}")
+endforeach()
 raptor_add_test(Costs)
 raptor_add_test(UserBlocks)
 

@@ -194,3 +194,86 @@ BOOST_AUTO_TEST_CASE(parallel_evaluation_is_identical_to_serial) {
         BOOST_TEST(H_serial.cwiseAbs().maxCoeff() > 0.0);
     }
 }
+
+BOOST_AUTO_TEST_CASE(cylinder_rows_derivatives) {
+    // Cylinders (standing, lying, tilted) close enough that rows are active on side, cap and rim.
+    const auto model = test::kinova();
+    const std::vector<CollisionSphere> spheres = {
+        {"forearm_link", Eigen::Vector3d(0, -0.1, 0), 0.06, "forearm"},
+        {"bracelet_link", Eigen::Vector3d(0, 0, -0.05), 0.05, "wrist"},
+        {"spherical_wrist_2_link", Eigen::Vector3d(0, 0, 0), 0.05, "wrist2"}};
+    Obstacles obstacles;
+    CylinderObstacle standing, lying, tilted;
+    standing.center = Eigen::Vector3d(0.3, 0.1, 0.6);
+    standing.radius = 0.08;
+    standing.half_length = 0.25;
+    standing.name = "standing";
+    lying.center = Eigen::Vector3d(-0.2, 0.3, 0.9);
+    lying.rotation = rpy_to_rotation(M_PI / 2, 0, 0.3);
+    lying.radius = 0.05;
+    lying.half_length = 0.2;
+    lying.name = "lying";
+    tilted.center = Eigen::Vector3d(0.1, -0.3, 1.0);
+    tilted.rotation = rpy_to_rotation(0.4, -0.7, 1.1);
+    tilted.radius = 0.1;
+    tilted.half_length = 0.1;
+    tilted.name = "tilted";
+    obstacles.cylinders = {standing, lying, tilted};
+    obstacles.boxes.push_back(BoxObstacle());
+    obstacles.boxes.back().center = Eigen::Vector3d(0.4, 0.1, 0.5);
+    for (unsigned seed : {3u, 4u}) {
+        std::mt19937 rng(seed);
+        auto poly = std::make_shared<Polynomial>(1.0, 3, 7, Chebyshev, 3);
+        CollisionSettings settings;
+        settings.safety_margin = 0.01;
+        settings.self_collision = true;
+        CollisionAvoidance c(model, poly, spheres, obstacles, settings);
+        // The spheres reach all but one (sphere, obstacle) pair; forearm-wrist2 and
+        // forearm-bracelet are the self pairs.
+        const int reachable = static_cast<int>(
+            CollisionAvoidance::reachable_pairs(*model, spheres, obstacles, 0.01).size());
+        BOOST_TEST(reachable == 11);
+        BOOST_TEST(c.m == 3 * (reachable + 2));
+        test::check_constraint(c, test::random_state(poly->varLength, rng, 1.0), 1e-6, seed);
+        BOOST_TEST(c.row_description(1).find("cylinder standing") != std::string::npos,
+                   c.row_description(1));
+    }
+}
+
+BOOST_AUTO_TEST_CASE(allowed_pairs_and_srdf_style_self_pairs) {
+    const auto model = test::kinova();
+    auto traj = std::make_shared<Polynomial>(1.0, 2, 7, Chebyshev, 3);
+    const std::vector<CollisionSphere> spheres = {
+        {"shoulder_link", Eigen::Vector3d::Zero(), 0.05, "s0"},
+        {"half_arm_1_link", Eigen::Vector3d::Zero(), 0.05, "s1"},
+        {"forearm_link", Eigen::Vector3d::Zero(), 0.05, "s3"}};
+    BoxObstacle box;
+    box.name = "table";
+    CollisionSettings settings;
+    settings.self_collision = true;
+    // The default rule: parent-child bodies skipped, two self pairs.
+    BOOST_TEST(CollisionAvoidance::self_pairs(*model, spheres, settings).size() == 2);
+    // SRDF style: every pair on different bodies unless disabled.
+    settings.skip_adjacent_bodies = false;
+    BOOST_TEST(CollisionAvoidance::self_pairs(*model, spheres, settings).size() == 3);
+    settings.allowed.allow("forearm_link", "shoulder_link");  // either order
+    const auto pairs = CollisionAvoidance::self_pairs(*model, spheres, settings);
+    BOOST_TEST_REQUIRE(pairs.size() == 2);
+    BOOST_TEST((pairs[0] == std::make_pair(0, 1)));
+    BOOST_TEST((pairs[1] == std::make_pair(1, 2)));
+    // A link allowed to touch an obstacle: its rows go; the others stay.
+    settings.allowed.allow("table", "forearm_link");
+    CollisionAvoidance c(model, traj, spheres, Obstacles{{box}, {}, {}}, settings);
+    BOOST_TEST(c.m == 2 * (2 + 2));
+    for (int k = 0; k < c.m; k++) {
+        BOOST_TEST(!(c.rows[k].a == 2 && c.rows[k].obstacle == 0));
+    }
+    // allow_everything: MoveIt's default entries.
+    settings.allowed.allow_everything("half_arm_1_link");
+    BOOST_TEST(CollisionAvoidance::self_pairs(*model, spheres, settings).empty());
+    // A copy checks the same pairs on a new grid.
+    Regrid grid(Eigen::VectorXd::LinSpaced(5, 0.0, 1.0));
+    const auto moved = c.on_grid(grid);
+    BOOST_TEST_REQUIRE(moved != nullptr);
+    BOOST_TEST(moved->m == 5 * (2 + 2));
+}

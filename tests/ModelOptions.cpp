@@ -254,6 +254,35 @@ BOOST_AUTO_TEST_CASE(inconsistent_inertia_is_accepted_only_when_asked_and_within
     BOOST_TEST(accepted.warnings().size() >= 1u);
 }
 
+BOOST_AUTO_TEST_CASE(a_massless_link_with_a_placeholder_inertia_loads_leniently) {
+    // Vendor files (the MotionBenchMaker Panda's panda_grasptarget) give a frame link zero mass
+    // and a placeholder inertia: refused strictly, naming the option; loaded as massless with it.
+    const std::string path = test::write_urdf("massless_placeholder", R"(<robot name="r">
+  <link name="base"/>
+  <joint name="j" type="revolute"><parent link="base"/><child link="arm"/><axis xyz="0 0 1"/>
+    <limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
+  <link name="arm"><inertial><mass value="1"/><inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial></link>
+  <joint name="tip_joint" type="fixed"><parent link="arm"/><child link="tip"/><origin xyz="0.3 0 0"/></joint>
+  <link name="tip"><inertial><mass value="0"/><inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial></link>
+</robot>)");
+    const std::string strict = load_error(path, ModelOptions());
+    BOOST_TEST(strict.find("link 'tip': zero mass but non-zero inertia") != std::string::npos,
+               strict);
+    BOOST_TEST(
+        strict.find("ModelOptions::accept_inconsistent_inertia loads it") != std::string::npos,
+        strict);
+    ModelOptions lenient;
+    lenient.accept_inconsistent_inertia = true;
+    lenient.print_warnings = false;
+    const Model model = Model::from_urdf(path, lenient);
+    BOOST_REQUIRE(model.warnings().size() == 1u);
+    BOOST_TEST(model.warnings()[0].find("link 'tip'") != std::string::npos);
+    BOOST_TEST(model.warnings()[0].find("massless") != std::string::npos);
+    // The tip adds nothing: the body's inertia is the arm's alone.
+    BOOST_TEST(model.inertias()[0].mass == 1.0);
+    BOOST_TEST((model.fixed_joint_names() == std::vector<std::string>{"tip_joint"}));
+}
+
 BOOST_AUTO_TEST_CASE(collision_elements_are_kept_on_their_frames) {
     const std::string path = test::write_urdf("collisions", R"(<robot name="r">
   <link name="base"><collision><geometry><box size="0.4 0.3 0.1"/></geometry></collision></link>

@@ -290,6 +290,25 @@ void bind_blocks(py::module_& m) {
         .def_readwrite("center", &SphereObstacle::center)
         .def_readwrite("radius", &SphereObstacle::radius)
         .def_readwrite("name", &SphereObstacle::name);
+    py::class_<CylinderObstacle>(m, "CylinderObstacle",
+                                 "A solid cylinder; its axis is the rotation's z")
+        .def(py::init([](const Eigen::Vector3d& center, double radius, double length,
+                         std::optional<Eigen::Matrix3d> rotation, const std::string& name) {
+                 CylinderObstacle c;
+                 c.center = center;
+                 c.radius = radius;
+                 c.half_length = length / 2;
+                 c.rotation = rotation ? *rotation : identity();
+                 c.name = name;
+                 return c;
+             }),
+             py::arg("center"), py::arg("radius"), py::arg("length"),
+             py::arg("rotation") = py::none(), py::arg("name") = "cylinder")
+        .def_readwrite("center", &CylinderObstacle::center)
+        .def_readwrite("radius", &CylinderObstacle::radius)
+        .def_readwrite("half_length", &CylinderObstacle::half_length)
+        .def_readwrite("rotation", &CylinderObstacle::rotation)
+        .def_readwrite("name", &CylinderObstacle::name);
     py::class_<CollisionSphere>(m, "CollisionSphere", "A sphere on a robot frame")
         .def(py::init([](const std::string& frame, const Eigen::Vector3d& center, double radius,
                          const std::string& name) {
@@ -404,15 +423,28 @@ void bind_blocks(py::module_& m) {
         .def(py::init([](std::shared_ptr<Model> model, std::shared_ptr<Trajectories> traj,
                          std::vector<CollisionSphere> spheres, std::vector<BoxObstacle> boxes,
                          std::vector<SphereObstacle> sphere_obstacles, double safety_margin,
-                         bool self_collision) {
+                         bool self_collision, std::vector<CylinderObstacle> cylinders,
+                         const std::vector<std::pair<std::string, std::string>>& allowed_pairs,
+                         bool skip_adjacent_bodies) {
+                 CollisionSettings settings;
+                 settings.safety_margin = safety_margin;
+                 settings.self_collision = self_collision;
+                 settings.skip_adjacent_bodies = skip_adjacent_bodies;
+                 for (const auto& [a, b] : allowed_pairs) {
+                     settings.allowed.allow(a, b);
+                 }
                  return std::make_shared<CollisionAvoidance>(
-                     model, traj, std::move(spheres), std::move(boxes), std::move(sphere_obstacles),
-                     safety_margin, self_collision);
+                     model, traj, std::move(spheres),
+                     Obstacles{std::move(boxes), std::move(sphere_obstacles), std::move(cylinders)},
+                     settings);
              }),
              py::arg("model"), py::arg("traj"), py::arg("spheres"),
              py::arg("boxes") = std::vector<BoxObstacle>(),
              py::arg("sphere_obstacles") = std::vector<SphereObstacle>(),
-             py::arg("safety_margin") = 0.0, py::arg("self_collision") = false)
+             py::arg("safety_margin") = 0.0, py::arg("self_collision") = false,
+             py::arg("cylinders") = std::vector<CylinderObstacle>(),
+             py::arg("allowed_pairs") = std::vector<std::pair<std::string, std::string>>(),
+             py::arg("skip_adjacent_bodies") = true)
         .def("set_num_threads", &CollisionAvoidance::set_num_threads, py::arg("threads"));
     py::class_<KinematicsConstraints, Constraints, std::shared_ptr<KinematicsConstraints>>(
         m, "KinematicsConstraints")

@@ -298,3 +298,41 @@ def test_every_other_block_computes_with_derivatives_that_match_finite_differenc
             return block.g.copy()
 
         assert relative_error(J, central_difference(g, z)) < 1e-6, block.name
+
+
+def numpy_cylinder_distance(p, center, rotation, radius, half_length):
+    """Signed distance to a solid cylinder (axis: the rotation's z), written here from its
+    definition: the 2D box distance of (rho, z) to [0, r] x [-h, h]."""
+    x = rotation.T @ (np.asarray(p) - center)
+    e = np.array([np.hypot(x[0], x[1]) - radius, abs(x[2]) - half_length])
+    return np.linalg.norm(np.maximum(e, 0.0)) if e.max() > 0 else e.max()
+
+
+def test_cylinder_obstacles_and_allowed_pairs(gen3):
+    traj = raptor.Polynomial(1.0, 4, 7, raptor.Chebyshev, 3)
+    z = ramp(traj.varLength, -0.4, 0.03)
+    sphere = raptor.CollisionSphere("bracelet_link", [0, 0, -0.05], 0.05, "wrist")
+    rotation = np.array([[1, 0, 0], [0, 0, -1], [0, 1, 0]], dtype=float)  # axis along world -y
+    post = raptor.CylinderObstacle([0.3, -0.1, 0.6], 0.08, 0.5, rotation, name="post")
+    collision = raptor.CollisionAvoidance(gen3, traj, [sphere], cylinders=[post])
+    collision.compute(z)
+    traj.compute(z)
+    fk = raptor.FrameKinematics(gen3, "bracelet_link")
+    for i in range(traj.N):
+        fk.compute(traj.q[i])
+        centre = fk.position + fk.rotation @ np.array([0, 0, -0.05])
+        expected = numpy_cylinder_distance(centre, post.center, post.rotation, 0.08, 0.25) - 0.05
+        assert abs(collision.g[i] - expected) < 1e-12
+    def rows(x):
+        collision.compute(x)
+        return np.array(collision.g)
+    collision.compute(z)
+    jacobian = np.array(collision.pg_pz)
+    assert relative_error(jacobian, central_difference(rows, z)) < 1e-6
+    # A pair the allowed list names gets no rows.
+    allowed = raptor.CollisionAvoidance(gen3, traj, [sphere], cylinders=[post],
+                                        allowed_pairs=[("post", "bracelet_link")])
+    assert allowed.m == 0
+    with pytest.raises(raptor.RaptorError, match="cylinder 0 .post."):
+        raptor.CollisionAvoidance(gen3, traj, [sphere],
+                                  cylinders=[raptor.CylinderObstacle([0, 0, 0], -1, 0.5, name="post")])

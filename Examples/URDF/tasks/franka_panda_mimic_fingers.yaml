@@ -16,8 +16,8 @@ start:
 goal:
   q: [0.6, 0.3, 0.0, -2.0, 0.0, 2.3, 0.8, 0.035]
 obstacles:
-  - name: post
-    box: {center: [0.6, 0.0, 0.15], half_sizes: [0.05, 0.05, 0.15]}
+  - name: post                         # a round post: a cylinder along z
+    cylinder: {center: [0.6, 0.0, 0.15], radius: 0.05, length: 0.3}
   - name: table
     box: {center: [0.5, 0.0, -0.05], half_sizes: [0.4, 0.6, 0.04]}
   - name: ball
