@@ -41,7 +41,10 @@ if(RAPTOR_BUILD_FUZZERS)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     message(FATAL_ERROR "RAPTOR_BUILD_FUZZERS needs clang (CXX=clang++), not ${CMAKE_CXX_COMPILER_ID}")
   endif()
-  add_compile_options(-fsanitize=fuzzer-no-link)
+  # Coverage instrumentation for the fuzzers to follow: the library they explore and the
+  # harnesses (target options below and in fuzz/), not the test drivers, where it only costs
+  # compile time.
+  set(RAPTOR_FUZZER_COVERAGE -fsanitize=fuzzer-no-link)
 endif()
 
 include(GNUInstallDirs)
@@ -120,6 +123,7 @@ if(RAPTOR_HSL_LOADER_HEADER)
 else()
   message(STATUS "Ipopt has no HSLLoader.h: RAPTOR's KKT solver cannot be registered, MUMPS only")
 endif()
+target_compile_options(raptor PRIVATE ${RAPTOR_FUZZER_COVERAGE})
 set_target_properties(raptor PROPERTIES EXPORT_NAME raptor)
 if(RAPTOR_UNITY_BUILD)
   set_target_properties(raptor PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 10)
@@ -152,10 +156,16 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/RAPTORConfig.cmake
   ${CMAKE_CURRENT_BINARY_DIR}/RAPTORConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/RAPTOR)
 
+# Under the sanitizers, the programs that drive the library (examples, benchmarks, test drivers)
+# compile at -O0: clang's sanitizer passes at -O1 double their compile time, and their run time
+# is the library's, which stays at -O1 (the tests' shared checks too: tests/CMakeLists.txt).
+if(RAPTOR_SANITIZE OR RAPTOR_BUILD_FUZZERS)
+  add_compile_options(-O0)
+endif()
+
 if(RAPTOR_BUILD_EXAMPLES)
   add_subdirectory(Examples)
 endif()
-
 
 add_subdirectory(benchmarks)
 

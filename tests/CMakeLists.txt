@@ -12,6 +12,11 @@ target_compile_definitions(raptor_test_checks PUBLIC BOOST_TEST_DYN_LINK
   PRIVATE RAPTOR_ROBOTS_DIR="${RAPTOR_ROBOTS_DIR}" RAPTOR_TEST_DATA_DIR="${RAPTOR_TEST_DATA_DIR}")
 target_include_directories(raptor_test_checks PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(raptor_test_checks PRIVATE -Wall -Wextra $<$<CONFIG:Release>:-O1>)
+if(RAPTOR_SANITIZE)
+  # The checks' finite differences run the library thousands of times: -O1 (over the
+  # directory's -O0 for the drivers, CMakeLists.txt).
+  target_compile_options(raptor_test_checks PRIVATE -O1)
+endif()
 
 # One test executable per source file, named after it (tests/Model.cpp -> test_Model).
 function(raptor_add_test name)
@@ -312,6 +317,14 @@ set_tests_properties(example_kinova_identification_derivatives PROPERTIES
   PASS_REGULAR_EXPRESSION "No errors detected by derivative checker.*No errors detected by derivative checker")
 
 # The longest tests start first, so that ctest -j2 balances on a fresh clone (no timing history):
+if(RAPTOR_SANITIZE)
+  # Drivers whose own code computes (brute-force references, dense algebra in the test itself):
+  # -O1 like the library, not the drivers' -O0 (at -O0 ExcitationCost's ran 8.6 -> 37 s).
+  foreach(heavy ExcitationCost CollisionGeometry KktSolver SignedDistance)
+    target_compile_options(test_${heavy} PRIVATE -O1)
+  endforeach()
+endif()
+
 # COST is ctest's estimate in seconds (measured under the sanitizers, where they take longest).
 foreach(entry
     "example_kinova_fastest_trajectory:60" "Viewer:25" "Repair:24" "Optimizer:20"

@@ -13,6 +13,7 @@
 #include "InverseDynamics.h"
 #include "JointTransforms.h"
 #include "Model.h"
+#include "Regrid.h"
 #include "Rnea.h"
 #include "RneaDerivatives.h"
 #include "RneaSecondDerivatives.h"
@@ -20,6 +21,7 @@
 #include "Spatial.h"
 
 #include "AccelerationLimits.h"
+#include "AllowedCollisions.h"
 #include "CollisionAvoidance.h"
 #include "CollisionGeometry.h"
 #include "Constraints.h"
@@ -63,9 +65,12 @@
 #include "Regressor.h"
 #include "SimulatedExperiment.h"
 
+#include "MotionPlanRequest.h"
 #include "Planner.h"
 #include "PlannerTask.h"
+#include "PlanningScene.h"
 #include "SolveHelpers.h"
+#include "Srdf.h"
 #include "TrajectoryReport.h"
 
 #include "ArmourBezierCurves.h"
