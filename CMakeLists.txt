@@ -156,13 +156,6 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/RAPTORConfig.cmake
   ${CMAKE_CURRENT_BINARY_DIR}/RAPTORConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/RAPTOR)
 
-# Under the sanitizers, the programs that drive the library (examples, benchmarks, test drivers)
-# compile at -O0: clang's sanitizer passes at -O1 double their compile time, and their run time
-# is the library's, which stays at -O1 (the tests' shared checks too: tests/CMakeLists.txt).
-if(RAPTOR_SANITIZE OR RAPTOR_BUILD_FUZZERS)
-  add_compile_options(-O0)
-endif()
-
 if(RAPTOR_BUILD_EXAMPLES)
   add_subdirectory(Examples)
 endif()

@@ -1,8 +1,8 @@
 # libFuzzer harnesses (clang only: configure with CXX=clang++ -DRAPTOR_BUILD_FUZZERS=ON; the
 # top-level CMakeLists instruments everything with -fsanitize=fuzzer-no-link,address,undefined).
 # .ci/fuzz runs each for a bounded time on the seed corpus.
-# The harnesses keep -O1 (the directory's -O0 is for the test drivers) and get coverage.
-add_compile_options(-O1 ${RAPTOR_FUZZER_COVERAGE})
+# The harnesses get coverage instrumentation too (CMakeLists.txt: RAPTOR_FUZZER_COVERAGE).
+add_compile_options(${RAPTOR_FUZZER_COVERAGE})
 add_executable(fuzz_urdf FuzzUrdf.cpp)
 target_link_libraries(fuzz_urdf PRIVATE RAPTOR::raptor)
 target_link_options(fuzz_urdf PRIVATE -fsanitize=fuzzer)

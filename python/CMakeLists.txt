@@ -3,7 +3,7 @@
 # are laid out in the build tree as they are installed, so PYTHONPATH=<build>/python works.
 set(RAPTOR_PYTHON_PACKAGE_DIR ${CMAKE_CURRENT_BINARY_DIR}/raptor)
 pybind11_add_module(_raptor NO_EXTRAS src/Module.cpp src/BindModel.cpp src/BindTrajectories.cpp
-  src/BindBlocks.cpp src/BindProblem.cpp)
+  src/BindBlocks.cpp src/BindProblem.cpp src/BindPlanning.cpp)
 # The library alone: the bindings hold no logic of their own and include nothing from Examples/.
 target_link_libraries(_raptor PRIVATE RAPTOR::raptor)
 target_include_directories(_raptor PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

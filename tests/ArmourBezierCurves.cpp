@@ -1,9 +1,13 @@
-#define BOOST_TEST_MODULE ArmourBezierCurves
 #include "ArmourBezierCurves.h"
+#include <boost/test/unit_test.hpp>
 
 #include <limits>
 
 #include "TrajectoryChecks.h"
+
+// One suite per file: the files are compiled together into raptor_tests (tests/CMakeLists.txt),
+// and ctest runs each suite as the test of that name.
+BOOST_AUTO_TEST_SUITE(test_ArmourBezierCurves)
 
 using namespace RAPTOR;
 
@@ -85,3 +89,5 @@ BOOST_AUTO_TEST_CASE(limit_box_holds_the_limits_at_every_instant) {
     BOOST_TEST(worst_excess(mu + Eigen::Vector3d(0.01, 0.0, 0.0)) > 0.0);
     BOOST_TEST(worst_excess(ml - Eigen::Vector3d(0.0, 0.0, 0.01)) > 0.0);
 }
+
+BOOST_AUTO_TEST_SUITE_END()

@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE BaseParameters
 #include "BaseParameters.h"
 
 #include <boost/test/unit_test.hpp>
@@ -6,6 +5,10 @@
 #include <fstream>
 
 #include "DynamicsFixtures.h"
+
+// One suite per file: the files are compiled together into raptor_tests (tests/CMakeLists.txt),
+// and ctest runs each suite as the test of that name.
+BOOST_AUTO_TEST_SUITE(test_BaseParameters)
 
 using namespace RAPTOR;
 
@@ -131,3 +134,5 @@ BOOST_AUTO_TEST_CASE(kinova_gen3_count) {
     const BaseParameters published(test::kinova());
     BOOST_TEST(published.num_base() == 72);
 }
+
+BOOST_AUTO_TEST_SUITE_END()

@@ -1,7 +1,11 @@
-#define BOOST_TEST_MODULE BezierCurves
 #include "BezierCurves.h"
+#include <boost/test/unit_test.hpp>
 
 #include "TrajectoryChecks.h"
+
+// One suite per file: the files are compiled together into raptor_tests (tests/CMakeLists.txt),
+// and ctest runs each suite as the test of that name.
+BOOST_AUTO_TEST_SUITE(test_BezierCurves)
 
 using namespace RAPTOR;
 
@@ -50,3 +54,5 @@ BOOST_AUTO_TEST_CASE(derivatives_match_finite_differences) {
         test::check_trajectory(low, test::random_vector(low.varLength, 10 + degree));
     }
 }
+
+BOOST_AUTO_TEST_SUITE_END()

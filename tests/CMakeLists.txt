@@ -12,28 +12,46 @@ target_compile_definitions(raptor_test_checks PUBLIC BOOST_TEST_DYN_LINK
   PRIVATE RAPTOR_ROBOTS_DIR="${RAPTOR_ROBOTS_DIR}" RAPTOR_TEST_DATA_DIR="${RAPTOR_TEST_DATA_DIR}")
 target_include_directories(raptor_test_checks PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(raptor_test_checks PRIVATE -Wall -Wextra $<$<CONFIG:Release>:-O1>)
-if(RAPTOR_SANITIZE)
-  # The checks' finite differences run the library thousands of times: -O1 (over the
-  # directory's -O0 for the drivers, CMakeLists.txt).
-  target_compile_options(raptor_test_checks PRIVATE -O1)
-endif()
 
-# One test executable per source file, named after it (tests/Model.cpp -> test_Model).
+# The test files (tests/Model.cpp, ...) are compiled together into one executable, raptor_tests:
+# as unity batches (RAPTOR_UNITY_BUILD) a batch instantiates Eigen's and Boost.Test's templates
+# once for all its files, about half the compile time of one executable per file. Each file is
+# one suite (test_<File>), and ctest runs it as the test <File>:
+#   raptor_tests --run_test=test_Model
+# (build/tests/raptor_tests --list_content lists them all). raptor_add_test(File) registers one.
+set(RAPTOR_MBM_DIR ${PROJECT_SOURCE_DIR}/benchmarks/data/motionbenchmaker)
+set(RAPTOR_MBM_PROBLEMS ${PROJECT_BINARY_DIR}/motionbenchmaker/problems)
+set_property(GLOBAL PROPERTY RAPTOR_TEST_FILES "")
 function(raptor_add_test name)
-  add_executable(test_${name} ${name}.cpp ${ARGN})
-  target_link_libraries(test_${name} PRIVATE RAPTOR::raptor raptor_test_checks Boost::unit_test_framework)
+  set_property(GLOBAL APPEND PROPERTY RAPTOR_TEST_FILES ${name}.cpp)
+  add_test(NAME ${name} COMMAND raptor_tests --run_test=test_${name})
+endfunction()
+# A test that must be a program of its own (NoAllocation replaces malloc for the whole process).
+function(raptor_add_standalone_test name)
+  add_executable(test_${name} ${name}.cpp)
+  raptor_test_settings(test_${name})
+  add_test(NAME ${name} COMMAND test_${name})
+endfunction()
+function(raptor_test_settings target)
+  target_link_libraries(${target} PRIVATE RAPTOR::raptor raptor_test_checks Boost::unit_test_framework)
   # The test drivers at -O1 (the library they test stays -O3): a test file's own code is
   # checks and comparisons, and -O1 compiles it in two thirds of the time.
   # (GCC's -Wmaybe-uninitialized misfires inside Eigen at -O1; -O3 builds keep it.)
-  target_compile_options(test_${name} PRIVATE $<$<CONFIG:Release>:-O1>
+  target_compile_options(${target} PRIVATE $<$<CONFIG:Release>:-O1>
     $<$<AND:$<CONFIG:Release>,$<CXX_COMPILER_ID:GNU>>:-Wno-maybe-uninitialized>)
-  target_compile_options(test_${name} PRIVATE -Wall -Wextra)
-  target_compile_definitions(test_${name} PRIVATE BOOST_TEST_DYN_LINK
+  target_compile_options(${target} PRIVATE -Wall -Wextra)
+  target_compile_definitions(${target} PRIVATE BOOST_TEST_DYN_LINK
     RAPTOR_ROBOTS_DIR="${RAPTOR_ROBOTS_DIR}" RAPTOR_TEST_DATA_DIR="${RAPTOR_TEST_DATA_DIR}"
-    RAPTOR_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/Examples")
-  target_include_directories(test_${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+    RAPTOR_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/Examples" RAPTOR_MBM_DIR="${RAPTOR_MBM_DIR}"
+    RAPTOR_MBM_PROBLEMS="${RAPTOR_MBM_PROBLEMS}")
+  target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
     ${PROJECT_SOURCE_DIR}/Examples/Kinova)
-  add_test(NAME ${name} COMMAND test_${name})
+  if(TARGET kinova_trajectory_problem)
+    target_link_libraries(${target} PRIVATE kinova_trajectory_problem)
+    target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/benchmarks
+      ${PROJECT_SOURCE_DIR}/Examples/Kinova/CollisionAvoidanceInverseKinematics
+      ${PROJECT_SOURCE_DIR}/Examples/Kinova/MinimumTorqueTrajectory)
+  endif()
 endfunction()
 
 raptor_add_test(Model)
@@ -59,7 +77,7 @@ add_test(NAME packaging
 set_tests_properties(packaging PROPERTIES PASS_REGULAR_EXPRESSION
   "consumer: RAPTOR 0.2.0, licence BSD-3-Clause, 0.1 accepted: 0.*consumer: kinova_gen3 has 7 joints")
 
-foreach(trajectory_test Trajectories Polynomial BezierCurves ArmourBezierCurves FourierCurves Plain
+foreach(trajectory_test Trajectories Polynomial BezierCurves BSplineCurves ArmourBezierCurves FourierCurves Plain
         TrajectoryGroup TimeScaled)
   raptor_add_test(${trajectory_test})
 endforeach()
@@ -83,7 +101,7 @@ if(RAPTOR_TEST_WITH_KDL)
   find_library(TINYXML_LIBRARY tinyxml REQUIRED)
   find_library(TINYXML2_LIBRARY tinyxml2 REQUIRED)
   raptor_add_test(KdlComparison)
-  target_link_libraries(test_KdlComparison PRIVATE ${KDL_PARSER_LIBRARY} PkgConfig::OROCOS_KDL
+  set(RAPTOR_TEST_KDL_LIBRARIES ${KDL_PARSER_LIBRARY} PkgConfig::OROCOS_KDL
     ${TINYXML_LIBRARY} ${TINYXML2_LIBRARY} urdfdom::urdfdom_model)
 endif()
 
@@ -102,22 +120,17 @@ endforeach()
 raptor_add_test(KinovaCollisionSpheres)
 raptor_add_test(KinovaData)
 raptor_add_test(Regrid)
-target_link_libraries(test_KinovaData PRIVATE kinova_trajectory_problem yaml-cpp)
 raptor_add_test(CollisionGeometry)
 raptor_add_test(SignedDistance)
 
 # MotionBenchMaker (benchmarks/data/motionbenchmaker): the problems extracted once into the build
 # tree; the readers' tests load real scenes and requests from it.
-set(RAPTOR_MBM_DIR ${PROJECT_SOURCE_DIR}/benchmarks/data/motionbenchmaker)
-set(RAPTOR_MBM_PROBLEMS ${PROJECT_BINARY_DIR}/motionbenchmaker/problems)
 if(NOT EXISTS ${RAPTOR_MBM_PROBLEMS}/box_panda/scene0001.yaml)
   file(ARCHIVE_EXTRACT INPUT ${RAPTOR_MBM_DIR}/panda/problems.tar.bz2
     DESTINATION ${PROJECT_BINARY_DIR}/motionbenchmaker)
 endif()
 foreach(moveit_test PlanningScene MotionPlanRequest Srdf)
   raptor_add_test(${moveit_test})
-  target_compile_definitions(test_${moveit_test} PRIVATE RAPTOR_MBM_DIR="${RAPTOR_MBM_DIR}"
-    RAPTOR_MBM_PROBLEMS="${RAPTOR_MBM_PROBLEMS}")
 endforeach()
 raptor_add_test(Costs)
 raptor_add_test(UserBlocks)
@@ -125,18 +138,10 @@ raptor_add_test(UserBlocks)
 raptor_add_test(KktSolver)
 raptor_add_test(Optimizer)
 raptor_add_test(MinimumTime)
-target_link_libraries(test_Optimizer PRIVATE kinova_trajectory_problem)
 if(NOT RAPTOR_SANITIZE)
   # It replaces malloc to count calls, which AddressSanitizer's own malloc rules out.
-  raptor_add_test(NoAllocation)
-  target_link_libraries(test_NoAllocation PRIVATE kinova_trajectory_problem)
-  target_include_directories(test_NoAllocation PRIVATE
-    ${PROJECT_SOURCE_DIR}/Examples/Kinova/CollisionAvoidanceInverseKinematics
-    ${PROJECT_SOURCE_DIR}/Examples/Kinova/MinimumTorqueTrajectory)
+  raptor_add_standalone_test(NoAllocation)
 endif()
-target_include_directories(test_Optimizer PRIVATE
-  ${PROJECT_SOURCE_DIR}/Examples/Kinova/CollisionAvoidanceInverseKinematics
-  ${PROJECT_SOURCE_DIR}/Examples/Kinova/MinimumTorqueTrajectory)
 
 # The examples, as tests: Ipopt's derivative checker on each problem, then each solve (the
 # executables exit non-zero unless Ipopt succeeds, the violation is <= 1e-6 and the 1000-sample
@@ -263,10 +268,6 @@ raptor_add_test(ParallelFor)
 
 # RAPTOR's KKT solver inside Ipopt, against MUMPS, on every example problem; two threads.
 raptor_add_test(KktSolverInIpopt)
-target_link_libraries(test_KktSolverInIpopt PRIVATE kinova_trajectory_problem)
-target_include_directories(test_KktSolverInIpopt PRIVATE ${PROJECT_SOURCE_DIR}/benchmarks
-  ${PROJECT_SOURCE_DIR}/Examples/Kinova/CollisionAvoidanceInverseKinematics
-  ${PROJECT_SOURCE_DIR}/Examples/Kinova/MinimumTorqueTrajectory)
 
 # The trajectory viewer in headless Chromium (Debian chromium; the browser cases pass with a
 # message where it is absent).
@@ -276,21 +277,10 @@ if(NOT RAPTOR_CHROMIUM_EXECUTABLE)
   message(STATUS "Chromium not found: the viewer test checks the page without a browser")
 endif()
 raptor_add_test(Viewer)
-target_compile_definitions(test_Viewer PRIVATE RAPTOR_CHROMIUM="${RAPTOR_CHROMIUM_EXECUTABLE}"
-  RAPTOR_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}" RAPTOR_TEST_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
-if(RAPTOR_SANITIZE)
-  # A report fails a test even where the test passes on a regular expression (which would
-  # otherwise ignore the exit code).
-  get_directory_property(raptor_all_tests TESTS)
-  set_tests_properties(${raptor_all_tests} PROPERTIES
-    FAIL_REGULAR_EXPRESSION "ERROR: AddressSanitizer;ERROR: LeakSanitizer;runtime error:"
-    ENVIRONMENT "ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1;UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
-endif()
 
 # Verification on a fine grid and repair of solutions (Optimizer::solve).
 raptor_add_test(Repair)
-target_link_libraries(test_Repair PRIVATE kinova_trajectory_problem)
 
 # System identification: the exciting trajectory's exact derivatives through Ipopt's checker
 # (a coarse grid; the full T = 10 s, N = 128 solve takes minutes and is run by hand, see
@@ -317,13 +307,6 @@ set_tests_properties(example_kinova_identification_derivatives PROPERTIES
   PASS_REGULAR_EXPRESSION "No errors detected by derivative checker.*No errors detected by derivative checker")
 
 # The longest tests start first, so that ctest -j2 balances on a fresh clone (no timing history):
-if(RAPTOR_SANITIZE)
-  # Drivers whose own code computes (brute-force references, dense algebra in the test itself):
-  # -O1 like the library, not the drivers' -O0 (at -O0 ExcitationCost's ran 8.6 -> 37 s).
-  foreach(heavy ExcitationCost CollisionGeometry KktSolver SignedDistance)
-    target_compile_options(test_${heavy} PRIVATE -O1)
-  endforeach()
-endif()
 
 # COST is ctest's estimate in seconds (measured under the sanitizers, where they take longest).
 foreach(entry
@@ -338,3 +321,25 @@ foreach(entry
     set_tests_properties(${name} PROPERTIES COST ${cost})
   endif()
 endforeach()
+
+# The test executable: every file raptor_add_test registered, with TestMain.cpp (Boost.Test's
+# main) first.
+get_property(raptor_test_files GLOBAL PROPERTY RAPTOR_TEST_FILES)
+add_executable(raptor_tests TestMain.cpp ${raptor_test_files})
+raptor_test_settings(raptor_tests)
+target_link_libraries(raptor_tests PRIVATE yaml-cpp ${RAPTOR_TEST_KDL_LIBRARIES})
+target_compile_definitions(raptor_tests PRIVATE RAPTOR_CHROMIUM="${RAPTOR_CHROMIUM_EXECUTABLE}"
+  RAPTOR_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}" RAPTOR_TEST_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+if(RAPTOR_UNITY_BUILD)
+  # Batches of 6 files: 8 batches, which two cores share evenly.
+  set_target_properties(raptor_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 6)
+endif()
+
+if(RAPTOR_SANITIZE)
+  # A report fails a test even where the test passes on a regular expression (which would
+  # otherwise ignore the exit code).
+  get_directory_property(raptor_all_tests TESTS)
+  set_tests_properties(${raptor_all_tests} PROPERTIES
+    FAIL_REGULAR_EXPRESSION "ERROR: AddressSanitizer;ERROR: LeakSanitizer;runtime error:"
+    ENVIRONMENT "ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1;UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
+endif()

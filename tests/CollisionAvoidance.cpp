@@ -1,11 +1,15 @@
-#define BOOST_TEST_MODULE CollisionAvoidance
 #include "CollisionAvoidance.h"
+#include <boost/test/unit_test.hpp>
 
 #include "ConstraintChecks.h"
 #include "DynamicsFixtures.h"
 #include "FourierCurves.h"
 #include "KinovaCollisionSpheres.h"
 #include "Polynomial.h"
+
+// One suite per file: the files are compiled together into raptor_tests (tests/CMakeLists.txt),
+// and ctest runs each suite as the test of that name.
+BOOST_AUTO_TEST_SUITE(test_CollisionAvoidance)
 
 using namespace RAPTOR;
 
@@ -277,3 +281,5 @@ BOOST_AUTO_TEST_CASE(allowed_pairs_and_srdf_style_self_pairs) {
     BOOST_TEST_REQUIRE(moved != nullptr);
     BOOST_TEST(moved->m == 5 * (2 + 2));
 }
+
+BOOST_AUTO_TEST_SUITE_END()

@@ -1,7 +1,6 @@
 // Collision spheres from URDF <collision> geometry: every point of a primitive lies in the union
 // of its spheres (sampled), and the union reaches beyond the primitive by no more than the
 // stated excess (sampled on every sphere, including the directions where the bound is reached).
-#define BOOST_TEST_MODULE CollisionGeometry
 #include "CollisionGeometry.h"
 
 #include <boost/test/unit_test.hpp>
@@ -11,6 +10,10 @@
 #include <random>
 
 #include "DynamicsFixtures.h"
+
+// One suite per file: the files are compiled together into raptor_tests (tests/CMakeLists.txt),
+// and ctest runs each suite as the test of that name.
+BOOST_AUTO_TEST_SUITE(test_CollisionGeometry)
 
 using namespace RAPTOR;
 namespace fs = std::filesystem;
@@ -231,3 +234,5 @@ BOOST_AUTO_TEST_CASE(a_urdf_gets_spheres_from_every_geometry_kind) {
     ::unsetenv("ROS_PACKAGE_PATH");
     BOOST_TEST(again.shape_excess[3] >= 0.0);
 }
+
+BOOST_AUTO_TEST_SUITE_END()

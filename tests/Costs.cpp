@@ -1,4 +1,4 @@
-#define BOOST_TEST_MODULE Costs
+#include <boost/test/unit_test.hpp>
 #include "CostChecks.h"
 #include "DynamicsFixtures.h"
 #include "FourierCurves.h"
@@ -11,6 +11,10 @@
 #include "Polynomial.h"
 #include "TargetConfiguration.h"
 #include "TargetPose.h"
+
+// One suite per file: the files are compiled together into raptor_tests (tests/CMakeLists.txt),
+// and ctest runs each suite as the test of that name.
+BOOST_AUTO_TEST_SUITE(test_Costs)
 
 using namespace RAPTOR;
 
@@ -91,3 +95,5 @@ BOOST_AUTO_TEST_CASE(values_by_hand) {
     BOOST_CHECK_THROW(TargetConfiguration(traj, Eigen::Vector3d(1, 2, 3), {2}), RaptorError);
     BOOST_CHECK_THROW(TargetConfiguration(traj, Eigen::Vector2d(1, 2), {3}), RaptorError);
 }
+
+BOOST_AUTO_TEST_SUITE_END()

@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE ExcitationCost
 #include "ExcitationCost.h"
 
 #include <boost/test/unit_test.hpp>
@@ -7,6 +6,10 @@
 #include "FiniteDifference.h"
 #include "FourierCurves.h"
 #include "SystemIdentificationFixtures.h"
+
+// One suite per file: the files are compiled together into raptor_tests (tests/CMakeLists.txt),
+// and ctest runs each suite as the test of that name.
+BOOST_AUTO_TEST_SUITE(test_ExcitationCost)
 
 using namespace RAPTOR;
 
@@ -103,3 +106,5 @@ BOOST_AUTO_TEST_CASE(refusals) {
     auto wrong = std::make_shared<FixedFrequencyFourierCurves>(1.0, 40, 6, Uniform, 2, 1.0);
     BOOST_CHECK_THROW(ExcitationCost(wrong, base), RaptorError);
 }
+
+BOOST_AUTO_TEST_SUITE_END()

@@ -1,10 +1,14 @@
-#define BOOST_TEST_MODULE ForwardKinematics
 #include "ForwardKinematics.h"
+#include <boost/test/unit_test.hpp>
 
 #include "DynamicsFixtures.h"
 #include "FourierCurves.h"
 #include "Polynomial.h"
 #include "TrajectoryLevelChecks.h"
+
+// One suite per file: the files are compiled together into raptor_tests (tests/CMakeLists.txt),
+// and ctest runs each suite as the test of that name.
+BOOST_AUTO_TEST_SUITE(test_ForwardKinematics)
 
 using namespace RAPTOR;
 
@@ -87,3 +91,5 @@ BOOST_AUTO_TEST_CASE(bad_input_raises) {
     ForwardKinematics fk(test::kinova(), traj, "end_effector_link");
     BOOST_CHECK_THROW(fk.compute(VecX::Zero(3)), RaptorError);
 }
+
+BOOST_AUTO_TEST_SUITE_END()

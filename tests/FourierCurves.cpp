@@ -1,7 +1,11 @@
-#define BOOST_TEST_MODULE FourierCurves
 #include "FourierCurves.h"
+#include <boost/test/unit_test.hpp>
 
 #include "TrajectoryChecks.h"
+
+// One suite per file: the files are compiled together into raptor_tests (tests/CMakeLists.txt),
+// and ctest runs each suite as the test of that name.
+BOOST_AUTO_TEST_SUITE(test_FourierCurves)
 
 using namespace RAPTOR;
 
@@ -75,3 +79,5 @@ BOOST_AUTO_TEST_CASE(bad_input_raises) {
         BOOST_TEST(std::string(e.what()).find("z(10) = w = 0") != std::string::npos);
     }
 }
+
+BOOST_AUTO_TEST_SUITE_END()

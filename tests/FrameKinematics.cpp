@@ -1,10 +1,13 @@
-#define BOOST_TEST_MODULE FrameKinematics
 #include "FrameKinematics.h"
 
 #include <boost/test/unit_test.hpp>
 
 #include "DynamicsFixtures.h"
 #include "FiniteDifference.h"
+
+// One suite per file: the files are compiled together into raptor_tests (tests/CMakeLists.txt),
+// and ctest runs each suite as the test of that name.
+BOOST_AUTO_TEST_SUITE(test_FrameKinematics)
 
 using namespace RAPTOR;
 
@@ -150,3 +153,5 @@ BOOST_AUTO_TEST_CASE(weighted_position_hessian_without_forming_the_hessians) {
         }
     }
 }
+
+BOOST_AUTO_TEST_SUITE_END()

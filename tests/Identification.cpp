@@ -1,5 +1,4 @@
 // Identification on simulated data with a known answer: the Gen3 carrying a payload.
-#define BOOST_TEST_MODULE Identification
 #include <boost/test/unit_test.hpp>
 
 #include "LeastSquares.h"
@@ -8,6 +7,10 @@
 #include "Rnea.h"
 #include "SystemIdentification/KinovaIdentification.h"
 #include "SystemIdentificationFixtures.h"
+
+// One suite per file: the files are compiled together into raptor_tests (tests/CMakeLists.txt),
+// and ctest runs each suite as the test of that name.
+BOOST_AUTO_TEST_SUITE(test_Identification)
 
 using namespace RAPTOR;
 
@@ -152,3 +155,5 @@ BOOST_AUTO_TEST_CASE(identified_urdf_loads_and_matches_the_truth) {
     c.damping[published->joint_names()[0]] = -1.0;
     refused(c, "damping must be >= 0");
 }
+
+BOOST_AUTO_TEST_SUITE_END()

@@ -1,10 +1,14 @@
-#define BOOST_TEST_MODULE InverseDynamics
 #include "InverseDynamics.h"
+#include <boost/test/unit_test.hpp>
 
 #include "DynamicsFixtures.h"
 #include "FourierCurves.h"
 #include "Polynomial.h"
 #include "TrajectoryLevelChecks.h"
+
+// One suite per file: the files are compiled together into raptor_tests (tests/CMakeLists.txt),
+// and ctest runs each suite as the test of that name.
+BOOST_AUTO_TEST_SUITE(test_InverseDynamics)
 
 using namespace RAPTOR;
 
@@ -117,3 +121,5 @@ BOOST_AUTO_TEST_CASE(threads_give_identical_results) {
         }
     }
 }
+
+BOOST_AUTO_TEST_SUITE_END()

@@ -1,9 +1,12 @@
-#define BOOST_TEST_MODULE JointSamples
 #include "JointSamples.h"
 
 #include <boost/test/unit_test.hpp>
 #include <cmath>
 #include <fstream>
+
+// One suite per file: the files are compiled together into raptor_tests (tests/CMakeLists.txt),
+// and ctest runs each suite as the test of that name.
+BOOST_AUTO_TEST_SUITE(test_JointSamples)
 
 using namespace RAPTOR;
 
@@ -123,3 +126,5 @@ BOOST_AUTO_TEST_CASE(derivatives_of_quantized_positions) {
         return std::string(e.what()).find("sample 10") != std::string::npos;
     });
 }
+
+BOOST_AUTO_TEST_SUITE_END()

@@ -1,6 +1,5 @@
 // Cross-check against an independent implementation, KDL (Debian's liborocos-kdl and
 // kdl_parser), used only here: torques to 1e-9 relative, frame poses to 1e-12.
-#define BOOST_TEST_MODULE KdlComparison
 #include <boost/test/unit_test.hpp>
 #include <kdl/chainfksolverpos_recursive.hpp>
 #include <kdl/chainidsolver_recursive_newton_euler.hpp>
@@ -12,6 +11,10 @@
 #include "DynamicsFixtures.h"
 #include "FrameKinematics.h"
 #include "Rnea.h"
+
+// One suite per file: the files are compiled together into raptor_tests (tests/CMakeLists.txt),
+// and ctest runs each suite as the test of that name.
+BOOST_AUTO_TEST_SUITE(test_KdlComparison)
 
 using namespace RAPTOR;
 
@@ -251,3 +254,5 @@ BOOST_AUTO_TEST_CASE(regressor_and_base_parameter_count_match_kdl) {
         BOOST_TEST(rank == base.num_base());
     }
 }
+
+BOOST_AUTO_TEST_SUITE_END()

@@ -1,10 +1,14 @@
-#define BOOST_TEST_MODULE KinematicsConstraints
 #include "KinematicsConstraints.h"
+#include <boost/test/unit_test.hpp>
 
 #include "ConstraintChecks.h"
 #include "DynamicsFixtures.h"
 #include "FourierCurves.h"
 #include "Polynomial.h"
+
+// One suite per file: the files are compiled together into raptor_tests (tests/CMakeLists.txt),
+// and ctest runs each suite as the test of that name.
+BOOST_AUTO_TEST_SUITE(test_KinematicsConstraints)
 
 using namespace RAPTOR;
 
@@ -85,3 +89,5 @@ BOOST_AUTO_TEST_CASE(bounds_and_bad_input) {
                                             Eigen::Matrix3d::Constant(0.5)),
                       RaptorError);
 }
+
+BOOST_AUTO_TEST_SUITE_END()

@@ -1,10 +1,13 @@
-#define BOOST_TEST_MODULE KinovaCollisionSpheres
 #include "KinovaCollisionSpheres.h"
 
 #include <boost/test/unit_test.hpp>
 
 #include "DynamicsFixtures.h"
 #include "JointTransforms.h"
+
+// One suite per file: the files are compiled together into raptor_tests (tests/CMakeLists.txt),
+// and ctest runs each suite as the test of that name.
+BOOST_AUTO_TEST_SUITE(test_KinovaCollisionSpheres)
 
 using namespace RAPTOR;
 
@@ -60,3 +63,5 @@ BOOST_AUTO_TEST_CASE(every_moving_body_has_spheres) {
         BOOST_TEST(c >= 2);
     }
 }
+
+BOOST_AUTO_TEST_SUITE_END()

@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE KinovaData
 // Robots/kinova-gen3/gen3_planning.json (what the Python module's raptor.kinova reads from the
 // installed robot descriptions) holds the same figures as the C++ examples' headers.
 #include <yaml-cpp/yaml.h>
@@ -11,6 +10,10 @@
 #include "KinovaCollisionSpheres.h"
 #include "KinovaConstants.h"
 #include "KinovaTrajectoryOptimizer.h"
+
+// One suite per file: the files are compiled together into raptor_tests (tests/CMakeLists.txt),
+// and ctest runs each suite as the test of that name.
+BOOST_AUTO_TEST_SUITE(test_KinovaData)
 
 using namespace RAPTOR;
 
@@ -93,3 +96,5 @@ BOOST_AUTO_TEST_CASE(example_scene_is_the_main_example) {
         }
     }
 }
+
+BOOST_AUTO_TEST_SUITE_END()

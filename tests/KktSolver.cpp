@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE KktSolver
 // RAPTOR's KKT solver alone: solution residual and inertia (against an eigen-decomposition)
 // on random KKT matrices shaped like Ipopt's for RAPTOR's problems, on generic sparse
 // symmetric indefinite matrices, on dense ones (nothing to eliminate), on singular ones; the
@@ -8,6 +7,10 @@
 #include <Eigen/Dense>
 #include <boost/test/unit_test.hpp>
 #include <random>
+
+// One suite per file: the files are compiled together into raptor_tests (tests/CMakeLists.txt),
+// and ctest runs each suite as the test of that name.
+BOOST_AUTO_TEST_SUITE(test_KktSolver)
 
 using namespace RAPTOR;
 
@@ -307,3 +310,5 @@ BOOST_AUTO_TEST_CASE(memory_protocol_of_the_adapter) {
     memory.integer = empty.data();
     BOOST_CHECK_THROW(KktSolver::solve_in(n, memory, x.data(), work.data()), std::exception);
 }
+
+BOOST_AUTO_TEST_SUITE_END()

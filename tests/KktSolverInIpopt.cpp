@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE KktSolverInIpopt
 // RAPTOR's KKT solver inside Ipopt: every example problem solves with it to the same result as
 // with MUMPS (status, objective, iterations), and two solves in two threads at once give what
 // each gives alone (all solver state lives in each Ipopt instance's own arrays).
@@ -7,6 +6,10 @@
 
 #include "KinovaProblems.h"
 #include "PlannerProblems.h"
+
+// One suite per file: the files are compiled together into raptor_tests (tests/CMakeLists.txt),
+// and ctest runs each suite as the test of that name.
+BOOST_AUTO_TEST_SUITE(test_KktSolverInIpopt)
 
 using namespace RAPTOR;
 
@@ -93,3 +96,5 @@ BOOST_AUTO_TEST_CASE(a_linear_solver_ipopt_refuses_is_a_clear_error) {
         BOOST_TEST(std::string(e.what()).find("'no_such_solver'") != std::string::npos, e.what());
     }
 }
+
+BOOST_AUTO_TEST_SUITE_END()

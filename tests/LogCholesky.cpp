@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE LogCholesky
 #include "LogCholesky.h"
 
 #include <boost/test/unit_test.hpp>
@@ -7,6 +6,10 @@
 #include "FiniteDifference.h"
 #include "PayloadIdentification.h"
 #include "Regressor.h"
+
+// One suite per file: the files are compiled together into raptor_tests (tests/CMakeLists.txt),
+// and ctest runs each suite as the test of that name.
+BOOST_AUTO_TEST_SUITE(test_LogCholesky)
 
 using namespace RAPTOR;
 
@@ -100,3 +103,5 @@ BOOST_AUTO_TEST_CASE(least_squares_cost_derivatives) {
         z);
     BOOST_TEST(relative_max_error(hess, fd_h) < 1e-7);
 }
+
+BOOST_AUTO_TEST_SUITE_END()

@@ -1,7 +1,6 @@
 // Mimic joints as coupled degrees of freedom: every algorithm on a model with <mimic> joints
 // against the same robot without the tags, in which the coupled joints are driven by hand
 // (q_body = G q + c), and the loader's rules (DOF order, limits, damping, refusals).
-#define BOOST_TEST_MODULE MimicJoints
 #include <boost/test/unit_test.hpp>
 
 #include <regex>
@@ -15,6 +14,10 @@
 #include "Polynomial.h"
 #include "RneaSecondDerivatives.h"
 #include "TorqueLimits.h"
+
+// One suite per file: the files are compiled together into raptor_tests (tests/CMakeLists.txt),
+// and ctest runs each suite as the test of that name.
+BOOST_AUTO_TEST_SUITE(test_MimicJoints)
 
 using namespace RAPTOR;
 
@@ -372,3 +375,5 @@ BOOST_AUTO_TEST_CASE(collision_spheres_on_a_model_with_mimic_bodies) {
     // The arm's cylinder and the left finger's box are covered.
     BOOST_TEST(cover.spheres.size() > 2u);
 }
+
+BOOST_AUTO_TEST_SUITE_END()

@@ -1,8 +1,8 @@
+#include <boost/test/unit_test.hpp>
 // Minimum-time problems with the duration as a decision variable (TimeScaled), checked against
 // answers computed independently here: the uniform time scaling of a fixed path, and the
 // time-optimal timing (TOPP, a numerical forward-backward integration written for this test)
 // of a straight joint-space line.
-#define BOOST_TEST_MODULE MinimumTime
 #include <IpIpoptApplication.hpp>
 #include <functional>
 
@@ -16,6 +16,10 @@
 #include "TorqueLimits.h"
 #include "TrajectoryChecks.h"
 #include "VelocityLimits.h"
+
+// One suite per file: the files are compiled together into raptor_tests (tests/CMakeLists.txt),
+// and ctest runs each suite as the test of that name.
+BOOST_AUTO_TEST_SUITE(test_MinimumTime)
 
 using namespace RAPTOR;
 
@@ -311,3 +315,5 @@ BOOST_AUTO_TEST_CASE(assembled_derivatives_with_torque_limits_and_free_duration)
     z(problem->traj->duration_index()) = 1.3;
     test::check_assembled_derivatives(*problem, z, 11);
 }
+
+BOOST_AUTO_TEST_SUITE_END()

@@ -1,9 +1,12 @@
-#define BOOST_TEST_MODULE Model
 #include "Model.h"
 
 #include <boost/test/unit_test.hpp>
 #include <cmath>
 #include <limits>
+
+// One suite per file: the files are compiled together into raptor_tests (tests/CMakeLists.txt),
+// and ctest runs each suite as the test of that name.
+BOOST_AUTO_TEST_SUITE(test_Model)
 
 using namespace RAPTOR;
 
@@ -230,3 +233,5 @@ BOOST_AUTO_TEST_CASE(segment_ends_are_child_joints_then_welded_frames) {
     BOOST_CHECK_THROW(model.segment_ends(model.nv()), RaptorError);
     BOOST_CHECK_THROW(model.segment_ends(-2), RaptorError);
 }
+
+BOOST_AUTO_TEST_SUITE_END()

@@ -1,6 +1,5 @@
 // Model::from_urdf(path, options): locked joints, mimic tags, lenient inertia checks, and the
 // <collision> elements the model keeps.
-#define BOOST_TEST_MODULE ModelOptions
 #include <boost/test/unit_test.hpp>
 #include <fstream>
 #include <random>
@@ -10,6 +9,10 @@
 #include "FrameKinematics.h"
 #include "Model.h"
 #include "Rnea.h"
+
+// One suite per file: the files are compiled together into raptor_tests (tests/CMakeLists.txt),
+// and ctest runs each suite as the test of that name.
+BOOST_AUTO_TEST_SUITE(test_ModelOptions)
 
 using namespace RAPTOR;
 
@@ -337,3 +340,5 @@ BOOST_AUTO_TEST_CASE(warnings_are_kept_whether_or_not_they_are_printed) {
         Model::from_urdf(panda_with_fixed_mimic("fixed_mimic_quiet"), quiet).warnings().size() ==
         1u);
 }
+
+BOOST_AUTO_TEST_SUITE_END()

@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE MotionPlanRequest
 #include "MotionPlanRequest.h"
 
 #include <boost/test/unit_test.hpp>
@@ -10,6 +9,10 @@
 
 #include "PlanningScene.h"
 #include "RaptorError.h"
+
+// One suite per file: the files are compiled together into raptor_tests (tests/CMakeLists.txt),
+// and ctest runs each suite as the test of that name.
+BOOST_AUTO_TEST_SUITE(test_MotionPlanRequest)
 
 using namespace RAPTOR;
 
@@ -262,3 +265,5 @@ start_state: {joint_state: {name: [j1, j2], position: [0, 0]}}
     check_message([&] { resolve_request(parse_motion_plan_request(elsewhere), model, {}, false); },
                   {"l7"});
 }
+
+BOOST_AUTO_TEST_SUITE_END()

@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE Optimizer
 #include "Optimizer.h"
 
 #include <IpIpoptApplication.hpp>
@@ -16,6 +15,10 @@
 #include "OptimizerChecks.h"
 #include "Planner.h"
 #include "Polynomial.h"
+
+// One suite per file: the files are compiled together into raptor_tests (tests/CMakeLists.txt),
+// and ctest runs each suite as the test of that name.
+BOOST_AUTO_TEST_SUITE(test_Optimizer)
 
 using namespace RAPTOR;
 using Index = Ipopt::Index;
@@ -227,3 +230,5 @@ BOOST_AUTO_TEST_CASE(limited_memory_hessian_still_works) {
     BOOST_TEST(nlp->ifFeasible);
     BOOST_TEST(nlp->timing[4].calls == 0);  // eval_h never ran
 }
+
+BOOST_AUTO_TEST_SUITE_END()

@@ -1,10 +1,13 @@
-#define BOOST_TEST_MODULE ParallelFor
 #include "ParallelFor.h"
 
 #include <boost/test/unit_test.hpp>
 #include <vector>
 
 #include "RaptorError.h"
+
+// One suite per file: the files are compiled together into raptor_tests (tests/CMakeLists.txt),
+// and ctest runs each suite as the test of that name.
+BOOST_AUTO_TEST_SUITE(test_ParallelFor)
 
 using namespace RAPTOR;
 
@@ -26,3 +29,5 @@ BOOST_AUTO_TEST_CASE(every_index_runs_once_on_any_pool) {
     }
     BOOST_CHECK_THROW(ParallelFor(0), RaptorError);
 }
+
+BOOST_AUTO_TEST_SUITE_END()

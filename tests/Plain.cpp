@@ -1,7 +1,11 @@
-#define BOOST_TEST_MODULE Plain
 #include "Plain.h"
+#include <boost/test/unit_test.hpp>
 
 #include "TrajectoryChecks.h"
+
+// One suite per file: the files are compiled together into raptor_tests (tests/CMakeLists.txt),
+// and ctest runs each suite as the test of that name.
+BOOST_AUTO_TEST_SUITE(test_Plain)
 
 using namespace RAPTOR;
 
@@ -19,3 +23,5 @@ BOOST_AUTO_TEST_CASE(z_is_the_configuration) {
     test::check_trajectory(traj, z);
     BOOST_CHECK_THROW(Plain(0), RaptorError);
 }
+
+BOOST_AUTO_TEST_SUITE_END()

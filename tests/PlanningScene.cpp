@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE PlanningScene
 #include "PlanningScene.h"
 
 #include <boost/test/unit_test.hpp>
@@ -7,6 +6,10 @@
 #include <filesystem>
 
 #include "RaptorError.h"
+
+// One suite per file: the files are compiled together into raptor_tests (tests/CMakeLists.txt),
+// and ctest runs each suite as the test of that name.
+BOOST_AUTO_TEST_SUITE(test_PlanningScene)
 
 using namespace RAPTOR;
 
@@ -199,3 +202,5 @@ BOOST_AUTO_TEST_CASE(bad_scenes_are_refused_naming_what_and_where) {
                    std::string::npos;
         });
 }
+
+BOOST_AUTO_TEST_SUITE_END()

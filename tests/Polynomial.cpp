@@ -1,7 +1,11 @@
-#define BOOST_TEST_MODULE Polynomial
 #include "Polynomial.h"
+#include <boost/test/unit_test.hpp>
 
 #include "TrajectoryChecks.h"
+
+// One suite per file: the files are compiled together into raptor_tests (tests/CMakeLists.txt),
+// and ctest runs each suite as the test of that name.
+BOOST_AUTO_TEST_SUITE(test_Polynomial)
 
 using namespace RAPTOR;
 
@@ -34,3 +38,5 @@ BOOST_AUTO_TEST_CASE(derivatives_match_finite_differences) {
     Polynomial custom(tspan, 2, 4);
     test::check_trajectory(custom, test::random_vector(custom.varLength, 5));
 }
+
+BOOST_AUTO_TEST_SUITE_END()

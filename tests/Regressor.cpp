@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE Regressor
 #include "Regressor.h"
 
 #include <boost/test/unit_test.hpp>
@@ -6,6 +5,10 @@
 #include "DynamicsFixtures.h"
 #include "Rnea.h"
 #include "RneaDerivatives.h"
+
+// One suite per file: the files are compiled together into raptor_tests (tests/CMakeLists.txt),
+// and ctest runs each suite as the test of that name.
+BOOST_AUTO_TEST_SUITE(test_Regressor)
 
 using namespace RAPTOR;
 
@@ -188,3 +191,5 @@ BOOST_AUTO_TEST_CASE(rnea_with_given_body_parameters) {
     }
     BOOST_CHECK_THROW(Rnea(test::kinova()).set_body_parameters(VecX::Zero(3)), RaptorError);
 }
+
+BOOST_AUTO_TEST_SUITE_END()

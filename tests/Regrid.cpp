@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE Regrid
 // Every library trajectory, constraint and cost rebuilds itself on another time grid of the same
 // span (on_grid, through one Regrid): what Optimizer::solve verifies and repairs with when a
 // problem does not override build_on_grid. The counterpart must be the block a user would have
@@ -16,6 +15,10 @@
 #include "KinovaCollisionSpheres.h"
 #include "RAPTOR.h"
 #include "TrajectoryChecks.h"
+
+// One suite per file: the files are compiled together into raptor_tests (tests/CMakeLists.txt),
+// and ctest runs each suite as the test of that name.
+BOOST_AUTO_TEST_SUITE(test_Regrid)
 
 using namespace RAPTOR;
 
@@ -175,6 +178,7 @@ BOOST_AUTO_TEST_CASE(every_trajectory_class_moves_to_other_instants) {
     std::vector<std::shared_ptr<Trajectories>> classes = {
         std::make_shared<Polynomial>(1.5, 6, n, Chebyshev, 4),
         std::make_shared<BezierCurves>(1.5, 7, n, Uniform, 5),
+        std::make_shared<BSplineCurves>(1.5, 7, n, Chebyshev, 3, 8),
         std::make_shared<ArmourBezierCurves>(1.5, 5, n, Chebyshev, q0, v0, a0),
         std::make_shared<FourierCurves>(1.5, 6, n, Chebyshev, 2),
         std::make_shared<FixedFrequencyFourierCurves>(1.5, 5, n, Uniform, 2, 3.0),
@@ -429,3 +433,5 @@ BOOST_AUTO_TEST_CASE(a_block_without_the_hook_says_so) {
     JointLimits on_user(user, VecX::Constant(1, -1.0), VecX::Constant(1, 1.0));
     BOOST_TEST(on_user.on_grid(grid) == nullptr);
 }
+
+BOOST_AUTO_TEST_SUITE_END()

@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE Repair
 // Optimizer::solve verifies every solution on a fine grid and repairs it: the instants where a
 // limit or a clearance fails between the optimization's instances join the grid (or, where the
 // problem cannot take that grid, the failing blocks' bounds are tightened) and the problem is
@@ -14,6 +13,10 @@
 #include "TrajectoryReport.h"
 
 #include <limits>
+
+// One suite per file: the files are compiled together into raptor_tests (tests/CMakeLists.txt),
+// and ctest runs each suite as the test of that name.
+BOOST_AUTO_TEST_SUITE(test_Repair)
 
 using namespace RAPTOR;
 
@@ -314,3 +317,5 @@ BOOST_AUTO_TEST_CASE(repair_margins_tighten_only_rows_with_an_instance) {
     BOOST_TEST(limits.g_lb.cwiseAbs().maxCoeff() == 0.0);
     BOOST_TEST(limits.g_ub.cwiseAbs().maxCoeff() == 0.0);
 }
+
+BOOST_AUTO_TEST_SUITE_END()

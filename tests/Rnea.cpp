@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE Rnea
 #include "Rnea.h"
 
 #include <boost/test/unit_test.hpp>
@@ -7,6 +6,10 @@
 #include "FiniteDifference.h"
 #include "JointTransforms.h"
 #include "RneaDerivatives.h"
+
+// One suite per file: the files are compiled together into raptor_tests (tests/CMakeLists.txt),
+// and ctest runs each suite as the test of that name.
+BOOST_AUTO_TEST_SUITE(test_Rnea)
 
 using namespace RAPTOR;
 
@@ -225,3 +228,5 @@ BOOST_AUTO_TEST_CASE(wrong_sizes_raise) {
         BOOST_TEST(std::string(e.what()) == "Rnea::compute: q has size 8, expected 7");
     }
 }
+
+BOOST_AUTO_TEST_SUITE_END()

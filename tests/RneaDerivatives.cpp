@@ -1,10 +1,13 @@
-#define BOOST_TEST_MODULE RneaDerivatives
 #include "RneaDerivatives.h"
 
 #include <boost/test/unit_test.hpp>
 
 #include "DynamicsFixtures.h"
 #include "FiniteDifference.h"
+
+// One suite per file: the files are compiled together into raptor_tests (tests/CMakeLists.txt),
+// and ctest runs each suite as the test of that name.
+BOOST_AUTO_TEST_SUITE(test_RneaDerivatives)
 
 using namespace RAPTOR;
 
@@ -52,3 +55,5 @@ BOOST_AUTO_TEST_CASE(first_derivatives_match_finite_differences) {
             seed);
     }
 }
+
+BOOST_AUTO_TEST_SUITE_END()

@@ -1,10 +1,13 @@
-#define BOOST_TEST_MODULE RneaSecondDerivatives
 #include "RneaSecondDerivatives.h"
 
 #include <boost/test/unit_test.hpp>
 
 #include "DynamicsFixtures.h"
 #include "FiniteDifference.h"
+
+// One suite per file: the files are compiled together into raptor_tests (tests/CMakeLists.txt),
+// and ctest runs each suite as the test of that name.
+BOOST_AUTO_TEST_SUITE(test_RneaSecondDerivatives)
 
 using namespace RAPTOR;
 
@@ -120,3 +123,5 @@ BOOST_AUTO_TEST_CASE(wrong_sizes_raise) {
                    "RneaSecondDerivatives::compute: a has size 6, expected 7");
     }
 }
+
+BOOST_AUTO_TEST_SUITE_END()

@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE SignedDistance
 #include "SignedDistance.h"
 
 #include <boost/test/unit_test.hpp>
@@ -8,6 +7,10 @@
 #include "FiniteDifference.h"
 #include "RaptorError.h"
 #include "Spatial.h"
+
+// One suite per file: the files are compiled together into raptor_tests (tests/CMakeLists.txt),
+// and ctest runs each suite as the test of that name.
+BOOST_AUTO_TEST_SUITE(test_SignedDistance)
 
 using namespace RAPTOR;
 
@@ -202,3 +205,5 @@ BOOST_AUTO_TEST_CASE(obstacles_index_boxes_spheres_then_cylinders) {
     o.cylinders[0].rotation(0, 0) = 2;
     BOOST_CHECK_THROW(o.validate("test"), RaptorError);
 }
+
+BOOST_AUTO_TEST_SUITE_END()

@@ -1,8 +1,11 @@
-#define BOOST_TEST_MODULE Spatial
 #include "Spatial.h"
 
 #include <boost/test/unit_test.hpp>
 #include <random>
+
+// One suite per file: the files are compiled together into raptor_tests (tests/CMakeLists.txt),
+// and ctest runs each suite as the test of that name.
+BOOST_AUTO_TEST_SUITE(test_Spatial)
 
 using namespace RAPTOR;
 
@@ -112,3 +115,5 @@ BOOST_AUTO_TEST_CASE(inertia_in_parent_frame_and_its_rate) {
         BOOST_TEST((I.rate(v).matrix() - fd).norm() < 1e-8);
     }
 }
+
+BOOST_AUTO_TEST_SUITE_END()

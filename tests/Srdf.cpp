@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE Srdf
 #include "Srdf.h"
 
 #include <boost/test/unit_test.hpp>
@@ -7,6 +6,10 @@
 #include "CollisionGeometry.h"
 #include "Polynomial.h"
 #include "RaptorError.h"
+
+// One suite per file: the files are compiled together into raptor_tests (tests/CMakeLists.txt),
+// and ctest runs each suite as the test of that name.
+BOOST_AUTO_TEST_SUITE(test_Srdf)
 
 using namespace RAPTOR;
 
@@ -108,3 +111,5 @@ BOOST_AUTO_TEST_CASE(bad_srdfs_are_refused) {
     }
     BOOST_CHECK_THROW(read_srdf("/no/such.srdf"), RaptorError);
 }
+
+BOOST_AUTO_TEST_SUITE_END()

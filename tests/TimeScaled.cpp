@@ -1,5 +1,5 @@
-#define BOOST_TEST_MODULE TimeScaled
 #include "TimeScaled.h"
+#include <boost/test/unit_test.hpp>
 
 #include <random>
 
@@ -22,6 +22,10 @@
 #include "TrajectoryGroup.h"
 #include "TrajectoryLevelChecks.h"
 #include "VelocityLimits.h"
+
+// One suite per file: the files are compiled together into raptor_tests (tests/CMakeLists.txt),
+// and ctest runs each suite as the test of that name.
+BOOST_AUTO_TEST_SUITE(test_TimeScaled)
 
 using namespace RAPTOR;
 
@@ -276,3 +280,5 @@ BOOST_AUTO_TEST_CASE(bad_input_is_refused_clearly) {
     BOOST_TEST(message_of([&] { TimeScaled::normalized(VecX::Zero(3)); }).find("must end") !=
                std::string::npos);
 }
+
+BOOST_AUTO_TEST_SUITE_END()

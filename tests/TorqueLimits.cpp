@@ -1,10 +1,14 @@
-#define BOOST_TEST_MODULE TorqueLimits
 #include "TorqueLimits.h"
+#include <boost/test/unit_test.hpp>
 
 #include "ConstraintChecks.h"
 #include "DynamicsFixtures.h"
 #include "FourierCurves.h"
 #include "Polynomial.h"
+
+// One suite per file: the files are compiled together into raptor_tests (tests/CMakeLists.txt),
+// and ctest runs each suite as the test of that name.
+BOOST_AUTO_TEST_SUITE(test_TorqueLimits)
 
 using namespace RAPTOR;
 
@@ -46,3 +50,5 @@ BOOST_AUTO_TEST_CASE(deprecated_torque_support_is_coupled_dofs) {
     }
 #pragma GCC diagnostic pop
 }
+
+BOOST_AUTO_TEST_SUITE_END()

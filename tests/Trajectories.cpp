@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE Trajectories
 #include "Trajectories.h"
 
 #include <boost/test/unit_test.hpp>
@@ -7,6 +6,10 @@
 
 #include "Polynomial.h"
 #include "TrajectoryChecks.h"
+
+// One suite per file: the files are compiled together into raptor_tests (tests/CMakeLists.txt),
+// and ctest runs each suite as the test of that name.
+BOOST_AUTO_TEST_SUITE(test_Trajectories)
 
 using namespace RAPTOR;
 
@@ -155,3 +158,5 @@ BOOST_AUTO_TEST_CASE(recovering_a_solution_on_a_finer_grid) {
     // Both grids sample one curve: the ends coincide.
     BOOST_TEST((finer->q(999) - traj->q(9)).cwiseAbs().maxCoeff() < 1e-12);
 }
+
+BOOST_AUTO_TEST_SUITE_END()

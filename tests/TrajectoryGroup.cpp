@@ -1,10 +1,14 @@
-#define BOOST_TEST_MODULE TrajectoryGroup
 #include "TrajectoryGroup.h"
+#include <boost/test/unit_test.hpp>
 
 #include "ArmourBezierCurves.h"
 #include "FourierCurves.h"
 #include "Polynomial.h"
 #include "TrajectoryChecks.h"
+
+// One suite per file: the files are compiled together into raptor_tests (tests/CMakeLists.txt),
+// and ctest runs each suite as the test of that name.
+BOOST_AUTO_TEST_SUITE(test_TrajectoryGroup)
 
 using namespace RAPTOR;
 
@@ -103,3 +107,5 @@ BOOST_AUTO_TEST_CASE(errors_name_the_index_in_the_groups_z) {
     const std::string nan = message_of([&] { group.compute(z, true, false); }, 20);
     BOOST_TEST(nan.find("z(20) is nan") != std::string::npos);
 }
+
+BOOST_AUTO_TEST_SUITE_END()

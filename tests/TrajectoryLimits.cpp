@@ -1,4 +1,4 @@
-#define BOOST_TEST_MODULE TrajectoryLimits
+#include <boost/test/unit_test.hpp>
 #include "AccelerationLimits.h"
 #include "ConstraintChecks.h"
 #include "FourierCurves.h"
@@ -6,6 +6,10 @@
 #include "Polynomial.h"
 #include "TrajectoryChecks.h"
 #include "VelocityLimits.h"
+
+// One suite per file: the files are compiled together into raptor_tests (tests/CMakeLists.txt),
+// and ctest runs each suite as the test of that name.
+BOOST_AUTO_TEST_SUITE(test_TrajectoryLimits)
 
 using namespace RAPTOR;
 
@@ -60,3 +64,5 @@ BOOST_AUTO_TEST_CASE(bad_bounds_raise) {
                    "AccelerationLimits: joint 1 has lower bound 2 above upper bound 1");
     }
 }
+
+BOOST_AUTO_TEST_SUITE_END()

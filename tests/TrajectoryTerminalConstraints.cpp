@@ -1,11 +1,15 @@
-#define BOOST_TEST_MODULE TrajectoryTerminalConstraints
 #include "TrajectoryTerminalConstraints.h"
+#include <boost/test/unit_test.hpp>
 
 #include "ConstraintChecks.h"
 #include "FourierCurves.h"
 #include "LinearConstraints.h"
 #include "Polynomial.h"
 #include "TrajectoryChecks.h"
+
+// One suite per file: the files are compiled together into raptor_tests (tests/CMakeLists.txt),
+// and ctest runs each suite as the test of that name.
+BOOST_AUTO_TEST_SUITE(test_TrajectoryTerminalConstraints)
 
 using namespace RAPTOR;
 
@@ -71,3 +75,5 @@ BOOST_AUTO_TEST_CASE(linear_constraints) {
     LinearConstraints nan_bound(A, Eigen::Vector2d(std::nan(""), 0), Eigen::Vector2d(0, 0));
     BOOST_CHECK_THROW(nan_bound.compute_bounds(), RaptorError);
 }
+
+BOOST_AUTO_TEST_SUITE_END()

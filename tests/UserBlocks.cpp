@@ -2,7 +2,6 @@
 // headers allow, adding into the derivative arrays (+=) instead of assigning them. The
 // contracts the headers state (what is zeroed before evaluate) must hold for them too, at
 // every evaluation, not only the first.
-#define BOOST_TEST_MODULE UserBlocks
 #include <boost/test/unit_test.hpp>
 #include <limits>
 #include <random>
@@ -14,6 +13,10 @@
 #include "Regrid.h"
 #include "TargetConfiguration.h"
 #include "TrajectoryTerminalConstraints.h"
+
+// One suite per file: the files are compiled together into raptor_tests (tests/CMakeLists.txt),
+// and ctest runs each suite as the test of that name.
+BOOST_AUTO_TEST_SUITE(test_UserBlocks)
 
 using namespace RAPTOR;
 
@@ -235,3 +238,5 @@ BOOST_AUTO_TEST_CASE(the_optimizer_assembles_user_blocks_exactly_at_successive_p
         test::check_assembled_derivatives(nlp, random_point(6, seed), seed);
     }
 }
+
+BOOST_AUTO_TEST_SUITE_END()

@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE Viewer
 // The trajectory viewer page in a real browser: headless Chromium loads the page from disk,
 // the page shows a given sample and writes back the poses its scene objects hold, and they
 // must equal RAPTOR's forward kinematics at that time (1e-9); a screenshot must show the robot
@@ -19,6 +18,10 @@
 #include "FrameKinematics.h"
 #include "KinovaCollisionSpheres.h"
 #include "MeshFiles.h"
+
+// One suite per file: the files are compiled together into raptor_tests (tests/CMakeLists.txt),
+// and ctest runs each suite as the test of that name.
+BOOST_AUTO_TEST_SUITE(test_Viewer)
 
 using namespace RAPTOR;
 namespace fs = std::filesystem;
@@ -281,3 +284,5 @@ BOOST_AUTO_TEST_CASE(urdf_visual_primitives_are_drawn) {
         BOOST_TEST(probe_block(dom).find("hand ") != std::string::npos);
     }
 }
+
+BOOST_AUTO_TEST_SUITE_END()

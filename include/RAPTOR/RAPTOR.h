@@ -74,6 +74,7 @@
 #include "TrajectoryReport.h"
 
 #include "ArmourBezierCurves.h"
+#include "BSplineCurves.h"
 #include "BezierCurves.h"
 #include "FourierCurves.h"
 #include "Plain.h"

@@ -239,3 +239,18 @@ def _to_yaml(value, where):
     if hasattr(value, "__fspath__"):
         return json.dumps(os.fspath(value))
     raise TypeError(f"{where}: {value!r} is not a number, list, string or dict")
+
+
+def load_planning_scene(scene):
+    """A MoveIt planning scene (Planning/README.md) from a YAML file's path or the same as a dict
+    (moveit_msgs/PlanningScene's fields: world.collision_objects, allowed_collision_matrix, ...)."""
+    if isinstance(scene, dict):
+        return parse_planning_scene(_to_yaml(scene, "scene"), "<dict>")
+    return read_planning_scene(os.fspath(scene))
+
+
+def load_motion_plan_request(request):
+    """A MoveIt motion plan request from a YAML file's path or the same as a dict."""
+    if isinstance(request, dict):
+        return parse_motion_plan_request(_to_yaml(request, "request"), "<dict>")
+    return read_motion_plan_request(os.fspath(request))

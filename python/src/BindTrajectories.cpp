@@ -105,6 +105,14 @@ void bind_trajectories(py::module_& m) {
              py::arg("Nact"), py::arg("discretization"), py::arg("degree"))
         .def(py::init<const VecX&, int, int>(), py::arg("tspan"), py::arg("Nact"),
              py::arg("degree"));
+    py::class_<BSplineCurves, Trajectories, std::shared_ptr<BSplineCurves>>(m, "BSplineCurves")
+        .def(py::init<double, int, int, TimeDiscretization, int, int>(), py::arg("T"), py::arg("N"),
+             py::arg("Nact"), py::arg("discretization"), py::arg("degree"),
+             py::arg("control_points"))
+        .def(py::init<const VecX&, int, int, int>(), py::arg("tspan"), py::arg("Nact"),
+             py::arg("degree"), py::arg("control_points"))
+        .def("derivative_control_points", &BSplineCurves::derivative_control_points, py::arg("z"),
+             py::arg("order"));
     py::class_<ArmourBezierCurves, Trajectories, std::shared_ptr<ArmourBezierCurves>>(
         m, "ArmourBezierCurves")
         .def(

@@ -102,6 +102,7 @@ void bind_model(py::module_& m);
 void bind_trajectories(py::module_& m);
 void bind_blocks(py::module_& m);
 void bind_problem(py::module_& m);
+void bind_planning(py::module_& m);
 
 }  // namespace python
 }  // namespace RAPTOR

@@ -15,4 +15,5 @@ PYBIND11_MODULE(_raptor, m) {
     bind_trajectories(m);
     bind_blocks(m);
     bind_problem(m);
+    bind_planning(m);
 }

@@ -79,6 +79,7 @@ int main(int argc, char** argv) {
     const std::vector<std::pair<std::string, std::shared_ptr<Trajectories>>> families = {
         {"Polynomial", std::make_shared<Polynomial>(1.5, 6, n, Chebyshev, 4)},
         {"BezierCurves", std::make_shared<BezierCurves>(1.5, 6, n, Uniform, 5)},
+        {"BSplineCurves", std::make_shared<BSplineCurves>(1.5, 6, n, Chebyshev, 3, 7)},
         {"ArmourBezierCurves",
          std::make_shared<ArmourBezierCurves>(1.5, 6, n, Chebyshev, zeros, ones, zeros)},
         {"FourierCurves", std::make_shared<FourierCurves>(1.5, 6, n, Uniform, 2)},

@@ -55,6 +55,7 @@ def test_every_value_agrees_with_the_cpp_library(urdf):
     families = {
         "Polynomial": raptor.Polynomial(1.5, 6, n, raptor.Chebyshev, 4),
         "BezierCurves": raptor.BezierCurves(1.5, 6, n, raptor.Uniform, 5),
+        "BSplineCurves": raptor.BSplineCurves(1.5, 6, n, raptor.Chebyshev, 3, 7),
         "ArmourBezierCurves": raptor.ArmourBezierCurves(1.5, 6, n, raptor.Chebyshev, zeros, ones,
                                                         zeros),
         "FourierCurves": raptor.FourierCurves(1.5, 6, n, raptor.Uniform, 2),
