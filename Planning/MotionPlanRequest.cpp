@@ -22,39 +22,6 @@ const YAML::Node& request_list(const Reader& read, const YAML::Node& node,
     return node;
 }
 
-Eigen::Vector3d request_point(const Reader& read, const YAML::Node& node,
-                              const std::string& field) {
-    if (node.IsMap()) {
-        Eigen::Vector3d p = Eigen::Vector3d::Zero();
-        int k = 0;
-        for (const char* key : {"x", "y", "z"}) {
-            if (node[key]) {
-                p(k) = read.number(node[key], field + "." + key);
-            }
-            k++;
-        }
-        return p;
-    }
-    return read.vector(node, field, 3);
-}
-
-Eigen::Matrix3d request_rotation(const Reader& read, const YAML::Node& node,
-                                 const std::string& field) {
-    Eigen::Vector4d xyzw;
-    if (node.IsMap()) {
-        int k = 0;
-        for (const char* key : {"x", "y", "z", "w"}) {
-            xyzw(k++) = read.number(read.required(node, key, field + "." + key), field + "." + key);
-        }
-    } else {
-        xyzw = read.vector(node, field, 4);
-    }
-    if (std::abs(xyzw.norm() - 1.0) > 1e-3) {
-        read.fail(field, "quaternion of norm " + to_string(xyzw.norm()) + ", expected 1");
-    }
-    return Eigen::Quaterniond(xyzw(3), xyzw(0), xyzw(1), xyzw(2)).normalized().toRotationMatrix();
-}
-
 double tolerance(const Reader& read, const YAML::Node& node, const std::string& key,
                  const std::string& field) {
     if (!node[key]) {
@@ -79,7 +46,8 @@ PoseGoal read_pose_goal(const Reader& read, const YAML::Node& goal, const std::s
     const YAML::Node pc = positions[0];
     pose.link = read.text(read.required(pc, "link_name", at + ".link_name"), at + ".link_name");
     if (pc["target_point_offset"]) {
-        pose.offset = request_point(read, pc["target_point_offset"], at + ".target_point_offset");
+        pose.offset =
+            detail::ros_point(read, pc["target_point_offset"], at + ".target_point_offset");
     }
     const YAML::Node region = read.required(pc, "constraint_region", at + ".constraint_region");
     const std::string rat = at + ".constraint_region";
@@ -92,7 +60,7 @@ PoseGoal read_pose_goal(const Reader& read, const YAML::Node& goal, const std::s
         read.fail(rat, "expected one primitive and one primitive pose");
     }
     const YAML::Node pose_node = poses[0];
-    pose.position = request_point(
+    pose.position = detail::ros_point(
         read, read.required(pose_node, "position", rat + ".primitive_poses[0].position"),
         rat + ".primitive_poses[0].position");
     const std::string type =
@@ -128,7 +96,7 @@ PoseGoal read_pose_goal(const Reader& read, const YAML::Node& goal, const std::s
                 read.fail(oat + ".link_name",
                           "'" + link + "', but the position constraint is on '" + pose.link + "'");
             }
-            pose.rotation = request_rotation(
+            pose.rotation = detail::ros_rotation(
                 read, read.required(oc, "orientation", oat + ".orientation"), oat + ".orientation");
             pose.rotation_tolerance =
                 std::min({tolerance(read, oc, "absolute_x_axis_tolerance", oat),

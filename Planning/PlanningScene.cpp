@@ -12,38 +12,6 @@ namespace {
 
 using detail::Reader;
 
-/// [x, y, z] or {x:, y:, z:}.
-Eigen::Vector3d scene_position(const Reader& read, const YAML::Node& node,
-                               const std::string& field) {
-    if (node.IsMap()) {
-        return Eigen::Vector3d(read.number(read.required(node, "x", field + ".x"), field + ".x"),
-                               read.number(read.required(node, "y", field + ".y"), field + ".y"),
-                               read.number(read.required(node, "z", field + ".z"), field + ".z"));
-    }
-    return read.vector(node, field, 3);
-}
-
-/// [x, y, z, w] or {x:, y:, z:, w:}: a unit quaternion (to 1e-3), normalized.
-Eigen::Matrix3d scene_rotation(const Reader& read, const YAML::Node& node,
-                               const std::string& field) {
-    Eigen::Vector4d xyzw;
-    if (node.IsMap()) {
-        int k = 0;
-        for (const char* key : {"x", "y", "z", "w"}) {
-            xyzw(k++) = read.number(read.required(node, key, field + "." + key), field + "." + key);
-        }
-    } else {
-        xyzw = read.vector(node, field, 4);
-    }
-    const double norm = xyzw.norm();
-    if (std::abs(norm - 1.0) > 1e-3) {
-        read.fail(field, "quaternion [x, y, z, w] = [" + to_string(xyzw(0)) + ", " +
-                             to_string(xyzw(1)) + ", " + to_string(xyzw(2)) + ", " +
-                             to_string(xyzw(3)) + "] has norm " + to_string(norm) + ", expected 1");
-    }
-    return Eigen::Quaterniond(xyzw(3), xyzw(0), xyzw(1), xyzw(2)).normalized().toRotationMatrix();
-}
-
 /// A pose map {position, orientation}; a missing part is the identity's.
 Transform scene_pose(const Reader& read, const YAML::Node& node, const std::string& field) {
     if (!node.IsMap()) {
@@ -51,10 +19,10 @@ Transform scene_pose(const Reader& read, const YAML::Node& node, const std::stri
     }
     Transform pose;
     if (node["position"]) {
-        pose.p = scene_position(read, node["position"], field + ".position");
+        pose.p = detail::ros_point(read, node["position"], field + ".position");
     }
     if (node["orientation"]) {
-        pose.R = scene_rotation(read, node["orientation"], field + ".orientation");
+        pose.R = detail::ros_rotation(read, node["orientation"], field + ".orientation");
     }
     return pose;
 }

@@ -5,6 +5,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <Eigen/Geometry>
+
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -124,6 +126,45 @@ class Reader {
 
     std::string file_;
 };
+
+/// A ROS point or vector: [x, y, z] or {x:, y:, z:} (a key left out is 0, as in ROS messages).
+inline Eigen::Vector3d ros_point(const Reader& read, const YAML::Node& node,
+                                 const std::string& field) {
+    if (!node.IsMap()) {
+        return read.vector(node, field, 3);
+    }
+    Eigen::Vector3d p = Eigen::Vector3d::Zero();
+    int k = 0;
+    for (const char* key : {"x", "y", "z"}) {
+        if (node[key]) {
+            p(k) = read.number(node[key], field + "." + key);
+        }
+        k++;
+    }
+    return p;
+}
+
+/// A ROS quaternion [x, y, z, w] or {x:, y:, z:, w:} as a rotation matrix: its norm must be 1
+/// (to 1e-3; it is then normalized), else a RaptorError naming the field and the values.
+inline Eigen::Matrix3d ros_rotation(const Reader& read, const YAML::Node& node,
+                                    const std::string& field) {
+    Eigen::Vector4d xyzw;
+    if (node.IsMap()) {
+        int k = 0;
+        for (const char* key : {"x", "y", "z", "w"}) {
+            xyzw(k++) = read.number(read.required(node, key, field + "." + key), field + "." + key);
+        }
+    } else {
+        xyzw = read.vector(node, field, 4);
+    }
+    const double norm = xyzw.norm();
+    if (std::abs(norm - 1.0) > 1e-3) {
+        read.fail(field, "quaternion [x, y, z, w] = [" + to_string(xyzw(0)) + ", " +
+                             to_string(xyzw(1)) + ", " + to_string(xyzw(2)) + ", " +
+                             to_string(xyzw(3)) + "] has norm " + to_string(norm) + ", expected 1");
+    }
+    return Eigen::Quaterniond(xyzw(3), xyzw(0), xyzw(1), xyzw(2)).normalized().toRotationMatrix();
+}
 
 /// The YAML document of a file (text == nullptr) or of text, `source` naming it; a file that
 /// does not open or text that does not parse is a RaptorError saying so.
