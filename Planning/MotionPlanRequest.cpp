@@ -14,14 +14,6 @@ namespace {
 
 using detail::Reader;
 
-const YAML::Node& request_list(const Reader& read, const YAML::Node& node,
-                               const std::string& field) {
-    if (!node.IsSequence()) {
-        read.fail(field, "expected a list");
-    }
-    return node;
-}
-
 double tolerance(const Reader& read, const YAML::Node& node, const std::string& key,
                  const std::string& field) {
     if (!node[key]) {
@@ -37,7 +29,7 @@ double tolerance(const Reader& read, const YAML::Node& node, const std::string& 
 PoseGoal read_pose_goal(const Reader& read, const YAML::Node& goal, const std::string& field) {
     PoseGoal pose;
     const YAML::Node positions =
-        request_list(read, goal["position_constraints"], field + ".position_constraints");
+        read.list(goal["position_constraints"], field + ".position_constraints");
     if (positions.size() != 1) {
         read.fail(field + ".position_constraints",
                   std::to_string(positions.size()) + " constraints, expected one");
@@ -51,11 +43,11 @@ PoseGoal read_pose_goal(const Reader& read, const YAML::Node& goal, const std::s
     }
     const YAML::Node region = read.required(pc, "constraint_region", at + ".constraint_region");
     const std::string rat = at + ".constraint_region";
-    const YAML::Node primitives = request_list(
-        read, read.required(region, "primitives", rat + ".primitives"), rat + ".primitives");
+    const YAML::Node primitives =
+        read.list(read.required(region, "primitives", rat + ".primitives"), rat + ".primitives");
     const YAML::Node poses =
-        request_list(read, read.required(region, "primitive_poses", rat + ".primitive_poses"),
-                     rat + ".primitive_poses");
+        read.list(read.required(region, "primitive_poses", rat + ".primitive_poses"),
+                  rat + ".primitive_poses");
     if (primitives.size() != 1 || poses.size() != 1) {
         read.fail(rat, "expected one primitive and one primitive pose");
     }
@@ -82,7 +74,7 @@ PoseGoal read_pose_goal(const Reader& read, const YAML::Node& goal, const std::s
     }
     if (goal["orientation_constraints"]) {
         const YAML::Node orientations =
-            request_list(read, goal["orientation_constraints"], field + ".orientation_constraints");
+            read.list(goal["orientation_constraints"], field + ".orientation_constraints");
         if (orientations.size() > 1) {
             read.fail(field + ".orientation_constraints",
                       std::to_string(orientations.size()) + " constraints, expected at most one");
@@ -130,7 +122,7 @@ MotionPlanRequest read_request(const YAML::Node& root, const std::string& source
         if (js && (js["name"] || js["position"])) {
             const std::string field = "start_state.joint_state";
             const YAML::Node names =
-                request_list(read, read.required(js, "name", field + ".name"), field + ".name");
+                read.list(read.required(js, "name", field + ".name"), field + ".name");
             const VecX q = read.vector(read.required(js, "position", field + ".position"),
                                        field + ".position", static_cast<int>(names.size()));
             std::set<std::string> seen;
@@ -144,8 +136,8 @@ MotionPlanRequest read_request(const YAML::Node& root, const std::string& source
             }
         }
     }
-    const YAML::Node goals = request_list(
-        read, read.required(root, "goal_constraints", "goal_constraints"), "goal_constraints");
+    const YAML::Node goals =
+        read.list(read.required(root, "goal_constraints", "goal_constraints"), "goal_constraints");
     if (goals.size() == 0) {
         read.fail("goal_constraints", "no goal");
     }

@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <map>
 
 #include "detail/YamlReader.h"
 
@@ -27,13 +28,6 @@ Transform scene_pose(const Reader& read, const YAML::Node& node, const std::stri
     return pose;
 }
 
-const YAML::Node& sequence(const Reader& read, const YAML::Node& node, const std::string& field) {
-    if (!node.IsSequence()) {
-        read.fail(field, "expected a list");
-    }
-    return node;
-}
-
 double positive(const Reader& read, const YAML::Node& node, const std::string& field) {
     const double value = read.number(node, field);
     if (!(value > 0.0)) {
@@ -43,7 +37,7 @@ double positive(const Reader& read, const YAML::Node& node, const std::string& f
 }
 
 void read_object(const Reader& read, const YAML::Node& object, const std::string& field,
-                 PlanningScene& scene, std::vector<std::pair<std::string, std::string>>& named) {
+                 PlanningScene& scene, std::map<std::string, std::string>& object_of) {
     if (!object.IsMap()) {
         read.fail(field, "expected a map (a collision object)");
     }
@@ -80,9 +74,9 @@ void read_object(const Reader& read, const YAML::Node& object, const std::string
     const YAML::Node primitives = object["primitives"];
     const YAML::Node poses = object["primitive_poses"];
     const size_t count =
-        primitives.IsDefined() ? sequence(read, primitives, where + ".primitives").size() : 0;
+        primitives.IsDefined() ? read.list(primitives, where + ".primitives").size() : 0;
     const size_t pose_count =
-        poses.IsDefined() ? sequence(read, poses, where + ".primitive_poses").size() : 0;
+        poses.IsDefined() ? read.list(poses, where + ".primitive_poses").size() : 0;
     if (count != pose_count) {
         read.fail(where, std::to_string(count) + " primitives but " + std::to_string(pose_count) +
                              " primitive_poses");
@@ -133,7 +127,10 @@ void read_object(const Reader& read, const YAML::Node& object, const std::string
                           "' is not supported (box, sphere and cylinder are; MoveIt's "
                           "numbers 1, 2, 3)");
         }
-        named.emplace_back(name, id);
+        // Names must be unique: the allowed matrix and the reports name obstacles by them.
+        if (!object_of.emplace(name, id).second) {
+            read.fail(where, "two obstacles are named '" + name + "'");
+        }
     }
 }
 
@@ -161,14 +158,14 @@ std::vector<bool> boolean_row(const Reader& read, const YAML::Node& node, const 
 std::vector<std::string> name_list(const Reader& read, const YAML::Node& node,
                                    const std::string& field) {
     std::vector<std::string> names;
-    for (size_t k = 0; k < sequence(read, node, field).size(); k++) {
+    for (size_t k = 0; k < read.list(node, field).size(); k++) {
         names.push_back(read.text(node[k], field + "[" + std::to_string(k) + "]"));
     }
     return names;
 }
 
 void read_allowed(const Reader& read, const YAML::Node& acm, PlanningScene& scene,
-                  const std::vector<std::pair<std::string, std::string>>& named) {
+                  const std::map<std::string, std::string>& object_of) {
     const std::string field = "allowed_collision_matrix";
     if (!acm.IsMap()) {
         read.fail(field, "expected a map");
@@ -176,7 +173,7 @@ void read_allowed(const Reader& read, const YAML::Node& acm, PlanningScene& scen
     // An entry naming an object applies to each of its primitives.
     const auto expand = [&](const std::string& name) {
         std::vector<std::string> out;
-        for (const auto& [obstacle, id] : named) {
+        for (const auto& [obstacle, id] : object_of) {
             if (id == name) {
                 out.push_back(obstacle);
             }
@@ -245,38 +242,23 @@ PlanningScene read_scene(const YAML::Node& root, const std::string& source) {
     if (root["name"]) {
         scene.name = read.text(root["name"], "name");
     }
-    std::vector<std::pair<std::string, std::string>> named;  // (obstacle name, object id)
+    std::map<std::string, std::string> object_of;  // obstacle name -> object id
     if (root["world"]) {
         const YAML::Node world = read.section(root, "world", "world");
         if (world["collision_objects"]) {
             const YAML::Node objects =
-                sequence(read, world["collision_objects"], "world.collision_objects");
+                read.list(world["collision_objects"], "world.collision_objects");
             for (size_t k = 0; k < objects.size(); k++) {
                 read_object(read, objects[k], "world.collision_objects[" + std::to_string(k) + "]",
-                            scene, named);
+                            scene, object_of);
             }
         }
     }
-    // Object names must be unique: the allowed matrix and the reports name obstacles by them.
-    for (size_t a = 0; a < named.size(); a++) {
-        for (size_t b = a + 1; b < named.size(); b++) {
-            if (named[a].first == named[b].first) {
-                read.fail("world.collision_objects",
-                          "two obstacles are named '" + named[a].first + "'");
-            }
-        }
-    }
-    // object_ids by Obstacles index (boxes, spheres, cylinders); `named` is in file order.
     for (int o = 0; o < scene.obstacles.size(); o++) {
-        for (const auto& [name, id] : named) {
-            if (name == scene.obstacles.name(o)) {
-                scene.object_ids.push_back(id);
-                break;
-            }
-        }
+        scene.object_ids.push_back(object_of.at(scene.obstacles.name(o)));
     }
     if (root["allowed_collision_matrix"]) {
-        read_allowed(read, root["allowed_collision_matrix"], scene, named);
+        read_allowed(read, root["allowed_collision_matrix"], scene, object_of);
     }
     if (root["robot_state"]) {
         const YAML::Node state = read.section(root, "robot_state", "robot_state");
@@ -288,6 +270,8 @@ PlanningScene read_scene(const YAML::Node& root, const std::string& source) {
                               "robot_state.joint_state.name");
                 const YAML::Node positions =
                     read.required(js, "position", "robot_state.joint_state.position");
+                // Names with an empty position list (MoveIt writes them for a state that only
+                // names its joints) give no values.
                 if (!(positions.IsSequence() && positions.size() == 0 && !names.empty())) {
                     const VecX q = read.vector(positions, "robot_state.joint_state.position",
                                                static_cast<int>(names.size()));

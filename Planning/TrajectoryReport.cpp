@@ -44,6 +44,7 @@ FineGridReport evaluate_on_fine_grid(std::shared_ptr<const Model> model,
     const auto at = [&](int i, int j) {
         return model->joint_names()[j] + " at t = " + to_string(fine->tspan(i));
     };
+    const Obstacles obstacles(limits.boxes, limits.sphere_obstacles, limits.cylinders);
     for (int i = 0; i < fine->N; i++) {
         const VecX &q = fine->q(i), &v = fine->q_d(i), &a = fine->q_dd(i);
         rnea.compute(q, v, a);
@@ -81,14 +82,8 @@ FineGridReport evaluate_on_fine_grid(std::shared_ptr<const Model> model,
                                              " at t = " + to_string(fine->tspan(i));
                 }
             };
-            for (const auto& box : limits.boxes) {
-                check(signed_distance(centers[s]->position, box), box.name);
-            }
-            for (const auto& ball : limits.sphere_obstacles) {
-                check(signed_distance(centers[s]->position, ball), ball.name);
-            }
-            for (const auto& cylinder : limits.cylinders) {
-                check(signed_distance(centers[s]->position, cylinder), cylinder.name);
+            for (int o = 0; o < obstacles.size(); o++) {
+                check(obstacles.signed_distance(o, centers[s]->position), obstacles.name(o));
             }
         }
         if (csv) {

@@ -351,8 +351,7 @@ ViewerResult write_trajectory_html(const std::string& path, const ViewerScene& s
     }
     Rnea rnea(scene.model);
     const VecX zero = VecX::Zero(nv);
-    const bool obstacles =
-        !scene.boxes.empty() || !scene.sphere_obstacles.empty() || !scene.cylinders.empty();
+    const Obstacles obstacles(scene.boxes, scene.sphere_obstacles, scene.cylinders);
     Json poses, q, qd, tau, clearance;
     poses.raw("[");
     q.raw("[");
@@ -377,31 +376,17 @@ ViewerResult write_trajectory_html(const std::string& path, const ViewerScene& s
             poses.raw(f > 0 ? "," : "").vector(pose);
         }
         poses.raw("]");
-        if (obstacles) {
+        if (!obstacles.empty()) {
             double best = std::numeric_limits<double>::infinity();
             std::string pair;
             for (const CollisionSphere& s : scene.spheres) {
                 const FrameKinematics& at = fk[model.frame_id(s.frame)];
                 const Eigen::Vector3d c = at.rotation * s.center + at.position;
-                for (const BoxObstacle& b : scene.boxes) {
-                    const double d = signed_distance(c, b) - s.radius;
+                for (int o = 0; o < obstacles.size(); o++) {
+                    const double d = obstacles.signed_distance(o, c) - s.radius;
                     if (d < best) {
                         best = d;
-                        pair = s.name + " vs " + b.name;
-                    }
-                }
-                for (const SphereObstacle& b : scene.sphere_obstacles) {
-                    const double d = signed_distance(c, b) - s.radius;
-                    if (d < best) {
-                        best = d;
-                        pair = s.name + " vs " + b.name;
-                    }
-                }
-                for (const CylinderObstacle& b : scene.cylinders) {
-                    const double d = signed_distance(c, b) - s.radius;
-                    if (d < best) {
-                        best = d;
-                        pair = s.name + " vs " + b.name;
+                        pair = s.name + " vs " + obstacles.name(o);
                     }
                 }
             }
@@ -480,7 +465,7 @@ ViewerResult write_trajectory_html(const std::string& path, const ViewerScene& s
         data.raw(",\"radius\":").number(cylinder.radius);
         data.raw(",\"length\":").number(2 * cylinder.half_length).raw("}");
     }
-    data.raw("],\"clearance\":").raw(obstacles ? clearance.str() : "null");
+    data.raw("],\"clearance\":").raw(!obstacles.empty() ? clearance.str() : "null");
     data.raw(",\"warnings\":[");
     for (size_t w = 0; w < result.warnings.size(); w++) {
         data.raw(w > 0 ? "," : "").text(result.warnings[w]);

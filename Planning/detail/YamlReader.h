@@ -76,6 +76,14 @@ class Reader {
         }
     }
 
+    /// A YAML sequence (any length), else a RaptorError "expected a list".
+    const YAML::Node& list(const YAML::Node& node, const std::string& field) const {
+        if (!node.IsSequence()) {
+            fail(field, "expected a list");
+        }
+        return node;
+    }
+
     VecX vector(const YAML::Node& node, const std::string& field, int size,
                 bool allow_infinite = false) const {
         if (!node.IsSequence()) {
