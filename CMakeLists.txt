@@ -60,6 +60,9 @@ pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 find_package(LAPACK REQUIRED)
 # yaml-cpp (libyaml-cpp-dev): the planner's task files (Planning/PlannerTask.cpp).
 find_package(yaml-cpp REQUIRED)
+# OMPL (libompl-dev): sampling-based seeds of the motion planner (Planning/JointSpaceSeeds.cpp,
+# the only file that includes it; its config gives paths, not a target).
+find_package(ompl REQUIRED)
 # TinyXML (libtinyxml-dev, which liburdfdom-dev depends on): Model checks the joint graph before
 # urdfdom parses the file.
 find_path(RAPTOR_TINYXML_INCLUDE_DIR tinyxml.h REQUIRED)
@@ -110,7 +113,12 @@ target_include_directories(raptor PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(raptor
   PUBLIC Eigen3::Eigen PkgConfig::IPOPT Threads::Threads LAPACK::LAPACK
-  PRIVATE urdfdom::urdfdom_model console_bridge::console_bridge ${RAPTOR_TINYXML_LIBRARY} yaml-cpp)
+  PRIVATE urdfdom::urdfdom_model console_bridge::console_bridge ${RAPTOR_TINYXML_LIBRARY} yaml-cpp
+  ${OMPL_LIBRARIES})
+# OMPL's headers in the one file that uses them, which is compiled on its own (not in a unity
+# batch: its headers would reach every file of the batch).
+set_source_files_properties(Planning/JointSpaceSeeds.cpp PROPERTIES
+  INCLUDE_DIRECTORIES "${OMPL_INCLUDE_DIR}" SKIP_UNITY_BUILD_INCLUSION ON)
 target_include_directories(raptor PRIVATE ${RAPTOR_TINYXML_INCLUDE_DIR}
   ${CMAKE_CURRENT_BINARY_DIR}/generated)
 if(RAPTOR_THREE_JS_DIR)

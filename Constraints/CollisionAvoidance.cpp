@@ -41,13 +41,15 @@ std::vector<std::pair<int, int>> CollisionAvoidance::reachable_pairs(
 
 std::vector<std::pair<int, int>> CollisionAvoidance::reachable_pairs(
     const Model& model, const std::vector<CollisionSphere>& spheres, const Obstacles& obstacles,
-    double margin, const AllowedCollisions& allowed) {
+    double margin, const AllowedCollisions& allowed, const AllowedCollisions& allowed_spheres) {
     std::vector<std::pair<int, int>> pairs;
     const int no = obstacles.size();
     for (int s = 0; s < static_cast<int>(spheres.size()); s++) {
         const double farthest = reach(model, spheres[s]);
         for (int o = 0; o < no; o++) {
-            if (allowed.allowed(spheres[s].frame, obstacles.name(o))) {
+            if (allowed.allowed(spheres[s].frame, obstacles.name(o)) ||
+                (!allowed_spheres.empty() &&
+                 allowed_spheres.allowed(spheres[s].name, obstacles.name(o)))) {
                 continue;
             }
             const double from_origin = obstacles.signed_distance(o, Eigen::Vector3d::Zero());
@@ -71,7 +73,9 @@ std::vector<std::pair<int, int>> CollisionAvoidance::self_pairs(
             const int body_a = body_of(model, spheres[a]), body_b = body_of(model, spheres[b]);
             if (body_a == body_b ||
                 (settings.skip_adjacent_bodies && adjacent(model, body_a, body_b)) ||
-                settings.allowed.allowed(spheres[a].frame, spheres[b].frame)) {
+                settings.allowed.allowed(spheres[a].frame, spheres[b].frame) ||
+                (!settings.allowed_spheres.empty() &&
+                 settings.allowed_spheres.allowed(spheres[a].name, spheres[b].name))) {
                 continue;
             }
             pairs.emplace_back(static_cast<int>(a), static_cast<int>(b));
@@ -106,7 +110,7 @@ int collision_rows(const std::shared_ptr<const Model>& model,
     obstacles.validate(who);
     const size_t per_instance =
         CollisionAvoidance::reachable_pairs(*model, spheres, obstacles, settings.safety_margin,
-                                            settings.allowed)
+                                            settings.allowed, settings.allowed_spheres)
             .size() +
         (settings.self_collision ? CollisionAvoidance::self_pairs(*model, spheres, settings).size()
                                  : 0);
@@ -159,8 +163,8 @@ CollisionAvoidance::CollisionAvoidance(std::shared_ptr<const Model> model_in,
             columns[s].insert(columns[s].end(), deps.begin(), deps.end());
         }
     }
-    const auto reachable =
-        reachable_pairs(*model, spheres, obstacles, safety_margin, settings.allowed);
+    const auto reachable = reachable_pairs(*model, spheres, obstacles, safety_margin,
+                                           settings.allowed, settings.allowed_spheres);
     const auto pairs =
         self_collision ? self_pairs(*model, spheres, settings) : std::vector<std::pair<int, int>>();
     for (int i = 0; i < traj->N; i++) {

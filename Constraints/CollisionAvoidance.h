@@ -35,6 +35,11 @@ struct CollisionSettings {
     /// the pairs it leaves. Spheres on one body (fixed links merged) are never paired: their
     /// distance is constant.
     bool skip_adjacent_bodies = true;
+    /// Pairs never checked, finer than `allowed`: robot sphere against obstacle (by the
+    /// sphere's CollisionSphere::name and the obstacle's name) and robot sphere against robot
+    /// sphere (both names). A planner leaves out the pairs that stay far apart along its seed
+    /// this way (MotionPlanner); sphere names must be unique for it to mean one sphere.
+    AllowedCollisions allowed_spheres;
 };
 
 /// The arm, covered by spheres, keeps clear of obstacles (oriented boxes, spheres and cylinders)
@@ -71,10 +76,11 @@ class CollisionAvoidance : public Constraints {
         const std::vector<BoxObstacle>& boxes, const std::vector<SphereObstacle>& obstacles,
         double margin);
     /// The same over any obstacles, leaving out the (sphere frame, obstacle name) pairs that
-    /// `allowed` holds.
+    /// `allowed` holds and the (sphere name, obstacle name) pairs that `allowed_spheres` holds.
     static std::vector<std::pair<int, int>> reachable_pairs(
         const Model& model, const std::vector<CollisionSphere>& spheres, const Obstacles& obstacles,
-        double margin, const AllowedCollisions& allowed = AllowedCollisions());
+        double margin, const AllowedCollisions& allowed = AllowedCollisions(),
+        const AllowedCollisions& allowed_spheres = AllowedCollisions());
     /// The (a, b) pairs of robot spheres that get self-collision rows under these settings.
     static std::vector<std::pair<int, int>> self_pairs(const Model& model,
                                                        const std::vector<CollisionSphere>& spheres,

@@ -356,6 +356,12 @@ bool Optimizer::eval_h(Index n, const Number* x, bool new_x, Number obj_factor, 
     return true;
 }
 
+bool Optimizer::intermediate_callback(Ipopt::AlgorithmMode, Index, Number, Number, Number, Number,
+                                      Number, Number, Number, Number, Index,
+                                      const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) {
+    return stop_request == nullptr || !stop_request->load();
+}
+
 void Optimizer::finalize_solution(Ipopt::SolverReturn status_in, Index n, const Number* x,
                                   const Number*, const Number*, Index, const Number*, const Number*,
                                   Number obj, const Ipopt::IpoptData* ip_data,
@@ -715,7 +721,8 @@ Ipopt::ApplicationReturnStatus Optimizer::solve(const SolverSettings& settings,
         if (!best || now.at_least_as_good_as(*best)) {
             best = std::move(now);
         }
-        if (!fine_grid.checked || fine_grid.ok || repair_rounds >= repair.max_rounds) {
+        if (!fine_grid.checked || fine_grid.ok || repair_rounds >= repair.max_rounds ||
+            (stop_request != nullptr && stop_request->load())) {
             break;
         }
         // Refine: the worst instants of the failing stretches join the grid.

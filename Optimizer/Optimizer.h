@@ -2,6 +2,7 @@
 #define RAPTOR_OPTIMIZER_H
 
 #include <IpTNLP.hpp>
+#include <atomic>
 #include <chrono>
 #include <memory>
 #include <string>
@@ -92,6 +93,12 @@ class Optimizer : public Ipopt::TNLP {
     bool eval_h(Index n, const Number* x, bool new_x, Number obj_factor, Index m,
                 const Number* lambda, bool new_lambda, Index nele_hess, Index* iRow, Index* jCol,
                 Number* values) override;
+    /// Stops Ipopt (User_Requested_Stop) when stop_request is set and true.
+    bool intermediate_callback(Ipopt::AlgorithmMode mode, Index iter, Number obj_value,
+                               Number inf_pr, Number inf_du, Number mu, Number d_norm,
+                               Number regularization_size, Number alpha_du, Number alpha_pr,
+                               Index ls_trials, const Ipopt::IpoptData* ip_data,
+                               Ipopt::IpoptCalculatedQuantities* ip_cq) override;
     void finalize_solution(Ipopt::SolverReturn status, Index n, const Number* x, const Number* z_L,
                            const Number* z_U, Index m, const Number* g, const Number* lambda,
                            Number obj_value, const Ipopt::IpoptData* ip_data,
@@ -183,6 +190,11 @@ class Optimizer : public Ipopt::TNLP {
     /// solve() sets it for Ipopt's second-order derivative checker, which asks for the Jacobian
     /// at the same n perturbed points once per constraint row.
     int jacobian_memory = 0;
+
+    /// When set: Ipopt stops at its next iteration once *stop_request is true (another thread
+    /// found what it needed: MotionPlanner's parallel seeds), and solve() starts no repair
+    /// round. The flag is only read.
+    const std::atomic<bool>* stop_request = nullptr;
 
     /// Per-callback timing, printed by print_timing_table().
     struct CallbackTiming {

@@ -54,3 +54,8 @@ if(RAPTOR_BUILD_EXAMPLES)
   target_compile_definitions(raptor_random_starts PRIVATE RAPTOR_ROBOTS_DIR="${RAPTOR_ROBOTS_DIR}")
   target_compile_options(raptor_random_starts PRIVATE -Wall -Wextra)
 endif()
+
+# MotionBenchMaker (and any MoveIt-format problem set) through the MotionPlanner.
+add_executable(raptor_motion_benchmark MotionBenchmark.cpp)
+target_link_libraries(raptor_motion_benchmark PRIVATE RAPTOR::raptor)
+target_compile_options(raptor_motion_benchmark PRIVATE -Wall -Wextra)

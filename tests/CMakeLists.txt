@@ -101,8 +101,17 @@ if(RAPTOR_TEST_WITH_KDL)
   find_library(TINYXML_LIBRARY tinyxml REQUIRED)
   find_library(TINYXML2_LIBRARY tinyxml2 REQUIRED)
   raptor_add_test(KdlComparison)
+  # The benchmark's own verdict on planned trajectories: FCL (libfcl-dev, test-only) on the
+  # collision meshes, KDL for torques. Release only: under the sanitizers the seven plans and
+  # 7000 mesh checks take minutes, and the planner's code is exercised by MotionPlanner there.
+  find_package(fcl REQUIRED)
+  if(RAPTOR_SANITIZE)
+    set_property(GLOBAL APPEND PROPERTY RAPTOR_TEST_FILES MotionBenchmarkCheck.cpp)
+  else()
+    raptor_add_test(MotionBenchmarkCheck)
+  endif()
   set(RAPTOR_TEST_KDL_LIBRARIES ${KDL_PARSER_LIBRARY} PkgConfig::OROCOS_KDL
-    ${TINYXML_LIBRARY} ${TINYXML2_LIBRARY} urdfdom::urdfdom_model)
+    ${TINYXML_LIBRARY} ${TINYXML2_LIBRARY} urdfdom::urdfdom_model fcl)
 endif()
 
 foreach(dynamics_test Rnea FrameKinematics)
@@ -129,7 +138,7 @@ if(NOT EXISTS ${RAPTOR_MBM_PROBLEMS}/box_panda/scene0001.yaml)
   file(ARCHIVE_EXTRACT INPUT ${RAPTOR_MBM_DIR}/panda/problems.tar.bz2
     DESTINATION ${PROJECT_BINARY_DIR}/motionbenchmaker)
 endif()
-foreach(moveit_test PlanningScene MotionPlanRequest Srdf)
+foreach(moveit_test PlanningScene MotionPlanRequest Srdf MotionPlanner)
   raptor_add_test(${moveit_test})
 endforeach()
 raptor_add_test(Costs)
@@ -310,7 +319,7 @@ set_tests_properties(example_kinova_identification_derivatives PROPERTIES
 
 # COST is ctest's estimate in seconds (measured under the sanitizers, where they take longest).
 foreach(entry
-    "example_kinova_fastest_trajectory:60" "Viewer:25" "Repair:24" "Optimizer:20"
+    "example_kinova_fastest_trajectory:60" "Viewer:25" "MotionBenchmarkCheck:25" "Repair:24" "Optimizer:20"
     "example_kinova_exciting_trajectory_derivatives:20" "example_urdf_planner_panda_derivatives:15"
     "example_urdf_planner_panda_fastest:15" "packaging:14" "ExcitationCost:13"
     "KktSolverInIpopt:10")

@@ -1,0 +1,630 @@
+#include "MotionPlanner.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <limits>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+#include "MinimizeJerk.h"
+#include "MinimizePathLength.h"
+#include "Rnea.h"
+#include "SphereCollisionChecker.h"
+
+namespace RAPTOR {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point start) {
+    return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+std::string fixed(double value, int digits) {
+    std::ostringstream out;
+    out << std::fixed << std::setprecision(digits) << value;
+    return out.str();
+}
+
+/// Control points that follow a joint-space path: three at the start, three at the goal (rest
+/// to rest) and the others at equal arc-length fractions of the path between them.
+VecX control_points_along(const std::vector<VecX>& path, int control_points) {
+    const int n = static_cast<int>(path.front().size()), C = control_points;
+    VecX z(n * C);
+    for (int k = 0; k < C; k++) {
+        double s = 0.0;
+        if (k >= C - 3) {
+            s = 1.0;
+        } else if (k > 2) {
+            s = static_cast<double>(k - 2) / (C - 5);
+        }
+        const VecX q = joint_path_point(path, s);
+        for (int j = 0; j < n; j++) {
+            z(j * C + k) = q(j);
+        }
+    }
+    return z;
+}
+
+/// The configurations of the B-spline at `count` uniform parameters.
+std::vector<VecX> curve_samples(const BSplineCurves& curve, const VecX& z, int count) {
+    std::vector<VecX> qs;
+    VecX q, q_d, q_dd;
+    for (int i = 0; i < count; i++) {
+        curve.compute(z, curve.tspan(curve.N - 1) * i / (count - 1), q, q_d, q_dd);
+        qs.push_back(q);
+    }
+    return qs;
+}
+
+/// What one seed's optimization produced.
+struct Outcome {
+    bool passed = false;
+    std::string why;  // when it did not
+    VecX z;
+    double duration = 0.0;
+    double optimization_time = 0.0;
+    SphereContact closest;
+    double velocity_ratio = 0.0, acceleration_ratio = 0.0, torque_ratio = 0.0;
+};
+
+}  // namespace
+
+MotionPlannerSettings::MotionPlannerSettings() {
+    solver.quiet = true;
+    solver.max_iter = 200;
+    // Feasibility matters, optimality little: the smoothness cost only shapes the path.
+    solver.tol = 1e-3;
+    solver.numeric_options["constr_viol_tol"] = 1e-6;
+    solver.numeric_options["acceptable_tol"] = 1e-2;
+    repair.max_rounds = 6;
+    repair.max_added_per_round = 16;
+    repair.warn_unverified = false;
+}
+
+MotionLimits model_limits(const Model& model) {
+    MotionLimits limits;
+    limits.q_lower = model.position_lower();
+    limits.q_upper = model.position_upper();
+    limits.velocity = model.velocity_limits();
+    limits.torque = model.effort_limits();
+    limits.acceleration = VecX::Constant(model.nv(), std::numeric_limits<double>::infinity());
+    return limits;
+}
+
+std::shared_ptr<BSplineCurves> MotionPlan::trajectory(int samples) const {
+    return std::make_shared<BSplineCurves>(duration, samples, static_cast<int>(q_start.size()),
+                                           Uniform, degree, control_points);
+}
+
+MotionPlanner::MotionPlanner(std::shared_ptr<const Model> model_in,
+                             std::vector<CollisionSphere> spheres_in,
+                             AllowedCollisions robot_allowed_in, MotionLimits limits_in,
+                             std::shared_ptr<const Model> dynamics_in,
+                             MotionPlannerSettings settings_in)
+    : model(std::move(model_in)),
+      spheres(std::move(spheres_in)),
+      robot_allowed(std::move(robot_allowed_in)),
+      limits(std::move(limits_in)),
+      dynamics(std::move(dynamics_in)),
+      settings(std::move(settings_in)) {
+    const std::string who = "MotionPlanner";
+    if (!model) {
+        throw RaptorError(who + ": the model is null");
+    }
+    if (spheres.empty()) {
+        throw RaptorError(who + ": no collision spheres");
+    }
+    const int n = model->nv();
+    auto check_dim = [&](const VecX& v, const std::string& name, bool may_be_empty) {
+        if ((v.size() == 0 && may_be_empty) || v.size() == n) {
+            return;
+        }
+        throw RaptorError(who + ": limits." + name + " has dim " + std::to_string(v.size()) +
+                          ", the model has nv = " + std::to_string(n));
+    };
+    check_dim(limits.q_lower, "q_lower", false);
+    check_dim(limits.q_upper, "q_upper", false);
+    check_dim(limits.velocity, "velocity", false);
+    check_dim(limits.acceleration, "acceleration", false);
+    check_dim(limits.torque, "torque", true);
+    for (int j = 0; j < n; j++) {
+        if (!std::isfinite(limits.q_lower(j)) || !std::isfinite(limits.q_upper(j)) ||
+            limits.q_lower(j) >= limits.q_upper(j)) {
+            throw RaptorError(who + ": joint '" + model->joint_names()[j] +
+                              "' needs finite position limits with lower < upper");
+        }
+        if (!(limits.velocity(j) > 0.0) || !(limits.acceleration(j) > 0.0) ||
+            (limits.torque.size() > 0 && !(limits.torque(j) > 0.0))) {
+            throw RaptorError(who + ": joint '" + model->joint_names()[j] +
+                              "': velocity, acceleration and torque limits must be > 0 (+inf: "
+                              "unbounded)");
+        }
+    }
+    if (!std::isfinite(limits.velocity.maxCoeff())) {
+        throw RaptorError(who +
+                          ": every joint needs a finite velocity limit (the duration "
+                          "rule scales the path to it)");
+    }
+    if (settings.degree < 3 || settings.control_points < settings.degree + 4) {
+        throw RaptorError(who + ": degree " + std::to_string(settings.degree) + " and " +
+                          std::to_string(settings.control_points) +
+                          " control points: need degree >= 3 (rest to rest) and control_points "
+                          ">= degree + 4");
+    }
+    if (settings.instances < 2 || settings.threads < 1 || settings.max_seeds < 1 ||
+        settings.check_samples < 2 || !(settings.time_limit > 0.0)) {
+        throw RaptorError(who +
+                          ": instances >= 2, threads >= 1, max_seeds >= 1, check_samples "
+                          ">= 2 and time_limit > 0 are needed");
+    }
+    if (dynamics) {
+        for (const std::string& joint : model->joint_names()) {
+            int dof = -1;
+            for (int k = 0; k < dynamics->nv(); k++) {
+                if (dynamics->joint_names()[k] == joint) {
+                    dof = k;
+                }
+            }
+            if (dof < 0) {
+                throw RaptorError(who + ": the dynamics model (" + dynamics->source() +
+                                  ") has no degree of freedom '" + joint + "' of " +
+                                  model->source());
+            }
+            dynamics_dofs_.push_back(dof);
+        }
+        if (dynamics->nv() != n) {
+            throw RaptorError(who + ": the dynamics model (" + dynamics->source() + ") has " +
+                              std::to_string(dynamics->nv()) + " degrees of freedom, " +
+                              model->source() + " has " + std::to_string(n) +
+                              " (lock the others: ModelOptions::locked_joints)");
+        }
+    }
+}
+
+std::vector<VecX> MotionPlanner::torques(const Trajectories& traj, const VecX& z) const {
+    std::vector<VecX> out;
+    const std::shared_ptr<const Model> source = dynamics ? dynamics : model;
+    if (source->total_mass() <= 0.0) {
+        return out;
+    }
+    Rnea rnea(source);
+    VecX q, q_d, q_dd;
+    const int n = model->nv();
+    VecX dq(n), dv(n), da(n);
+    for (int i = 0; i < traj.N; i++) {
+        traj.compute(z, traj.tspan(i), q, q_d, q_dd);
+        if (dynamics) {
+            for (int j = 0; j < n; j++) {
+                dq(dynamics_dofs_[j]) = q(j);
+                dv(dynamics_dofs_[j]) = q_d(j);
+                da(dynamics_dofs_[j]) = q_dd(j);
+            }
+            rnea.compute(dq, dv, da);
+            VecX tau(n);
+            for (int j = 0; j < n; j++) {
+                tau(j) = rnea.tau(dynamics_dofs_[j]);
+            }
+            out.push_back(tau);
+        } else {
+            rnea.compute(q, q_d, q_dd);
+            out.push_back(rnea.tau);
+        }
+    }
+    return out;
+}
+
+MotionPlan MotionPlanner::plan(const PlanningScene& scene, const MotionPlanRequest& request) const {
+    const auto started = Clock::now();
+    const PlanningQuery query = resolve_request(request, *model, scene.robot_state, false);
+    if (!query.pose_goal && query.q_goal.size() == 0) {
+        throw RaptorError(request.file + ": the request has no goal");
+    }
+    if (query.pose_goal) {
+        throw RaptorError(request.file + ": a pose goal (link '" + query.pose_goal->link +
+                          "'): MotionPlanner plans to joint-space goals only so far");
+    }
+    MotionPlan result = plan(scene.obstacles, scene.allowed, query.q_start, query.q_goal);
+    result.joint_order = query.joint_order;
+    result.dofs = query.dofs;
+    result.warnings.insert(result.warnings.begin(), query.warnings.begin(), query.warnings.end());
+    result.plan_time = seconds_since(started);
+    return result;
+}
+
+MotionPlan MotionPlanner::plan(const Obstacles& obstacles, const AllowedCollisions& scene_allowed,
+                               const VecX& q_start, const VecX& q_goal) const {
+    const auto started = Clock::now();
+    const int n = model->nv(), C = settings.control_points, p = settings.degree;
+    MotionPlan result;
+    result.q_start = q_start;
+    result.q_goal = q_goal;
+    result.degree = p;
+    result.control_points = C;
+    for (int j = 0; j < n; j++) {
+        result.joint_order.push_back(model->joint_names()[j]);
+        result.dofs.push_back(j);
+    }
+    if (q_start.size() != n || q_goal.size() != n) {
+        throw RaptorError("MotionPlanner::plan: start and goal have dims " +
+                          std::to_string(q_start.size()) + " and " + std::to_string(q_goal.size()) +
+                          ", the model has nv = " + std::to_string(n));
+    }
+    for (int j = 0; j < n; j++) {
+        for (const auto& [name, value] :
+             {std::pair<const char*, double>{"start", q_start(j)}, {"goal", q_goal(j)}}) {
+            if (!(value >= limits.q_lower(j) - 1e-9 && value <= limits.q_upper(j) + 1e-9)) {
+                result.failure = std::string(name) + " outside the position limits: joint '" +
+                                 model->joint_names()[j] + "' at " + fixed(value, 4) +
+                                 " rad, limits [" + fixed(limits.q_lower(j), 4) + ", " +
+                                 fixed(limits.q_upper(j), 4) + "]";
+                result.plan_time = seconds_since(started);
+                return result;
+            }
+        }
+    }
+    CollisionSettings check_settings;
+    check_settings.self_collision = settings.self_collision;
+    check_settings.skip_adjacent_bodies = settings.skip_adjacent_bodies;
+    check_settings.allowed = robot_allowed;
+    check_settings.allowed.merge(scene_allowed);
+    const SphereCollisionChecker checker(model, spheres, obstacles, check_settings);
+    SphereCollisionChecker probe = checker;
+    const SphereContact at_start = probe.closest(q_start), at_goal = probe.closest(q_goal);
+    for (const auto& [name, contact] :
+         {std::pair<const char*, SphereContact>{"start", at_start}, {"goal", at_goal}}) {
+        if (contact.sphere >= 0 && contact.distance < 0.0) {
+            result.failure = std::string(name) + " in collision: " + probe.describe(contact);
+            result.plan_time = seconds_since(started);
+            return result;
+        }
+    }
+    const double end_clearance = std::min(at_start.distance, at_goal.distance);
+    const double margin = std::max(0.0, std::min(settings.safety_margin, end_clearance - 1e-6));
+    const double seed_margin =
+        std::max(0.0, std::min(settings.seed_clearance, end_clearance - 1e-6));
+
+    // The position limits hold for all t when every control point is inside them (convex
+    // hull); the first and last three are the start and the goal.
+    VecX z_lower(n * C), z_upper(n * C);
+    for (int j = 0; j < n; j++) {
+        z_lower.segment(j * C, C).setConstant(limits.q_lower(j));
+        z_upper.segment(j * C, C).setConstant(limits.q_upper(j));
+        for (int k : {0, 1, 2}) {
+            z_lower(j * C + k) = z_upper(j * C + k) = q_start(j);
+            z_lower(j * C + C - 1 - k) = z_upper(j * C + C - 1 - k) = q_goal(j);
+        }
+    }
+
+    std::atomic<bool> stop{false};
+    std::atomic<int> next_seed{0}, started_seeds{0};
+    std::mutex mutex;
+    Outcome winner;
+    std::string winner_seed;
+    std::vector<std::string> failures;
+    const auto deadline = started + std::chrono::duration_cast<Clock::duration>(
+                                        std::chrono::duration<double>(settings.time_limit));
+
+    auto seed_name = [&](int k) {
+        return k == 0 ? std::string("straight line")
+                      : settings.seed_path.planner + " #" + std::to_string(k);
+    };
+
+    // One seed: its path, the path optimization at T = 1 with the repair on its fine grid, the
+    // check of every pair at check_samples samples (failing pairs get rows and it re-solves),
+    // then the duration rule and the torque check.
+    auto attempt = [&](int k, SphereCollisionChecker& mine) -> Outcome {
+        Outcome out;
+        std::vector<VecX> path;
+        if (k == 0) {
+            path = {q_start, q_goal};
+        } else {
+            SeedPathSettings seeding = settings.seed_path;
+            seeding.seed = static_cast<unsigned>(k);
+            seeding.time_limit = std::min(
+                seeding.time_limit, std::max(0.01, settings.time_limit - seconds_since(started)));
+            const SeedPath seed = plan_joint_space_path(
+                [&](const VecX& q) { return mine.is_clear(q, seed_margin); }, limits.q_lower,
+                limits.q_upper, q_start, q_goal, seeding, &stop);
+            if (settings.verbose) {
+                std::cerr << "seed " << k << ": " << seed.status << " " << seed.planning_time
+                          << " s, " << seed.states_checked << " checks, " << seed.waypoints.size()
+                          << " waypoints\n";
+            }
+            if (!seed.found) {
+                out.why = "no sampled path (" + seed.status + " after " +
+                          fixed(seed.planning_time, 3) + " s)";
+                return out;
+            }
+            path = seed.waypoints;
+        }
+        VecX z = control_points_along(path, C);
+        const double activation = settings.activation_distance;
+        VecX grid = make_time_grid(1.0, settings.instances, Uniform);
+        auto path_curve = std::make_shared<BSplineCurves>(grid, n, p, C);
+        CollisionSettings rows = check_settings;
+        rows.safety_margin = margin;
+        // Pairs that stay far from contact along the seed get no rows; a pair that comes near
+        // later (the check below) gets them in the next round.
+        AllowedCollisions far = mine.far_pairs(curve_samples(*path_curve, z, 64), activation);
+        RepairSettings no_repair;
+        no_repair.enabled = false;
+        no_repair.warn_unverified = false;
+        for (int round = 0;; round++) {
+            if (stop.load() || Clock::now() > deadline) {
+                out.why = "stopped";
+                return out;
+            }
+            CollisionSettings optimized = rows;
+            optimized.allowed_spheres = far;
+            path_curve = std::make_shared<BSplineCurves>(grid, n, p, C);
+            Ipopt::SmartPtr<Optimizer> problem = new Optimizer();
+            problem->traj = path_curve;
+            auto collision = std::make_shared<CollisionAvoidance>(model, path_curve, spheres,
+                                                                  obstacles, optimized);
+            if (collision->m > 0) {
+                problem->add_constraint(collision);
+            }
+            problem->add_cost(std::make_shared<MinimizePathLength>(path_curve), 1.0);
+            problem->add_cost(std::make_shared<MinimizeJerk>(path_curve), 1e-7);
+            problem->z_lower = z_lower;
+            problem->z_upper = z_upper;
+            problem->initial_guess = z.cwiseMax(z_lower).cwiseMin(z_upper);
+            problem->stop_request = &stop;
+            SolverSettings solver = settings.solver;
+            solver.max_cpu_time = std::max(
+                0.01, std::min(solver.max_cpu_time, settings.time_limit - seconds_since(started)));
+            const auto t_solve = Clock::now();
+            problem->solve(solver, no_repair);
+            out.optimization_time += problem->solve_time;
+            if (settings.verbose) {
+                std::cerr << "seed " << k << " round " << round << ": rows "
+                          << problem->num_constraints() << ", solve " << seconds_since(t_solve)
+                          << " s (ipopt " << problem->solve_time << " s, " << problem->iterations
+                          << " it, grid " << grid.size() << ") "
+                          << describe_status(problem->solve_status) << "\n";
+            }
+            if (problem->solution.size() != n * C || !problem->ifFeasible) {
+                out.why = "path optimization: " + describe_status(problem->solve_status) +
+                          ", infeasible (" + problem->max_violation_where + ")";
+                return out;
+            }
+            z = problem->solution;
+            // Every pair, at the check samples.
+            const std::vector<VecX> qs = curve_samples(*path_curve, z, settings.check_samples);
+            out.closest = SphereContact();
+            out.closest.distance = std::numeric_limits<double>::infinity();
+            std::vector<std::pair<double, double>> failing;  // (time, clearance)
+            for (size_t i = 0; i < qs.size(); i++) {
+                const SphereContact c = mine.closest(qs[i]);
+                if (c.sphere >= 0 && c.distance < out.closest.distance) {
+                    out.closest = c;
+                }
+                if (c.sphere >= 0 && c.distance < 0.0) {
+                    failing.emplace_back(static_cast<double>(i) / (qs.size() - 1), c.distance);
+                }
+            }
+            if (failing.empty()) {
+                break;
+            }
+            if (round + 1 >= settings.repair.max_rounds) {
+                out.why = "collision at the check samples after " + std::to_string(round) +
+                          " repair rounds: " + mine.describe(out.closest);
+                return out;
+            }
+            // The worst sample of each failing stretch joins the grid, and the pairs that came
+            // near get rows.
+            std::vector<double> times(grid.data(), grid.data() + grid.size());
+            int added = 0;
+            for (size_t a = 0; a < failing.size() && added < settings.repair.max_added_per_round;) {
+                size_t b = a, worst = a;
+                const double step = 1.0 / (qs.size() - 1);
+                while (b + 1 < failing.size() &&
+                       failing[b + 1].first - failing[b].first < 1.5 * step) {
+                    b++;
+                    if (failing[b].second < failing[worst].second) {
+                        worst = b;
+                    }
+                }
+                const double t = failing[worst].first;
+                bool present = false;
+                for (double g : times) {
+                    present = present || std::abs(g - t) < 1e-9;
+                }
+                if (!present) {
+                    times.push_back(t);
+                    added++;
+                }
+                a = b + 1;
+            }
+            std::sort(times.begin(), times.end());
+            grid = Eigen::Map<const VecX>(times.data(), static_cast<Eigen::Index>(times.size()));
+            const AllowedCollisions far_now = mine.far_pairs(qs, activation);
+            AllowedCollisions kept;
+            for (const auto& pair : far.pairs()) {
+                if (far_now.allowed(pair.first, pair.second)) {
+                    kept.allow(pair.first, pair.second);
+                }
+            }
+            if (added == 0 && kept.size() == far.size()) {
+                out.why = "collision at the check samples: " + mine.describe(out.closest);
+                return out;
+            }
+            far = kept;
+        }
+
+        // The duration rule. At T = 1 the derivative control points are those of the path;
+        // at T they scale by 1 / T and 1 / T^2.
+        const MatX D1 = path_curve->derivative_control_points(z, 1);
+        const MatX D2 = path_curve->derivative_control_points(z, 2);
+        double T = 1e-3;
+        for (int j = 0; j < n; j++) {
+            T = std::max(T, D1.row(j).cwiseAbs().maxCoeff() / limits.velocity(j));
+            if (std::isfinite(limits.acceleration(j))) {
+                T = std::max(T,
+                             std::sqrt(D2.row(j).cwiseAbs().maxCoeff() / limits.acceleration(j)));
+            }
+        }
+        T *= 1.0 + 1e-9;
+        // Raise T until the torques at the samples are within torque_fraction of the limits.
+        for (int raise = 0; raise < 60; raise++) {
+            BSplineCurves timed(T, settings.check_samples, n, Uniform, p, C);
+            const std::vector<VecX> tau = torques(timed, z);
+            double ratio = 0.0;
+            if (limits.torque.size() > 0) {
+                for (const VecX& t : tau) {
+                    ratio = std::max(ratio, (t.cwiseAbs().cwiseQuotient(limits.torque)).maxCoeff());
+                }
+            }
+            out.torque_ratio = ratio;
+            if (ratio <= settings.torque_fraction) {
+                break;
+            }
+            if (raise == 59) {
+                out.why = "torque limits: " + fixed(100 * ratio, 1) +
+                          " % of a limit at T = " + fixed(T, 3) + " s";
+                return out;
+            }
+            T *= 1.05;
+        }
+        out.duration = T;
+        out.velocity_ratio = 0.0;
+        out.acceleration_ratio = 0.0;
+        for (int j = 0; j < n; j++) {
+            out.velocity_ratio = std::max(out.velocity_ratio,
+                                          D1.row(j).cwiseAbs().maxCoeff() / T / limits.velocity(j));
+            if (std::isfinite(limits.acceleration(j))) {
+                out.acceleration_ratio =
+                    std::max(out.acceleration_ratio,
+                             D2.row(j).cwiseAbs().maxCoeff() / (T * T) / limits.acceleration(j));
+            }
+        }
+        out.z = z;
+        out.passed = true;
+        return out;
+    };
+
+    auto worker = [&]() {
+        SphereCollisionChecker mine = checker;
+        while (!stop.load() && Clock::now() < deadline) {
+            const int k = next_seed.fetch_add(1);
+            if (k >= settings.max_seeds) {
+                return;
+            }
+            started_seeds++;
+            Outcome out;
+            try {
+                out = attempt(k, mine);
+            } catch (const std::exception& e) {
+                out.why = std::string("error: ") + e.what();
+            }
+            std::lock_guard<std::mutex> lock(mutex);
+            if (out.passed && !stop.load()) {
+                winner = out;
+                winner_seed = seed_name(k);
+                stop = true;
+            } else if (!out.passed && out.why != "stopped") {
+                failures.push_back(seed_name(k) + ": " + out.why);
+            }
+        }
+    };
+    std::vector<std::thread> pool;
+    for (int t = 1; t < settings.threads; t++) {
+        pool.emplace_back(worker);
+    }
+    worker();
+    for (std::thread& thread : pool) {
+        thread.join();
+    }
+
+    result.seeds_tried = std::min(started_seeds.load(), settings.max_seeds);
+    if (!winner.passed) {
+        std::string reasons;
+        for (const std::string& f : failures) {
+            reasons += (reasons.empty() ? "" : "; ") + f;
+        }
+        result.failure = (Clock::now() >= deadline
+                              ? "time limit " + fixed(settings.time_limit, 1) + " s reached after "
+                              : "no seed passed of ") +
+                         std::to_string(result.seeds_tried) + " seeds" +
+                         (reasons.empty() ? "" : ": " + reasons);
+        result.plan_time = seconds_since(started);
+        return result;
+    }
+    result.success = true;
+    result.z = winner.z;
+    result.duration = winner.duration;
+    result.seed = winner_seed;
+    result.optimization_time = winner.optimization_time;
+    result.min_clearance = winner.closest.distance;
+    result.closest_pair = checker.describe(winner.closest);
+    result.velocity_ratio = winner.velocity_ratio;
+    result.acceleration_ratio = winner.acceleration_ratio;
+    result.torque_ratio = winner.torque_ratio;
+    // Path length and jerk at the check samples; the jerk is the second derivative of the
+    // velocity's B-spline (degree p - 1 on the inner knots, control points D1).
+    const std::shared_ptr<BSplineCurves> timed = result.trajectory(settings.check_samples);
+    timed->compute(result.z, false);
+    for (int i = 1; i < timed->N; i++) {
+        result.path_length += (timed->q(i) - timed->q(i - 1)).norm();
+    }
+    const MatX D1 = timed->derivative_control_points(result.z, 1);
+    VecX z_velocity(n * (C - 1));
+    for (int j = 0; j < n; j++) {
+        z_velocity.segment(j * (C - 1), C - 1) = D1.row(j).transpose();
+    }
+    BSplineCurves velocity(result.duration, settings.check_samples, n, Uniform, p - 1, C - 1);
+    velocity.compute(z_velocity, false);
+    for (int i = 0; i < velocity.N; i++) {
+        result.max_jerk = std::max(result.max_jerk, velocity.q_dd(i).cwiseAbs().maxCoeff());
+    }
+    result.plan_time = seconds_since(started);
+    return result;
+}
+
+void MotionPlanner::write_csv(const MotionPlan& plan, const std::string& path, int samples) const {
+    if (!plan.success) {
+        throw RaptorError("MotionPlanner::write_csv: the plan did not succeed (" + plan.failure +
+                          ")");
+    }
+    const std::shared_ptr<BSplineCurves> traj = plan.trajectory(samples);
+    traj->compute(plan.z, false);
+    const std::vector<VecX> tau = torques(*traj, plan.z);
+    std::ofstream out(path);
+    if (!out) {
+        throw RaptorError("MotionPlanner::write_csv: cannot write " + path);
+    }
+    out << "t";
+    // The examples' layout: q1 is the first joint of plan.joint_order.
+    for (const char* prefix : {"q", "q_d", "q_dd", "tau"}) {
+        for (size_t k = 0; k < plan.dofs.size(); k++) {
+            out << "," << prefix << k + 1;
+        }
+    }
+    out << "\n" << std::setprecision(10);
+    for (int i = 0; i < traj->N; i++) {
+        out << traj->tspan(i);
+        for (int kind = 0; kind < 4; kind++) {
+            const VecX& v = kind == 0   ? traj->q(i)
+                            : kind == 1 ? traj->q_d(i)
+                            : kind == 2 ? traj->q_dd(i)
+                                        : (tau.empty() ? VecX::Constant(model->nv(), NAN) : tau[i]);
+            for (int dof : plan.dofs) {
+                out << "," << v(dof);
+            }
+        }
+        out << "\n";
+    }
+    if (!out) {
+        throw RaptorError("MotionPlanner::write_csv: writing " + path + " failed");
+    }
+}
+
+}  // namespace RAPTOR

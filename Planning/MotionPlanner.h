@@ -1,0 +1,160 @@
+#ifndef RAPTOR_MOTION_PLANNER_H
+#define RAPTOR_MOTION_PLANNER_H
+
+// Plans MoveIt-style problems (a PlanningScene and a MotionPlanRequest) for any URDF arm
+// covered by spheres: collision-free seeds, trajectory optimization from several of them in
+// parallel, a timed rest-to-rest B-spline within position, velocity, acceleration and torque
+// limits, checked before it is returned. See Planning/README.md ("Motion planning").
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "BSplineCurves.h"
+#include "CollisionAvoidance.h"
+#include "IpoptSetup.h"
+#include "JointSpaceSeeds.h"
+#include "MotionPlanRequest.h"
+#include "Optimizer.h"
+#include "PlanningScene.h"
+
+namespace RAPTOR {
+
+/// The limits a plan keeps, by the model's DOFs (dim nv each; symmetric velocity, acceleration
+/// and torque; +inf: that joint unbounded). Empty torque: not checked.
+struct MotionLimits {
+    VecX q_lower, q_upper, velocity, acceleration, torque;
+};
+
+struct MotionPlannerSettings {
+    /// The trajectory: a clamped uniform B-spline (BSplineCurves) of this degree and number of
+    /// control points per joint; three equal control points at each end make it rest to rest.
+    int degree = 5;
+    int control_points = 16;
+    /// Instances of the collision rows in the path optimization (uniform over the path), before
+    /// the fine-grid repair adds the instants where it fails.
+    int instances = 24;
+    /// m: the optimization keeps every checked pair this far apart (less where the start or
+    /// the goal is nearer than that); the returned trajectory is checked at margin 0.
+    double safety_margin = 0.01;
+    /// m: sphere pairs (sphere-obstacle and sphere-sphere) that stay farther apart than this
+    /// along a seed get no rows in its optimization (CollisionSettings::allowed_spheres); the
+    /// check after each solve looks at every pair, and the pairs that came near get rows in
+    /// the re-solve, with the failing instants added to the grid.
+    double activation_distance = 0.05;
+    /// Self-collision rows between spheres of different links that neither the robot's nor
+    /// the scene's allowed collisions exempt (an SRDF lists the adjacent links it exempts).
+    bool self_collision = true;
+    /// Skip self pairs of parent and child bodies even when no SRDF exempts them.
+    bool skip_adjacent_bodies = false;
+
+    /// Seeds tried: the straight joint-space line first, then sampled paths (seed_path, with
+    /// random seeds 1, 2, ...), at most max_seeds, over `threads` threads, until one passes
+    /// the final check or the time limit (s, from the start of plan()) is reached.
+    int max_seeds = 12;
+    int threads = 1;
+    double time_limit = 10.0;
+    SeedPathSettings seed_path;
+    /// m: the sampled paths keep this clearance (less where the start or the goal is nearer).
+    /// 0 by default: a margin closes the narrow passages of cages and shelves to the sampler,
+    /// and the optimization adds safety_margin anyway.
+    double seed_clearance = 0.0;
+
+    /// The duration rule: the smallest T at which the convex hull of the B-spline's velocity
+    /// and acceleration control points lies within the limits (so they hold for every t), then
+    /// raised until the torques at the check samples are within torque_fraction of the limits.
+    double torque_fraction = 0.98;
+    /// Samples of the final check (uniform over [0, T], both ends included).
+    int check_samples = 1000;
+
+    /// Ipopt's settings for the path optimizations (quiet, at most 200 iterations, tol 1e-3 with
+    /// constr_viol_tol 1e-6: feasibility matters, the cost only shapes the path).
+    SolverSettings solver;
+    /// The planner's own repair after each solve (its collision check at check_samples samples,
+    /// not Optimizer's): at most max_rounds solves per seed, max_added_per_round instants added
+    /// per round (the worst of each failing stretch).
+    RepairSettings repair;
+    /// Print each seed's search and each solve on stderr.
+    bool verbose = false;
+    MotionPlannerSettings();
+};
+
+/// What plan() returns. On success the trajectory is BSplineCurves(duration, degree,
+/// control_points) with control points `z`: at rest at both ends, collision-free at every
+/// one of check_samples samples, its position, velocity and acceleration limits hold for all
+/// t (convex hull), its torques within the limits at every sample.
+struct MotionPlan {
+    bool success = false;
+    /// Why it failed: "start in collision: panda_link5 (sphere ...) against box 'shelf', 4.1 mm
+    /// deep", "no seed passed: ...", "time limit 10 s reached after 6 seeds: ...".
+    std::string failure;
+    std::vector<std::string> warnings;
+
+    VecX q_start, q_goal;                  // dim nv
+    std::vector<std::string> joint_order;  // the request's goal joint order (CSV columns)
+    std::vector<int> dofs;                 // their model DOF indices
+
+    int degree = 0, control_points = 0;
+    VecX z;  // control points, joint by joint (BSplineCurves' layout)
+    double duration = 0.0;
+    std::string seed;                // the seed that passed: "straight line" or "RRTConnect #3"
+    int seeds_tried = 0;             // seeds whose optimization started
+    double plan_time = 0.0;          // s: from the start of plan() to the checked trajectory
+    double optimization_time = 0.0;  // s: Ipopt's, summed over the winning seed's solves
+
+    // The final check (check_samples samples).
+    double min_clearance = 0.0;  // m, the closest checked pair
+    std::string closest_pair;
+    double velocity_ratio = 0.0, acceleration_ratio = 0.0, torque_ratio = 0.0;  // max |x| / limit
+    double path_length = 0.0;  // rad: sum over the samples of |q(t_k+1) - q(t_k)|
+    double max_jerk = 0.0;     // rad/s^3: the largest |d3q/dt3| of any joint at the samples
+
+    /// The trajectory (degree, control_points, duration) on a uniform grid of `samples` points.
+    std::shared_ptr<BSplineCurves> trajectory(int samples) const;
+};
+
+/// A planner for one robot: its kinematic model and collision spheres, the link pairs it never
+/// checks (an SRDF's disable_collisions), its limits and, optionally, a second model for the
+/// torques (a URDF with published inertial parameters; its DOFs matched to the first by joint
+/// name). Thread-safe: plan() may run on several threads at once.
+class MotionPlanner {
+  public:
+    MotionPlanner(std::shared_ptr<const Model> model, std::vector<CollisionSphere> spheres,
+                  AllowedCollisions robot_allowed, MotionLimits limits,
+                  std::shared_ptr<const Model> dynamics, MotionPlannerSettings settings);
+
+    /// A scene's obstacles and allowed collisions, a request's start and joint goal (resolved
+    /// with resolve_request; the scene's robot_state supplies joints the start leaves out).
+    /// A pose goal is refused with a RaptorError (no inverse kinematics here yet).
+    MotionPlan plan(const PlanningScene& scene, const MotionPlanRequest& request) const;
+    /// The same from configurations (dim nv).
+    MotionPlan plan(const Obstacles& obstacles, const AllowedCollisions& scene_allowed,
+                    const VecX& q_start, const VecX& q_goal) const;
+
+    /// Torques of the trajectory at its grid (dim nv per instance), from the dynamics model
+    /// (or the kinematic one when there is none); empty when neither has inertias.
+    std::vector<VecX> torques(const Trajectories& traj, const VecX& z) const;
+
+    /// Writes "t, q1..qn, q_d1..q_dn, q_dd1..q_ddn, tau1..taun" (the examples' CSV layout) on a
+    /// uniform grid of `samples` rows over [0, T], joint k being plan.joint_order[k - 1];
+    /// RaptorError when the file cannot be written.
+    void write_csv(const MotionPlan& plan, const std::string& path, int samples = 1000) const;
+
+    std::shared_ptr<const Model> model;
+    std::vector<CollisionSphere> spheres;
+    AllowedCollisions robot_allowed;
+    MotionLimits limits;
+    std::shared_ptr<const Model> dynamics;
+    MotionPlannerSettings settings;
+
+  private:
+    std::vector<int> dynamics_dofs_;  // the dynamics model's DOF of each model DOF
+};
+
+/// The default limits of a model: its URDF position, velocity and effort limits, no
+/// acceleration limits.
+MotionLimits model_limits(const Model& model);
+
+}  // namespace RAPTOR
+
+#endif

@@ -1,0 +1,334 @@
+// The benchmark's verdict on trajectories that MotionPlanner returns, checked without anything
+// the planner uses for geometry or dynamics: the benchmark Panda's collision meshes (OBJ, read
+// here) against the scene's boxes and cylinders and against each other, with FCL (libfcl-dev,
+// a test-only dependency), placed by KDL's forward kinematics (liborocos-kdl-dev) from the URDF;
+// torques from KDL's recursive Newton-Euler on our published-parameter Panda. Every one of the
+// CSV's 1000 samples is checked, on the first problem of each of the seven families.
+#include <fcl/fcl.h>
+#include <urdf_parser/urdf_parser.h>
+#include <boost/test/unit_test.hpp>
+#include <kdl/treefksolverpos_recursive.hpp>
+#include <kdl/treeidsolver_recursive_newton_euler.hpp>
+#include <kdl_parser/kdl_parser.hpp>
+
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "CollisionGeometry.h"
+#include "MotionPlanner.h"
+#include "Srdf.h"
+
+BOOST_AUTO_TEST_SUITE(test_MotionBenchmarkCheck)
+
+using namespace RAPTOR;
+
+namespace {
+
+const std::string kPanda = std::string(RAPTOR_MBM_DIR) + "/panda/";
+const std::string kProblems = RAPTOR_MBM_PROBLEMS;
+using Mesh = fcl::BVHModel<fcl::OBBRSSd>;
+
+/// Vertices and triangles of an OBJ file ("v x y z", "f a b c ..." with a/b/c index forms;
+/// polygons fanned into triangles).
+std::shared_ptr<Mesh> read_obj(const std::string& path, const Eigen::Vector3d& scale) {
+    std::ifstream in(path);
+    BOOST_REQUIRE_MESSAGE(in, "cannot read " << path);
+    std::vector<fcl::Vector3d> vertices;
+    std::vector<fcl::Triangle> triangles;
+    std::string line;
+    while (std::getline(in, line)) {
+        std::istringstream words(line);
+        std::string kind;
+        words >> kind;
+        if (kind == "v") {
+            double x, y, z;
+            words >> x >> y >> z;
+            vertices.emplace_back(scale(0) * x, scale(1) * y, scale(2) * z);
+        } else if (kind == "f") {
+            std::vector<int> corners;
+            std::string corner;
+            while (words >> corner) {
+                corners.push_back(std::stoi(corner.substr(0, corner.find('/'))) - 1);
+            }
+            for (size_t k = 2; k < corners.size(); k++) {
+                triangles.emplace_back(corners[0], corners[k - 1], corners[k]);
+            }
+        }
+    }
+    BOOST_REQUIRE(!vertices.empty() && !triangles.empty());
+    auto mesh = std::make_shared<Mesh>();
+    mesh->beginModel();
+    mesh->addSubModel(vertices, triangles);
+    mesh->endModel();
+    return mesh;
+}
+
+fcl::Transform3d to_fcl(const KDL::Frame& f) {
+    fcl::Transform3d T = fcl::Transform3d::Identity();
+    for (int r = 0; r < 3; r++) {
+        for (int c = 0; c < 3; c++) {
+            T.linear()(r, c) = f.M(r, c);
+        }
+        T.translation()(r) = f.p(r);
+    }
+    return T;
+}
+
+fcl::Transform3d to_fcl(const urdf::Pose& pose) {
+    double x, y, z, w;
+    pose.rotation.getQuaternion(x, y, z, w);
+    fcl::Transform3d T = fcl::Transform3d::Identity();
+    T.linear() = Eigen::Quaterniond(w, x, y, z).toRotationMatrix();
+    T.translation() << pose.position.x, pose.position.y, pose.position.z;
+    return T;
+}
+
+/// The benchmark's robot as the benchmark checks it: one FCL mesh object per collision element.
+struct MeshRobot {
+    KDL::Tree tree;
+    struct Part {
+        std::string link;
+        fcl::Transform3d origin;
+        std::shared_ptr<fcl::CollisionObjectd> object;
+    };
+    std::vector<Part> parts;
+
+    MeshRobot() {
+        BOOST_REQUIRE(kdl_parser::treeFromFile(kPanda + "panda.urdf", tree));
+        const urdf::ModelInterfaceSharedPtr urdf = urdf::parseURDFFile(kPanda + "panda.urdf");
+        BOOST_REQUIRE(urdf);
+        for (const auto& [name, link] : urdf->links_) {
+            for (const urdf::CollisionSharedPtr& collision : link->collision_array) {
+                BOOST_REQUIRE(collision->geometry->type == urdf::Geometry::MESH);
+                const auto* mesh = static_cast<const urdf::Mesh*>(collision->geometry.get());
+                std::string file = mesh->filename;
+                file = file.substr(file.find("meshes/"));
+                const auto shape = read_obj(
+                    kPanda + file, Eigen::Vector3d(mesh->scale.x, mesh->scale.y, mesh->scale.z));
+                parts.push_back({name, to_fcl(collision->origin),
+                                 std::make_shared<fcl::CollisionObjectd>(shape)});
+            }
+        }
+        BOOST_REQUIRE(parts.size() >= 10u);
+    }
+
+    /// Places every part at the arm configuration (joint name -> value).
+    void place(const std::map<std::string, double>& joints) {
+        KDL::JntArray q(tree.getNrOfJoints());
+        for (const auto& [name, segment] : tree.getSegments()) {
+            const KDL::Joint& joint = segment.segment.getJoint();
+            if (joint.getType() != KDL::Joint::None) {
+                q(segment.q_nr) = joints.at(joint.getName());
+            }
+        }
+        KDL::TreeFkSolverPos_recursive fk(tree);
+        for (Part& part : parts) {
+            KDL::Frame frame;
+            BOOST_REQUIRE(fk.JntToCart(q, frame, part.link) >= 0);
+            part.object->setTransform(to_fcl(frame) * part.origin);
+            part.object->computeAABB();
+        }
+    }
+};
+
+struct Contact {
+    bool found = false;
+    std::string what;
+};
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(planned_trajectories_are_clean_on_the_meshes_and_within_kdl_torques) {
+    ModelOptions options;
+    options.accept_inconsistent_inertia = true;
+    options.print_warnings = false;
+    auto model =
+        std::make_shared<const Model>(Model::from_urdf(kPanda + "panda_spherized.urdf", options));
+    SphereCoverSettings cover;
+    cover.print_warnings = false;
+    const std::string dynamics_urdf = std::string(RAPTOR_ROBOTS_DIR) + "/franka-panda/panda.urdf";
+    ModelOptions locked;
+    locked.print_warnings = false;
+    locked.locked_joints = {{"panda_finger_joint1", 0.0}, {"panda_finger_joint2", 0.0}};
+    auto dynamics = std::make_shared<const Model>(Model::from_urdf(dynamics_urdf, locked));
+    MotionLimits limits = model_limits(*model);
+    limits.acceleration.resize(7);
+    limits.acceleration << 15, 7.5, 10, 12.5, 15, 20, 20;
+    limits.torque = dynamics->effort_limits();
+    const Srdf srdf = read_srdf(kPanda + "panda.srdf");
+    MotionPlannerSettings settings;
+    settings.threads = 2;
+    const MotionPlanner planner(model, collision_spheres_from_urdf(*model, cover).spheres,
+                                srdf.disabled_collisions, limits, dynamics, settings);
+
+    MeshRobot robot;
+    KDL::Tree dynamics_tree;
+    BOOST_REQUIRE(kdl_parser::treeFromFile(dynamics_urdf, dynamics_tree));
+    KDL::TreeIdSolver_RNE kdl_rnea(dynamics_tree, KDL::Vector(0, 0, -9.81));
+
+    // The check can fail: a box at the hand's origin, with the arm at mid-range, collides (FCL's
+    // meshes are surfaces: a box inside one would not; the scenes' objects are solid).
+    {
+        std::map<std::string, double> rest;
+        for (int j = 0; j < model->nv(); j++) {
+            rest[model->joint_names()[j]] = 0.5 * (limits.q_lower(j) + limits.q_upper(j));
+        }
+        robot.place(rest);
+        const MeshRobot::Part* hand = nullptr;
+        for (const MeshRobot::Part& part : robot.parts) {
+            hand = part.link == "panda_hand" ? &part : hand;
+        }
+        BOOST_REQUIRE(hand);
+        fcl::Transform3d at_hand = hand->object->getTransform();
+        fcl::CollisionObjectd box(std::make_shared<fcl::Boxd>(0.1, 0.1, 0.1), at_hand);
+        box.computeAABB();
+        fcl::CollisionRequestd ask;
+        fcl::CollisionResultd result;
+        BOOST_TEST(fcl::collide(hand->object.get(), &box, ask, result) > 0);
+        at_hand.translation() += Eigen::Vector3d(0.0, 0.0, 1.0);
+        box.setTransform(at_hand);
+        box.computeAABB();
+        fcl::CollisionResultd away;
+        BOOST_TEST(fcl::collide(hand->object.get(), &box, ask, away) == 0);
+    }
+
+    int solved = 0, checked_samples = 0;
+    for (const std::string family :
+         {"bookshelf_small_panda", "bookshelf_tall_panda", "bookshelf_thin_panda", "box_panda",
+          "cage_panda", "table_pick_panda", "table_under_pick_panda"}) {
+        const std::string folder = kProblems + "/" + family + "/";
+        const PlanningScene scene = read_planning_scene(folder + "scene0001.yaml");
+        const MotionPlanRequest request = read_motion_plan_request(folder + "request0001.yaml");
+        const MotionPlan plan = planner.plan(scene, request);
+        BOOST_TEST_MESSAGE(family << ": " << (plan.success ? "solved" : plan.failure));
+        if (!plan.success) {
+            continue;  // the success rate is the benchmark's figure; a failure is no false claim
+        }
+        solved++;
+        // The scene's objects.
+        std::vector<std::pair<std::string, std::shared_ptr<fcl::CollisionObjectd>>> objects;
+        for (const BoxObstacle& box : scene.obstacles.boxes) {
+            fcl::Transform3d T = fcl::Transform3d::Identity();
+            T.linear() = box.rotation;
+            T.translation() = box.center;
+            objects.emplace_back(box.name,
+                                 std::make_shared<fcl::CollisionObjectd>(
+                                     std::make_shared<fcl::Boxd>(2.0 * box.half_sizes), T));
+        }
+        for (const CylinderObstacle& cylinder : scene.obstacles.cylinders) {
+            fcl::Transform3d T = fcl::Transform3d::Identity();
+            T.linear() = cylinder.rotation;
+            T.translation() = cylinder.center;
+            objects.emplace_back(
+                cylinder.name,
+                std::make_shared<fcl::CollisionObjectd>(
+                    std::make_shared<fcl::Cylinderd>(cylinder.radius, 2.0 * cylinder.half_length),
+                    T));
+        }
+        BOOST_TEST(scene.obstacles.spheres.empty());
+        for (auto& object : objects) {
+            object.second->computeAABB();
+        }
+        // The rows of the CSV the benchmark program writes.
+        const std::string csv = std::string(RAPTOR_TEST_OUTPUT_DIR) + "/check_" + family + ".csv";
+        planner.write_csv(plan, csv, 1000);
+        std::ifstream in(csv);
+        std::string line;
+        std::getline(in, line);
+        const int n = static_cast<int>(plan.joint_order.size());
+        int rows = 0;
+        Contact first;
+        double worst_torque = 0.0;
+        while (std::getline(in, line)) {
+            std::vector<double> v;
+            std::stringstream cells(line);
+            std::string cell;
+            while (std::getline(cells, cell, ',')) {
+                v.push_back(std::stod(cell));
+            }
+            BOOST_REQUIRE(static_cast<int>(v.size()) == 1 + 4 * n);
+            std::map<std::string, double> joints, rates, accelerations;
+            for (int k = 0; k < n; k++) {
+                joints[plan.joint_order[k]] = v[1 + k];
+                rates[plan.joint_order[k]] = v[1 + n + k];
+                accelerations[plan.joint_order[k]] = v[1 + 2 * n + k];
+                BOOST_REQUIRE(std::abs(v[1 + n + k]) <= limits.velocity(plan.dofs[k]) + 1e-9);
+                BOOST_REQUIRE(std::abs(v[1 + 2 * n + k]) <=
+                              limits.acceleration(plan.dofs[k]) + 1e-9);
+                BOOST_REQUIRE(v[1 + k] >= limits.q_lower(plan.dofs[k]) - 1e-9);
+                BOOST_REQUIRE(v[1 + k] <= limits.q_upper(plan.dofs[k]) + 1e-9);
+            }
+            robot.place(joints);
+            fcl::CollisionRequestd ask;
+            for (const MeshRobot::Part& part : robot.parts) {
+                for (const auto& [name, object] : objects) {
+                    if (scene.allowed.allowed(part.link, name)) {
+                        continue;
+                    }
+                    fcl::CollisionResultd result;
+                    if (!first.found &&
+                        fcl::collide(part.object.get(), object.get(), ask, result) > 0) {
+                        first = {true, part.link + " against " + name +
+                                           " at t = " + std::to_string(v[0])};
+                    }
+                }
+            }
+            for (size_t a = 0; a < robot.parts.size(); a++) {
+                for (size_t b = a + 1; b < robot.parts.size(); b++) {
+                    const std::string& la = robot.parts[a].link;
+                    const std::string& lb = robot.parts[b].link;
+                    if (la == lb || srdf.disabled_collisions.allowed(la, lb) ||
+                        scene.allowed.allowed(la, lb)) {
+                        continue;
+                    }
+                    fcl::CollisionResultd result;
+                    if (!first.found &&
+                        fcl::collide(robot.parts[a].object.get(), robot.parts[b].object.get(), ask,
+                                     result) > 0) {
+                        first = {true, la + " against " + lb + " at t = " + std::to_string(v[0])};
+                    }
+                }
+            }
+            // KDL's torques on our published-parameter Panda, fingers held at 0.
+            KDL::JntArray q(dynamics_tree.getNrOfJoints()), qd(q.rows()), qdd(q.rows()),
+                tau(q.rows());
+            KDL::WrenchMap no_wrenches;
+            for (const auto& [name, segment] : dynamics_tree.getSegments()) {
+                const KDL::Joint& joint = segment.segment.getJoint();
+                if (joint.getType() != KDL::Joint::None && joints.count(joint.getName())) {
+                    q(segment.q_nr) = joints[joint.getName()];
+                    qd(segment.q_nr) = rates[joint.getName()];
+                    qdd(segment.q_nr) = accelerations[joint.getName()];
+                }
+                no_wrenches[name] = KDL::Wrench::Zero();
+            }
+            BOOST_REQUIRE(kdl_rnea.CartToJnt(q, qd, qdd, no_wrenches, tau) >= 0);
+            for (const auto& [name, segment] : dynamics_tree.getSegments()) {
+                const KDL::Joint& joint = segment.segment.getJoint();
+                if (joint.getType() != KDL::Joint::None && joints.count(joint.getName())) {
+                    const int dof = model->joint_id(joint.getName());
+                    const int column =
+                        static_cast<int>(std::find(plan.joint_order.begin(), plan.joint_order.end(),
+                                                   joint.getName()) -
+                                         plan.joint_order.begin());
+                    // The CSV's torque is ours; KDL's agrees and is within the limit.
+                    BOOST_REQUIRE(std::abs(tau(segment.q_nr) - v[1 + 3 * n + column]) < 1e-6);
+                    worst_torque =
+                        std::max(worst_torque, std::abs(tau(segment.q_nr)) / limits.torque(dof));
+                }
+            }
+            rows++;
+        }
+        checked_samples += rows;
+        BOOST_TEST(rows == 1000);
+        BOOST_TEST(!first.found, family << ": the meshes collide: " << first.what);
+        BOOST_TEST(worst_torque <= 1.0,
+                   family << ": torque at " << 100 * worst_torque << " % of a limit");
+    }
+    BOOST_TEST_MESSAGE(solved << " of 7 solved; " << checked_samples
+                              << " samples checked on the meshes");
+    BOOST_TEST(solved >= 5);  // the first problem of each family; the benchmark's rate is higher
+}
+
+BOOST_AUTO_TEST_SUITE_END()

@@ -1,0 +1,408 @@
+#include "MotionPlanner.h"
+
+#include <boost/test/unit_test.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <random>
+
+#include "CollisionGeometry.h"
+#include "JointTransforms.h"
+#include "MinimizePathLength.h"
+#include "Plain.h"
+#include "RaptorError.h"
+#include "SphereCollisionChecker.h"
+#include "Srdf.h"
+
+// One suite per file: the files are compiled together into raptor_tests (tests/CMakeLists.txt),
+// and ctest runs each suite as the test of that name.
+BOOST_AUTO_TEST_SUITE(test_MotionPlanner)
+
+using namespace RAPTOR;
+
+namespace {
+
+const std::string kPanda = std::string(RAPTOR_MBM_DIR) + "/panda/";
+const std::string kProblems = RAPTOR_MBM_PROBLEMS;
+
+std::shared_ptr<const Model> spherized_panda() {
+    ModelOptions options;
+    options.accept_inconsistent_inertia = true;
+    options.print_warnings = false;
+    return std::make_shared<const Model>(
+        Model::from_urdf(kPanda + "panda_spherized.urdf", options));
+}
+
+std::vector<CollisionSphere> panda_spheres(const Model& model) {
+    SphereCoverSettings settings;
+    settings.print_warnings = false;
+    return collision_spheres_from_urdf(model, settings).spheres;
+}
+
+/// The benchmark's Panda with our published-parameter dynamics and Franka's acceleration
+/// limits, as raptor_motion_benchmark sets it up.
+MotionPlanner benchmark_planner(MotionPlannerSettings settings = MotionPlannerSettings()) {
+    auto model = spherized_panda();
+    ModelOptions options;
+    options.print_warnings = false;
+    options.locked_joints = {{"panda_finger_joint1", 0.0}, {"panda_finger_joint2", 0.0}};
+    auto dynamics = std::make_shared<const Model>(
+        Model::from_urdf(std::string(RAPTOR_ROBOTS_DIR) + "/franka-panda/panda.urdf", options));
+    MotionLimits limits = model_limits(*model);
+    limits.acceleration.resize(7);
+    limits.acceleration << 15, 7.5, 10, 12.5, 15, 20, 20;
+    limits.torque = dynamics->effort_limits();
+    return MotionPlanner(model, panda_spheres(*model),
+                         read_srdf(kPanda + "panda.srdf").disabled_collisions, limits, dynamics,
+                         settings);
+}
+
+template <class F>
+void check_message(F&& call, const std::vector<std::string>& pieces) {
+    try {
+        call();
+        BOOST_ERROR("no exception; expected one naming " << pieces.front());
+    } catch (const RaptorError& e) {
+        for (const std::string& piece : pieces) {
+            BOOST_TEST(std::string(e.what()).find(piece) != std::string::npos,
+                       "'" << piece << "' not in: " << e.what());
+        }
+    }
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(the_checker_measures_what_collision_avoidance_rows_measure) {
+    auto model = spherized_panda();
+    const std::vector<CollisionSphere> spheres = panda_spheres(*model);
+    BoxObstacle box;
+    box.center = Eigen::Vector3d(0.45, 0.1, 0.4);
+    box.rotation = Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    box.half_sizes = Eigen::Vector3d(0.05, 0.2, 0.1);
+    box.name = "box";
+    CylinderObstacle cylinder;
+    cylinder.center = Eigen::Vector3d(-0.3, 0.4, 0.5);
+    cylinder.radius = 0.05;
+    cylinder.half_length = 0.3;
+    cylinder.name = "can";
+    const Obstacles obstacles({box}, {}, {cylinder});
+    CollisionSettings settings;
+    settings.self_collision = true;
+    settings.skip_adjacent_bodies = false;
+    settings.allowed = read_srdf(kPanda + "panda.srdf").disabled_collisions;
+    SphereCollisionChecker checker(model, spheres, obstacles, settings);
+    BOOST_TEST(!checker.obstacle_pairs.empty());
+    BOOST_TEST(!checker.self_pairs.empty());
+
+    auto traj = std::make_shared<Plain>(model->nv());
+    CollisionAvoidance rows(model, traj, spheres, obstacles, settings);
+    BOOST_TEST(rows.m ==
+               static_cast<int>(checker.obstacle_pairs.size() + checker.self_pairs.size()));
+    std::mt19937 rng(7);
+    int clear = 0, blocked = 0;
+    for (int trial = 0; trial < 40; trial++) {
+        VecX q(model->nv());
+        for (int j = 0; j < model->nv(); j++) {
+            std::uniform_real_distribution<double> u(model->position_lower()(j),
+                                                     model->position_upper()(j));
+            q(j) = u(rng);
+        }
+        rows.compute(q, false);
+        const SphereContact contact = checker.closest(q);
+        BOOST_TEST(contact.distance == rows.g.minCoeff(), boost::test_tools::tolerance(1e-12));
+        for (double margin : {0.0, 0.05}) {
+            BOOST_TEST(checker.is_clear(q, margin) == (rows.g.minCoeff() >= margin));
+        }
+        (contact.distance >= 0.0 ? clear : blocked)++;
+        const std::string text = checker.describe(contact);
+        BOOST_TEST(text.find(contact.distance < 0 ? "mm deep" : "mm clear") != std::string::npos);
+        BOOST_TEST(text.find(spheres[contact.sphere].frame) == 0);
+    }
+    BOOST_TEST(clear > 0);
+    BOOST_TEST(blocked > 0);
+}
+
+BOOST_AUTO_TEST_CASE(far_pairs_leave_out_exactly_the_pairs_that_stay_far) {
+    auto model = spherized_panda();
+    const std::vector<CollisionSphere> spheres = panda_spheres(*model);
+    BoxObstacle box;
+    box.center = Eigen::Vector3d(0.5, 0.0, 0.3);
+    box.half_sizes = Eigen::Vector3d(0.1, 0.3, 0.02);
+    box.name = "shelf";
+    CollisionSettings settings;
+    settings.self_collision = true;
+    SphereCollisionChecker checker(model, spheres, Obstacles({box}), settings);
+    std::vector<VecX> qs;
+    std::mt19937 rng(3);
+    for (int k = 0; k < 5; k++) {
+        VecX q = 0.5 * (model->position_lower() + model->position_upper());
+        q += 0.3 * VecX::NullaryExpr(model->nv(), [&]() {
+                 return std::uniform_real_distribution<double>(-1, 1)(rng);
+             });
+        qs.push_back(q);
+    }
+    const double distance = 0.05;
+    const AllowedCollisions far = checker.far_pairs(qs, distance);
+    // A checker without the far pairs sees the same closest pair wherever it is within the
+    // distance, and nothing nearer than the distance among the pairs it left out.
+    CollisionSettings near_only = settings;
+    near_only.allowed_spheres = far;
+    SphereCollisionChecker pruned(model, spheres, Obstacles({box}), near_only);
+    BOOST_TEST(pruned.obstacle_pairs.size() + pruned.self_pairs.size() <
+               checker.obstacle_pairs.size() + checker.self_pairs.size());
+    for (const VecX& q : qs) {
+        const SphereContact full = checker.closest(q);
+        if (full.distance <= distance) {
+            BOOST_TEST(pruned.closest(q).distance == full.distance);
+        }
+    }
+    // Every left-out pair is farther than the distance at every configuration.
+    CollisionSettings only_far = settings;
+    SphereCollisionChecker all(model, spheres, Obstacles({box}), only_far);
+    for (const auto& [s, o] : all.obstacle_pairs) {
+        if (far.allowed(spheres[s].name, "shelf")) {
+            for (const VecX& q : qs) {
+                CollisionSettings one;
+                SphereCollisionChecker single(model, {spheres[s]}, Obstacles({box}), one);
+                BOOST_TEST(single.closest(q).distance > distance);
+            }
+        }
+    }
+}
+
+BOOST_AUTO_TEST_CASE(sampled_paths_go_around_a_wall) {
+    // A point in the unit cube; a wall x in [0.45, 0.55], y < 0.8 (any z) between start and
+    // goal.
+    auto valid = [](const VecX& q) { return !(q(0) > 0.45 && q(0) < 0.55 && q(1) < 0.8); };
+    const VecX lower = VecX::Zero(3), upper = VecX::Ones(3);
+    const VecX start = (VecX(3) << 0.1, 0.1, 0.5).finished();
+    const VecX goal = (VecX(3) << 0.9, 0.1, 0.5).finished();
+    SeedPathSettings settings;
+    settings.check_step = 0.005;
+    settings.range = 0.2;
+    for (const std::string planner :
+         {"RRTConnect", "RRT", "BiTRRT", "PRM", "EST", "SBL", "KPIECE1", "BKPIECE1", "LBKPIECE1"}) {
+        settings.planner = planner;
+        const SeedPath path = plan_joint_space_path(valid, lower, upper, start, goal, settings);
+        BOOST_TEST_REQUIRE(path.found, planner << ": " << path.status);
+        BOOST_TEST(path.waypoints.front().isApprox(start));
+        BOOST_TEST(path.waypoints.back().isApprox(goal));
+        BOOST_TEST(path.states_checked > 0);
+        bool over_the_wall = false;
+        for (size_t k = 1; k < path.waypoints.size(); k++) {
+            const VecX& a = path.waypoints[k - 1];
+            const VecX& b = path.waypoints[k];
+            for (int i = 0; i <= 200; i++) {
+                const VecX q = a + (b - a) * (i / 200.0);
+                BOOST_TEST_REQUIRE(valid(q), planner << ": " << q.transpose() << " is in the wall");
+                over_the_wall = over_the_wall || q(1) >= 0.8;
+            }
+        }
+        BOOST_TEST(over_the_wall);
+        BOOST_TEST(joint_path_length(path.waypoints) > 1.4);  // up over the wall and down
+    }
+    // The same seed, the same path (RRTConnect stops at its first solution).
+    settings.planner = "RRTConnect";
+    settings.seed = 5;
+    const SeedPath a = plan_joint_space_path(valid, lower, upper, start, goal, settings);
+    const SeedPath b = plan_joint_space_path(valid, lower, upper, start, goal, settings);
+    BOOST_TEST_REQUIRE(a.waypoints.size() == b.waypoints.size());
+    for (size_t k = 0; k < a.waypoints.size(); k++) {
+        BOOST_TEST(a.waypoints[k].isApprox(b.waypoints[k]));
+    }
+    // Points along a path by arc length.
+    const std::vector<VecX> L = {VecX::Zero(2), (VecX(2) << 1, 0).finished(),
+                                 (VecX(2) << 1, 1).finished()};
+    BOOST_TEST(joint_path_length(L) == 2.0);
+    BOOST_TEST(joint_path_point(L, 0.25).isApprox((VecX(2) << 0.5, 0).finished()));
+    BOOST_TEST(joint_path_point(L, 0.75).isApprox((VecX(2) << 1, 0.5).finished()));
+    BOOST_TEST(joint_path_point(L, 1.0).isApprox(L.back()));
+
+    settings.planner = "Dijkstra";
+    check_message([&] { plan_joint_space_path(valid, lower, upper, start, goal, settings); },
+                  {"unknown planner 'Dijkstra'", "RRTConnect"});
+    settings.planner = "RRTConnect";
+    check_message(
+        [&] { plan_joint_space_path(valid, lower, VecX::Ones(2), start, goal, settings); },
+        {"dims 3, 2, 3, 3"});
+    // In one or two dimensions OMPL 1.5.2 (Debian 12) aborts inside the projection that these
+    // planners use: refused instead.
+    settings.planner = "KPIECE1";
+    const VecX flat = VecX::Zero(2), one = VecX::Ones(2);
+    check_message([&] { plan_joint_space_path(valid, flat, one, flat, one, settings); },
+                  {"KPIECE1", "3 or more"});
+}
+
+BOOST_AUTO_TEST_CASE(a_stop_request_stops_ipopt) {
+    auto traj = std::make_shared<BSplineCurves>(1.0, 10, 2, Uniform, 3, 6);
+    Ipopt::SmartPtr<Optimizer> problem = new Optimizer();
+    problem->traj = traj;
+    problem->add_cost(std::make_shared<MinimizePathLength>(traj));
+    problem->initial_guess = VecX::Random(traj->varLength);
+    std::atomic<bool> stop{true};
+    problem->stop_request = &stop;
+    SolverSettings quiet;
+    quiet.quiet = true;
+    BOOST_TEST(problem->solve(quiet) == Ipopt::User_Requested_Stop);
+    BOOST_TEST(problem->repair_rounds == 0);
+    stop = false;
+    BOOST_TEST(problem->solve(quiet) == Ipopt::Solve_Succeeded);
+}
+
+BOOST_AUTO_TEST_CASE(benchmark_problems_are_planned_at_rest_within_every_limit) {
+    MotionPlannerSettings settings;
+    settings.threads = 2;
+    settings.time_limit = 120.0;  // no time pressure (the sanitizer build runs 3-5x slower)
+    const MotionPlanner planner = benchmark_planner(settings);
+    for (const std::string problem : {"box_panda/scene0001", "table_pick_panda/scene0003"}) {
+        const std::string request_path = kProblems + "/" + problem.substr(0, problem.find('/')) +
+                                         "/request" + problem.substr(problem.size() - 4) + ".yaml";
+        const PlanningScene scene = read_planning_scene(kProblems + "/" + problem + ".yaml");
+        const MotionPlanRequest request = read_motion_plan_request(request_path);
+        const MotionPlan plan = planner.plan(scene, request);
+        BOOST_TEST_REQUIRE(plan.success, problem << ": " << plan.failure);
+        BOOST_TEST(plan.seeds_tried >= 1);
+        BOOST_TEST(!plan.seed.empty());
+        BOOST_TEST(plan.duration > 0.3);
+        BOOST_TEST(plan.velocity_ratio <= 1.0 + 1e-9);
+        BOOST_TEST(plan.acceleration_ratio <= 1.0 + 1e-9);
+        BOOST_TEST(plan.torque_ratio <= settings.torque_fraction + 1e-9);
+        BOOST_TEST(plan.min_clearance >= 0.0);
+        BOOST_TEST(plan.path_length >= (plan.q_goal - plan.q_start).norm() - 1e-9);
+        BOOST_TEST(plan.max_jerk > 0.0);
+        // Dense samples (not the planner's own grid): at rest at both ends, inside every limit.
+        const std::shared_ptr<BSplineCurves> traj = plan.trajectory(3001);
+        traj->compute(plan.z, false);
+        BOOST_TEST((traj->q(0) - plan.q_start).norm() < 1e-12);
+        BOOST_TEST((traj->q(traj->N - 1) - plan.q_goal).norm() < 1e-12);
+        for (int i : {0, traj->N - 1}) {
+            BOOST_TEST(traj->q_d(i).norm() < 1e-9);
+            BOOST_TEST(traj->q_dd(i).norm() < 1e-9);
+        }
+        const std::vector<VecX> tau = planner.torques(*traj, plan.z);
+        BOOST_TEST_REQUIRE(static_cast<int>(tau.size()) == traj->N);
+        CollisionSettings check;
+        check.self_collision = true;
+        check.skip_adjacent_bodies = false;
+        check.allowed = planner.robot_allowed;
+        check.allowed.merge(scene.allowed);
+        SphereCollisionChecker checker(planner.model, planner.spheres, scene.obstacles, check);
+        for (int i = 0; i < traj->N; i++) {
+            BOOST_TEST_REQUIRE(((traj->q(i) - planner.limits.q_lower).minCoeff() >= -1e-12 &&
+                                (planner.limits.q_upper - traj->q(i)).minCoeff() >= -1e-12));
+            BOOST_TEST_REQUIRE((traj->q_d(i).cwiseAbs() - planner.limits.velocity).maxCoeff() <=
+                               1e-9);
+            BOOST_TEST_REQUIRE(
+                (traj->q_dd(i).cwiseAbs() - planner.limits.acceleration).maxCoeff() <= 1e-9);
+            BOOST_TEST_REQUIRE((tau[i].cwiseAbs() - planner.limits.torque).maxCoeff() <= 0.0);
+            BOOST_TEST_REQUIRE(checker.closest(traj->q(i)).distance >= -1e-9,
+                               problem << " at t = " << traj->tspan(i) << ": "
+                                       << checker.describe(checker.closest(traj->q(i))));
+        }
+        // The CSV: the examples' layout, 1000 rows, the request's joint order.
+        const std::string csv = std::string(RAPTOR_TEST_OUTPUT_DIR) + "/motion_plan.csv";
+        planner.write_csv(plan, csv, 1000);
+        std::ifstream in(csv);
+        std::string header, line;
+        std::getline(in, header);
+        BOOST_TEST(header.rfind("t,q1,q2,q3,q4,q5,q6,q7,q_d1,", 0) == 0);
+        BOOST_TEST(header.find(",tau7") == header.size() - 5);
+        int rows = 0;
+        std::string first;
+        while (std::getline(in, line)) {
+            first = rows == 0 ? line : first;
+            rows++;
+        }
+        BOOST_TEST(rows == 1000);
+        BOOST_TEST(first.rfind("0,", 0) == 0);
+        BOOST_TEST(std::stod(first.substr(2)) == plan.q_start(plan.dofs[0]),
+                   boost::test_tools::tolerance(1e-9));
+        BOOST_TEST(plan.joint_order.size() == 7u);
+        BOOST_TEST(plan.joint_order.front() == request.joint_goals.front().joint);
+    }
+}
+
+BOOST_AUTO_TEST_CASE(failures_say_why) {
+    MotionPlannerSettings settings;
+    settings.time_limit = 2.0;
+    const MotionPlanner planner = benchmark_planner(settings);
+    const PlanningScene scene = read_planning_scene(kProblems + "/box_panda/scene0001.yaml");
+    const MotionPlanRequest request =
+        read_motion_plan_request(kProblems + "/box_panda/request0001.yaml");
+    const PlanningQuery query = resolve_request(request, *planner.model, {}, false);
+    // A box around the hand at the start.
+    std::vector<Transform> poses;
+    compute_body_poses(*planner.model, query.q_start, poses);
+    const Frame& hand = planner.model->frame("panda_hand");
+    BoxObstacle box;
+    box.center = (poses[hand.body] * hand.placement).p;
+    box.half_sizes = Eigen::Vector3d::Constant(0.03);
+    box.name = "intruder";
+    Obstacles blocked = scene.obstacles;
+    blocked.boxes.push_back(box);
+    const MotionPlan in_collision =
+        planner.plan(blocked, scene.allowed, query.q_start, query.q_goal);
+    BOOST_TEST(!in_collision.success);
+    BOOST_TEST(in_collision.failure.find("start in collision: panda_hand") == 0,
+               in_collision.failure);
+    BOOST_TEST(in_collision.failure.find("box intruder") != std::string::npos,
+               in_collision.failure);
+    BOOST_TEST(in_collision.failure.find("mm deep") != std::string::npos, in_collision.failure);
+    // The same box at the goal.
+    compute_body_poses(*planner.model, query.q_goal, poses);
+    blocked.boxes.back().center = (poses[hand.body] * hand.placement).p;
+    const MotionPlan goal_blocked =
+        planner.plan(blocked, scene.allowed, query.q_start, query.q_goal);
+    BOOST_TEST(goal_blocked.failure.find("goal in collision: panda_hand") == 0,
+               goal_blocked.failure);
+    // A goal outside the limits.
+    VecX far_goal = query.q_goal;
+    far_goal(0) = 3.1;
+    const MotionPlan outside =
+        planner.plan(scene.obstacles, scene.allowed, query.q_start, far_goal);
+    BOOST_TEST(outside.failure.find("goal outside the position limits: joint 'panda_joint1' at "
+                                    "3.1000 rad, limits [-2.9671, 2.9671]") == 0,
+               outside.failure);
+    // A goal walled in (a box around the hand that leaves the goal itself clear) cannot be
+    // reached: the run ends at the time limit or when the seeds run out, with their reasons.
+    settings.max_seeds = 3;
+    const MotionPlanner few = benchmark_planner(settings);
+    Obstacles walled = scene.obstacles;
+    for (int axis = 0; axis < 3; axis++) {
+        for (double side : {-1.0, 1.0}) {
+            BoxObstacle wall;
+            wall.center = blocked.boxes.back().center;
+            wall.center(axis) += side * 0.25;
+            wall.half_sizes = Eigen::Vector3d::Constant(0.26);
+            wall.half_sizes(axis) = 0.005;
+            wall.name = "wall" + std::to_string(2 * axis + (side > 0));
+            walled.boxes.push_back(wall);
+        }
+    }
+    const MotionPlan unreachable = few.plan(walled, scene.allowed, query.q_start, query.q_goal);
+    BOOST_TEST(!unreachable.success);
+    BOOST_TEST((unreachable.failure.find("time limit 2.0 s reached") == 0 ||
+                unreachable.failure.find("no seed passed of 3 seeds") == 0 ||
+                unreachable.failure.find("in collision") != std::string::npos),
+               unreachable.failure);
+    // A pose goal is refused, naming the request.
+    MotionPlanRequest pose = request;
+    pose.joint_goals.clear();
+    PoseGoal goal;
+    goal.link = "panda_hand";
+    goal.position = Eigen::Vector3d(0.4, 0, 0.4);
+    pose.pose_goal = goal;
+    check_message([&] { planner.plan(scene, pose); },
+                  {"request0001.yaml", "pose goal", "panda_hand"});
+    // Limits of the wrong size.
+    MotionLimits bad = planner.limits;
+    bad.velocity.resize(6);
+    check_message(
+        [&] {
+            MotionPlanner(planner.model, planner.spheres, {}, bad, nullptr,
+                          MotionPlannerSettings());
+        },
+        {"limits.velocity has dim 6", "nv = 7"});
+}
+
+BOOST_AUTO_TEST_SUITE_END()
