@@ -225,13 +225,13 @@ void CollisionAvoidance::compute_centers(const VecX& z, bool compute_derivatives
 double CollisionAvoidance::row_distance(const Row& row, Eigen::Vector3d& gradient,
                                         Eigen::Matrix3d& hessian) const {
     const Eigen::Vector3d& c = centers[row.a]->position(row.instance);
-    const double r = spheres[row.a].radius;
     if (row.obstacle < 0) {
-        const SphereObstacle other{centers[row.b]->position(row.instance), spheres[row.b].radius,
-                                   ""};
-        return signed_distance(c, other, &gradient, &hessian) - r;
+        const SphereObstacle other{centers[row.b]->position(row.instance),
+                                   spheres[row.b].self_collision_radius(), ""};
+        return signed_distance(c, other, &gradient, &hessian) -
+               spheres[row.a].self_collision_radius();
     }
-    return obstacles.signed_distance(row.obstacle, c, &gradient, &hessian) - r;
+    return obstacles.signed_distance(row.obstacle, c, &gradient, &hessian) - spheres[row.a].radius;
 }
 
 void CollisionAvoidance::evaluate(const VecX& z, bool compute_derivatives, bool compute_hessian) {

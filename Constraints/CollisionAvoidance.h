@@ -18,6 +18,11 @@ struct CollisionSphere {
     Eigen::Vector3d center = Eigen::Vector3d::Zero();
     double radius = 0.05;
     std::string name;
+    /// The radius in self-collision pairs, when >= 0 (else `radius`): contain_meshes grows the
+    /// radius against obstacles and keeps a hand-made model's own radius here, which its
+    /// author tuned for the robot's self-contact.
+    double self_radius = -1.0;
+    double self_collision_radius() const { return self_radius >= 0.0 ? self_radius : radius; }
 };
 
 /// Which pairs get rows, beyond the spheres and obstacles themselves.

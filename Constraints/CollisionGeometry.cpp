@@ -3,8 +3,10 @@
 #include <cmath>
 #include <iostream>
 #include <limits>
+#include <map>
 #include <set>
 
+#include "MeshCover.h"
 #include "MeshFiles.h"
 
 namespace RAPTOR {
@@ -167,7 +169,7 @@ SphereCover collision_spheres_from_urdf(const Model& model, const SphereCoverSet
                     problem = "cannot be resolved (tried " + tried + ")";
                 } else {
                     try {
-                        triangles = read_stl(path, shape.size);
+                        triangles = read_mesh(path, shape.size);
                     } catch (const RaptorError& e) {
                         problem = std::string("cannot be read: ") + e.what();
                     }
@@ -182,6 +184,11 @@ SphereCover collision_spheres_from_urdf(const Model& model, const SphereCoverSet
                         fallback_bodies.insert(frame.body);
                     }
                     continue;
+                }
+                if (!settings.mesh_bounding_box) {
+                    local = cover_mesh(TriangleMesh(triangles), settings.max_excess,
+                                       settings.max_spheres_per_shape, &excess);
+                    break;
                 }
                 Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::max());
                 Eigen::Vector3d hi = -lo;
@@ -231,6 +238,65 @@ SphereCover collision_spheres_from_urdf(const Model& model, const SphereCoverSet
         }
     }
     return cover;
+}
+
+std::vector<std::string> contain_meshes(std::vector<CollisionSphere>& spheres,
+                                        const Model& mesh_model, double spacing,
+                                        const std::vector<std::string>& package_dirs) {
+    // Each link's meshes, placed in the link's frame (in double precision).
+    std::map<std::string, std::vector<std::array<Eigen::Vector3d, 3>>> link_triangles;
+    for (const CollisionShape& shape : mesh_model.collision_shapes()) {
+        const Frame& frame = mesh_model.frames()[shape.frame];
+        if (shape.type != CollisionShape::Type::Mesh || frame.body < 0) {
+            continue;
+        }
+        std::string tried;
+        const std::string path =
+            resolve_mesh_uri(shape.mesh_uri, mesh_model.source(), package_dirs, &tried);
+        if (path.empty()) {
+            throw RaptorError("contain_meshes: " + mesh_model.source() + ", link '" + frame.name +
+                              "': mesh '" + shape.mesh_uri + "' cannot be resolved (tried " +
+                              tried + ")");
+        }
+        const std::vector<float> triangles = read_mesh(path, shape.size);
+        auto& out = link_triangles[frame.name];
+        for (size_t v = 0; v + 8 < triangles.size(); v += 9) {
+            std::array<Eigen::Vector3d, 3> t;
+            for (int c = 0; c < 3; c++) {
+                t[c] = shape.origin.act(Eigen::Vector3d(
+                    triangles[v + 3 * c], triangles[v + 3 * c + 1], triangles[v + 3 * c + 2]));
+            }
+            out.push_back(t);
+        }
+    }
+    std::vector<std::string> report;
+    for (const auto& [link, triangles] : link_triangles) {
+        std::vector<int> mine;
+        std::vector<LocalSphere> local;
+        for (int k = 0; k < static_cast<int>(spheres.size()); k++) {
+            if (spheres[k].frame == link) {
+                mine.push_back(k);
+                local.push_back({spheres[k].center, spheres[k].radius});
+            }
+        }
+        if (mine.empty()) {
+            throw RaptorError("contain_meshes: link '" + link + "' has a collision mesh in " +
+                              mesh_model.source() + " but no sphere");
+        }
+        const double growth = grow_to_contain(local, TriangleMesh(triangles), spacing);
+        for (size_t k = 0; k < mine.size(); k++) {
+            CollisionSphere& sphere = spheres[mine[k]];
+            if (sphere.self_radius < 0.0) {
+                sphere.self_radius = sphere.radius;
+            }
+            sphere.radius = local[k].radius;
+        }
+        if (growth > 0.0) {
+            report.push_back(link + ": " + std::to_string(mine.size()) +
+                             " spheres grown by up to " + to_string(1000.0 * growth) + " mm");
+        }
+    }
+    return report;
 }
 
 }  // namespace RAPTOR

@@ -50,6 +50,9 @@ struct SphereCoverSettings {
     std::vector<std::string> package_dirs;
     /// Shapes on the fixed base give constant rows; they are skipped unless asked for.
     bool include_base = false;
+    /// Cover a mesh by the spheres of its axis-aligned bounding box (cover_box) instead of
+    /// its surface (cover_mesh): fewer spheres, far looser.
+    bool mesh_bounding_box = false;
     /// Segment spheres (segment_spheres) for a body one of whose meshes cannot be read.
     double fallback_radius = 0.05, fallback_spacing = 0.08;
     /// Print each warning on stderr as well (they are always in SphereCover::warnings).
@@ -59,21 +62,37 @@ struct SphereCoverSettings {
 struct SphereCover {
     std::vector<CollisionSphere> spheres;
     /// Per Model::collision_shapes() entry: how far its spheres reach beyond it at most (0 for
-    /// a sphere, the AABB's excess for a mesh: relative to its bounding box); -1 when it got
-    /// no spheres (on the base, or a mesh that could not be read).
+    /// a sphere; for a mesh cover_mesh's bound beyond the solid, or with mesh_bounding_box the
+    /// excess relative to its bounding box); -1 when it got no spheres (on the base, or a mesh
+    /// that could not be read).
     std::vector<double> shape_excess;
     std::vector<std::string> warnings;
 };
 
 /// The collision spheres of a model from its URDF <collision> elements
 /// (Model::collision_shapes()): <sphere> exactly; <box> and <cylinder> by cover_box and
-/// cover_cylinder; <mesh> by cover_box of the axis-aligned bounding box of its vertices (binary
-/// or ASCII STL, with the URDF's scale) when the URI resolves and the file reads, otherwise a
+/// cover_cylinder; <mesh> (binary or ASCII STL, or OBJ, with the URDF's scale) by cover_mesh
+/// (spheres containing every point of its surface; MeshCover.h) or, with mesh_bounding_box, by
+/// cover_box of its vertices' bounding box, when the URI resolves and the file reads, otherwise a
 /// warning naming the link and the URI and the body's segment spheres. Each sphere sits on the
 /// frame of its link; names are "<link>_c<k>". A moving body without any <collision> gets no
 /// sphere (the warnings list them). Warnings are also printed on stderr.
 SphereCover collision_spheres_from_urdf(
     const Model& model, const SphereCoverSettings& settings = SphereCoverSettings());
+
+/// Grows a hand-made sphere model (a spherized URDF's spheres) until, link by link, it
+/// contains the collision meshes of `mesh_model`, the same robot described with meshes (links
+/// matched by frame name, each mesh placed by its <origin>; shapes on the fixed base skipped):
+/// grow_to_contain (MeshCover.h) on each link's spheres with surface samples `spacing` apart.
+/// Obstacle pairs use the grown radius; self-collision pairs keep the model's own (the sphere's
+/// self_radius): a hand-made model is tuned for the robot's own contacts, and links that sit
+/// close at the usual poses (the Panda's link5 and link7 at its ready pose) would overlap.
+/// Returns one line per link that grew ("panda_link5: 9 spheres grown by up to 12.3 mm");
+/// RaptorError naming the link and the file for a mesh that cannot be resolved or read, and
+/// for a moving link with a mesh but no sphere.
+std::vector<std::string> contain_meshes(std::vector<CollisionSphere>& spheres,
+                                        const Model& mesh_model, double spacing = 0.002,
+                                        const std::vector<std::string>& package_dirs = {});
 
 }  // namespace RAPTOR
 

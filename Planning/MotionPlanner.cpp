@@ -12,10 +12,16 @@
 #include <sstream>
 #include <thread>
 
+#include "CollisionGeometry.h"
+#include "ControlPointLimits.h"
+#include "MinimizeDuration.h"
 #include "MinimizeJerk.h"
 #include "MinimizePathLength.h"
+#include "PlannerTask.h"
 #include "Rnea.h"
 #include "SphereCollisionChecker.h"
+#include "Srdf.h"
+#include "TimeScaled.h"
 
 namespace RAPTOR {
 
@@ -64,6 +70,73 @@ std::vector<VecX> curve_samples(const BSplineCurves& curve, const VecX& z, int c
     return qs;
 }
 
+/// Every checked pair at `count` uniform parameters of a path: the closest contact and the
+/// failing samples as (parameter in [0, 1], clearance).
+struct PathCheck {
+    std::vector<VecX> qs;
+    SphereContact closest;
+    std::vector<std::pair<double, double>> failing;
+};
+
+PathCheck check_path(SphereCollisionChecker& checker, const BSplineCurves& curve, const VecX& z,
+                     int count) {
+    PathCheck out;
+    out.qs = curve_samples(curve, z, count);
+    out.closest.distance = std::numeric_limits<double>::infinity();
+    for (size_t i = 0; i < out.qs.size(); i++) {
+        const SphereContact c = checker.closest(out.qs[i]);
+        if (c.sphere >= 0 && c.distance < out.closest.distance) {
+            out.closest = c;
+        }
+        if (c.sphere >= 0 && c.distance < 0.0) {
+            out.failing.emplace_back(static_cast<double>(i) / (out.qs.size() - 1), c.distance);
+        }
+    }
+    return out;
+}
+
+/// The repair of a path grid: the worst sample of each failing stretch joins it (at most
+/// max_added). Returns how many instants were added.
+int add_failing_instants(VecX& grid, const PathCheck& check, int max_added) {
+    std::vector<double> times(grid.data(), grid.data() + grid.size());
+    const auto& failing = check.failing;
+    const double step = 1.0 / (check.qs.size() - 1);
+    int added = 0;
+    for (size_t a = 0; a < failing.size() && added < max_added;) {
+        size_t b = a, worst = a;
+        while (b + 1 < failing.size() && failing[b + 1].first - failing[b].first < 1.5 * step) {
+            b++;
+            if (failing[b].second < failing[worst].second) {
+                worst = b;
+            }
+        }
+        const double t = failing[worst].first;
+        bool present = false;
+        for (double g : times) {
+            present = present || std::abs(g - t) < 1e-9;
+        }
+        if (!present) {
+            times.push_back(t);
+            added++;
+        }
+        a = b + 1;
+    }
+    std::sort(times.begin(), times.end());
+    grid = Eigen::Map<const VecX>(times.data(), static_cast<Eigen::Index>(times.size()));
+    return added;
+}
+
+/// The pairs of `far` that are still far along the samples.
+AllowedCollisions still_far(const AllowedCollisions& far, const AllowedCollisions& far_now) {
+    AllowedCollisions kept;
+    for (const auto& pair : far.pairs()) {
+        if (far_now.allowed(pair.first, pair.second)) {
+            kept.allow(pair.first, pair.second);
+        }
+    }
+    return kept;
+}
+
 /// What one seed's optimization produced.
 struct Outcome {
     bool passed = false;
@@ -97,6 +170,110 @@ MotionLimits model_limits(const Model& model) {
     limits.torque = model.effort_limits();
     limits.acceleration = VecX::Constant(model.nv(), std::numeric_limits<double>::infinity());
     return limits;
+}
+
+MotionPlannerSetup make_motion_planner(const MotionPlannerFiles& files,
+                                       const MotionPlannerSettings& settings) {
+    MotionPlannerSetup setup;
+    ModelOptions options;
+    options.accept_inconsistent_inertia = true;
+    options.print_warnings = false;
+    auto model = std::make_shared<const Model>(Model::from_urdf(files.robot, options));
+    for (const std::string& w : model->warnings()) {
+        setup.notes.push_back(files.robot + ": " + w);
+    }
+    const Srdf srdf = read_srdf(files.srdf);
+    srdf.check_links(*model);
+    SphereCoverSettings cover_settings;
+    cover_settings.print_warnings = false;
+    SphereCover cover = collision_spheres_from_urdf(*model, cover_settings);
+    for (const std::string& w : cover.warnings) {
+        setup.notes.push_back(files.robot + ": " + w);
+    }
+    if (!files.contain_meshes.empty()) {
+        ModelOptions mesh_options = options;
+        const Model meshes = Model::from_urdf(files.contain_meshes, mesh_options);
+        for (const std::string& line : contain_meshes(cover.spheres, meshes)) {
+            setup.notes.push_back("spheres grown to contain the meshes of " + files.contain_meshes +
+                                  ": " + line);
+        }
+    }
+    MotionLimits limits = model_limits(*model);
+    std::shared_ptr<const Model> dynamics;
+    if (!files.dynamics.empty()) {
+        ModelOptions dynamics_options;
+        dynamics_options.print_warnings = false;
+        const Model probe = Model::from_urdf(files.dynamics, dynamics_options);
+        std::map<std::string, double> locked;
+        for (int j = 0; j < probe.nv(); j++) {
+            const std::string& name = probe.joint_names()[j];
+            const auto& names = model->joint_names();
+            if (std::find(names.begin(), names.end(), name) == names.end()) {
+                const double rest =
+                    std::min(std::max(0.0, probe.position_lower()(j)), probe.position_upper()(j));
+                locked[name] = files.locks.count(name) ? files.locks.at(name) : rest;
+            }
+        }
+        for (const auto& [name, value] : files.locks) {
+            if (!locked.count(name)) {
+                throw RaptorError("make_motion_planner: lock '" + name + "': not a joint of " +
+                                  files.dynamics + " that " + files.robot + " lacks");
+            }
+        }
+        dynamics_options.locked_joints = locked;
+        dynamics =
+            std::make_shared<const Model>(Model::from_urdf(files.dynamics, dynamics_options));
+        for (const auto& [name, value] : locked) {
+            setup.notes.push_back("dynamics: " + name + " locked at " + to_string(value) +
+                                  " (not a degree of freedom of " + files.robot + ")");
+        }
+        limits.torque = VecX(model->nv());
+        for (int j = 0; j < model->nv(); j++) {
+            limits.torque(j) =
+                dynamics->effort_limits()(dynamics->joint_id(model->joint_names()[j]));
+        }
+    }
+    setup.acceleration_source = "none";
+    if (files.acceleration_limits.size() > 0) {
+        if (files.acceleration_limits.size() != model->nv()) {
+            throw RaptorError(
+                "make_motion_planner: " + std::to_string(files.acceleration_limits.size()) +
+                " acceleration limits, " + files.robot + " has " + std::to_string(model->nv()) +
+                " joints");
+        }
+        limits.acceleration = files.acceleration_limits;
+        setup.acceleration_source = "given";
+    } else {
+        for (const std::string& file : {files.dynamics, files.robot}) {
+            if (file.empty() || setup.acceleration_source != "none") {
+                continue;
+            }
+            std::string source;
+            const VecX known = planner::known_acceleration_limits(file, *model, source);
+            if (known.size() > 0) {
+                limits.acceleration = known;
+                setup.acceleration_source = source;
+            }
+        }
+        if (setup.acceleration_source == "none") {
+            setup.notes.push_back("no acceleration limits known for " + files.robot +
+                                  ": velocity and torque limits only");
+        }
+    }
+    std::ostringstream description;
+    description << "Robot " << files.robot << " (" << model->nv() << " joints, "
+                << cover.spheres.size() << " collision spheres"
+                << (files.contain_meshes.empty()
+                        ? std::string()
+                        : ", grown to contain the meshes of " + files.contain_meshes)
+                << "), SRDF " << files.srdf << " (" << srdf.disabled_collisions.size()
+                << " disabled pairs), dynamics "
+                << (dynamics ? files.dynamics : std::string("none")) << ", acceleration limits "
+                << setup.acceleration_source;
+    setup.description = description.str();
+    setup.planner = std::make_shared<MotionPlanner>(model, cover.spheres, srdf.disabled_collisions,
+                                                    limits, dynamics, settings);
+    return setup;
 }
 
 std::shared_ptr<BSplineCurves> MotionPlan::trajectory(int samples) const {
@@ -317,6 +494,34 @@ MotionPlan MotionPlanner::plan(const Obstacles& obstacles, const AllowedCollisio
                       : settings.seed_path.planner + " #" + std::to_string(k);
     };
 
+    // The duration rule: the smallest T at which the convex hull of the velocity and
+    // acceleration control points lies within the limits (at T = 1 they are the path's; at T
+    // they scale by 1 / T and 1 / T^2).
+    auto hull_duration = [&](const BSplineCurves& unit_curve, const VecX& z) {
+        const MatX D1 = unit_curve.derivative_control_points(z, 1);
+        const MatX D2 = unit_curve.derivative_control_points(z, 2);
+        double T = 1e-3;
+        for (int j = 0; j < n; j++) {
+            T = std::max(T, D1.row(j).cwiseAbs().maxCoeff() / limits.velocity(j));
+            if (std::isfinite(limits.acceleration(j))) {
+                T = std::max(T,
+                             std::sqrt(D2.row(j).cwiseAbs().maxCoeff() / limits.acceleration(j)));
+            }
+        }
+        return T;
+    };
+    // No path is faster than each joint's own rest-to-rest move at its velocity and
+    // acceleration limits: a lower bound for the minimum-time stage.
+    double duration_floor = 1e-3;
+    for (int j = 0; j < n; j++) {
+        const double distance = std::abs(q_goal(j) - q_start(j));
+        duration_floor = std::max(duration_floor, 0.9 * distance / limits.velocity(j));
+        if (std::isfinite(limits.acceleration(j))) {
+            duration_floor =
+                std::max(duration_floor, 0.9 * 2.0 * std::sqrt(distance / limits.acceleration(j)));
+        }
+    }
+
     // One seed: its path, the path optimization at T = 1 with the repair on its fine grid, the
     // check of every pair at check_samples samples (failing pairs get rows and it re-solves),
     // then the duration rule and the torque check.
@@ -398,20 +603,9 @@ MotionPlan MotionPlanner::plan(const Obstacles& obstacles, const AllowedCollisio
             }
             z = problem->solution;
             // Every pair, at the check samples.
-            const std::vector<VecX> qs = curve_samples(*path_curve, z, settings.check_samples);
-            out.closest = SphereContact();
-            out.closest.distance = std::numeric_limits<double>::infinity();
-            std::vector<std::pair<double, double>> failing;  // (time, clearance)
-            for (size_t i = 0; i < qs.size(); i++) {
-                const SphereContact c = mine.closest(qs[i]);
-                if (c.sphere >= 0 && c.distance < out.closest.distance) {
-                    out.closest = c;
-                }
-                if (c.sphere >= 0 && c.distance < 0.0) {
-                    failing.emplace_back(static_cast<double>(i) / (qs.size() - 1), c.distance);
-                }
-            }
-            if (failing.empty()) {
+            const PathCheck check = check_path(mine, *path_curve, z, settings.check_samples);
+            out.closest = check.closest;
+            if (check.failing.empty()) {
                 break;
             }
             if (round + 1 >= settings.repair.max_rounds) {
@@ -421,38 +615,9 @@ MotionPlan MotionPlanner::plan(const Obstacles& obstacles, const AllowedCollisio
             }
             // The worst sample of each failing stretch joins the grid, and the pairs that came
             // near get rows.
-            std::vector<double> times(grid.data(), grid.data() + grid.size());
-            int added = 0;
-            for (size_t a = 0; a < failing.size() && added < settings.repair.max_added_per_round;) {
-                size_t b = a, worst = a;
-                const double step = 1.0 / (qs.size() - 1);
-                while (b + 1 < failing.size() &&
-                       failing[b + 1].first - failing[b].first < 1.5 * step) {
-                    b++;
-                    if (failing[b].second < failing[worst].second) {
-                        worst = b;
-                    }
-                }
-                const double t = failing[worst].first;
-                bool present = false;
-                for (double g : times) {
-                    present = present || std::abs(g - t) < 1e-9;
-                }
-                if (!present) {
-                    times.push_back(t);
-                    added++;
-                }
-                a = b + 1;
-            }
-            std::sort(times.begin(), times.end());
-            grid = Eigen::Map<const VecX>(times.data(), static_cast<Eigen::Index>(times.size()));
-            const AllowedCollisions far_now = mine.far_pairs(qs, activation);
-            AllowedCollisions kept;
-            for (const auto& pair : far.pairs()) {
-                if (far_now.allowed(pair.first, pair.second)) {
-                    kept.allow(pair.first, pair.second);
-                }
-            }
+            const int added =
+                add_failing_instants(grid, check, settings.repair.max_added_per_round);
+            const AllowedCollisions kept = still_far(far, mine.far_pairs(check.qs, activation));
             if (added == 0 && kept.size() == far.size()) {
                 out.why = "collision at the check samples: " + mine.describe(out.closest);
                 return out;
@@ -460,20 +625,92 @@ MotionPlan MotionPlanner::plan(const Obstacles& obstacles, const AllowedCollisio
             far = kept;
         }
 
-        // The duration rule. At T = 1 the derivative control points are those of the path;
-        // at T they scale by 1 / T and 1 / T^2.
-        const MatX D1 = path_curve->derivative_control_points(z, 1);
-        const MatX D2 = path_curve->derivative_control_points(z, 2);
-        double T = 1e-3;
-        for (int j = 0; j < n; j++) {
-            T = std::max(T, D1.row(j).cwiseAbs().maxCoeff() / limits.velocity(j));
-            if (std::isfinite(limits.acceleration(j))) {
-                T = std::max(T,
-                             std::sqrt(D2.row(j).cwiseAbs().maxCoeff() / limits.acceleration(j)));
+        double T = hull_duration(*path_curve, z);
+        if (settings.minimize_duration) {
+            // The fastest motion near this path: T free (TimeScaled around the path B-spline),
+            // the same collision rows, the hull of the velocity and acceleration control points
+            // within the limits for every t (ControlPointLimits), cost T. It starts from (z, T),
+            // which is feasible, and replaces it only when it passes the check of every pair at
+            // the check samples; failing instants join its grid for the next of duration_rounds.
+            VecX time_grid = grid;
+            AllowedCollisions time_far = far;
+            VecX guess = VecX(n * C + 1);
+            guess << z, T;
+            for (int round = 0; round < settings.duration_rounds; round++) {
+                if (stop.load() || Clock::now() > deadline) {
+                    break;
+                }
+                auto path = std::make_shared<BSplineCurves>(time_grid, n, p, C);
+                auto timed = std::make_shared<TimeScaled>(path, T);
+                CollisionSettings optimized = rows;
+                optimized.allowed_spheres = time_far;
+                Ipopt::SmartPtr<Optimizer> problem = new Optimizer();
+                problem->traj = timed;
+                auto collision = std::make_shared<CollisionAvoidance>(model, timed, spheres,
+                                                                      obstacles, optimized);
+                if (collision->m > 0) {
+                    problem->add_constraint(collision);
+                }
+                problem->add_constraint(std::make_shared<ControlPointLimits>(
+                    timed, 1, limits.velocity, model->joint_names()));
+                if (limits.acceleration.array().isFinite().any()) {
+                    problem->add_constraint(std::make_shared<ControlPointLimits>(
+                        timed, 2, limits.acceleration, model->joint_names()));
+                }
+                problem->add_cost(std::make_shared<MinimizeDuration>(timed), 1.0);
+                problem->z_lower = VecX(n * C + 1);
+                problem->z_upper = VecX(n * C + 1);
+                problem->z_lower << z_lower, std::max(duration_floor, 1e-3 * T);
+                problem->z_upper << z_upper, T;
+                problem->initial_guess =
+                    guess.cwiseMax(problem->z_lower).cwiseMin(problem->z_upper);
+                problem->stop_request = &stop;
+                SolverSettings solver = settings.solver;
+                solver.max_cpu_time = std::max(
+                    0.01,
+                    std::min(solver.max_cpu_time, settings.time_limit - seconds_since(started)));
+                const auto t_solve = Clock::now();
+                problem->solve(solver, no_repair);
+                out.optimization_time += problem->solve_time;
+                if (settings.verbose) {
+                    std::cerr << "seed " << k << " duration round " << round << ": rows "
+                              << problem->num_constraints() << ", solve " << seconds_since(t_solve)
+                              << " s (" << problem->iterations << " it) "
+                              << describe_status(problem->solve_status) << ", T " << T << " -> "
+                              << (problem->solution.size() == n * C + 1 ? problem->solution(n * C)
+                                                                        : NAN)
+                              << " (floor " << duration_floor << ")\n";
+                }
+                if (problem->solution.size() != n * C + 1 || !problem->ifFeasible) {
+                    break;  // keep the rule's duration
+                }
+                const VecX z_fast = problem->solution.head(n * C);
+                const double T_fast = problem->solution(n * C);
+                if (!(T_fast < T)) {
+                    break;
+                }
+                const PathCheck check = check_path(mine, BSplineCurves(time_grid, n, p, C), z_fast,
+                                                   settings.check_samples);
+                if (check.failing.empty()) {
+                    z = z_fast;
+                    T = T_fast;
+                    out.closest = check.closest;
+                    break;
+                }
+                const int added =
+                    add_failing_instants(time_grid, check, settings.repair.max_added_per_round);
+                const AllowedCollisions kept =
+                    still_far(time_far, mine.far_pairs(check.qs, activation));
+                if (added == 0 && kept.size() == time_far.size()) {
+                    break;
+                }
+                time_far = kept;
+                guess = problem->solution;
             }
         }
+        // The hull bound holds at T; the torques are checked at the samples and T raised until
+        // they are within torque_fraction of the limits.
         T *= 1.0 + 1e-9;
-        // Raise T until the torques at the samples are within torque_fraction of the limits.
         for (int raise = 0; raise < 60; raise++) {
             BSplineCurves timed(T, settings.check_samples, n, Uniform, p, C);
             const std::vector<VecX> tau = torques(timed, z);
@@ -495,6 +732,9 @@ MotionPlan MotionPlanner::plan(const Obstacles& obstacles, const AllowedCollisio
             T *= 1.05;
         }
         out.duration = T;
+        const BSplineCurves unit(1.0, 2, n, Uniform, p, C);
+        const MatX D1 = unit.derivative_control_points(z, 1);
+        const MatX D2 = unit.derivative_control_points(z, 2);
         out.velocity_ratio = 0.0;
         out.acceleration_ratio = 0.0;
         for (int j = 0; j < n; j++) {
@@ -589,14 +829,38 @@ MotionPlan MotionPlanner::plan(const Obstacles& obstacles, const AllowedCollisio
     return result;
 }
 
-void MotionPlanner::write_csv(const MotionPlan& plan, const std::string& path, int samples) const {
+MotionPlanner::Samples MotionPlanner::sample(const MotionPlan& plan, int samples) const {
     if (!plan.success) {
-        throw RaptorError("MotionPlanner::write_csv: the plan did not succeed (" + plan.failure +
-                          ")");
+        throw RaptorError("MotionPlanner: the plan did not succeed (" + plan.failure + ")");
+    }
+    if (samples < 2) {
+        throw RaptorError("MotionPlanner::sample: " + std::to_string(samples) +
+                          " samples, need >= 2");
     }
     const std::shared_ptr<BSplineCurves> traj = plan.trajectory(samples);
     traj->compute(plan.z, false);
     const std::vector<VecX> tau = torques(*traj, plan.z);
+    const int joints = static_cast<int>(plan.dofs.size());
+    Samples out;
+    out.t = traj->tspan;
+    out.q = out.q_d = out.q_dd = MatX(samples, joints);
+    out.tau = MatX::Constant(samples, joints, NAN);
+    for (int i = 0; i < samples; i++) {
+        for (int k = 0; k < joints; k++) {
+            const int dof = plan.dofs[k];
+            out.q(i, k) = traj->q(i)(dof);
+            out.q_d(i, k) = traj->q_d(i)(dof);
+            out.q_dd(i, k) = traj->q_dd(i)(dof);
+            if (!tau.empty()) {
+                out.tau(i, k) = tau[i](dof);
+            }
+        }
+    }
+    return out;
+}
+
+void MotionPlanner::write_csv(const MotionPlan& plan, const std::string& path, int samples) const {
+    const Samples s = sample(plan, samples);
     std::ofstream out(path);
     if (!out) {
         throw RaptorError("MotionPlanner::write_csv: cannot write " + path);
@@ -609,15 +873,11 @@ void MotionPlanner::write_csv(const MotionPlan& plan, const std::string& path, i
         }
     }
     out << "\n" << std::setprecision(10);
-    for (int i = 0; i < traj->N; i++) {
-        out << traj->tspan(i);
-        for (int kind = 0; kind < 4; kind++) {
-            const VecX& v = kind == 0   ? traj->q(i)
-                            : kind == 1 ? traj->q_d(i)
-                            : kind == 2 ? traj->q_dd(i)
-                                        : (tau.empty() ? VecX::Constant(model->nv(), NAN) : tau[i]);
-            for (int dof : plan.dofs) {
-                out << "," << v(dof);
+    for (int i = 0; i < s.t.size(); i++) {
+        out << s.t(i);
+        for (const MatX* m : {&s.q, &s.q_d, &s.q_dd, &s.tau}) {
+            for (int k = 0; k < m->cols(); k++) {
+                out << "," << (*m)(i, k);
             }
         }
         out << "\n";

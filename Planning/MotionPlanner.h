@@ -6,6 +6,7 @@
 // parallel, a timed rest-to-rest B-spline within position, velocity, acceleration and torque
 // limits, checked before it is returned. See Planning/README.md ("Motion planning").
 
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -60,9 +61,16 @@ struct MotionPlannerSettings {
     /// and the optimization adds safety_margin anyway.
     double seed_clearance = 0.0;
 
-    /// The duration rule: the smallest T at which the convex hull of the B-spline's velocity
-    /// and acceleration control points lies within the limits (so they hold for every t), then
-    /// raised until the torques at the check samples are within torque_fraction of the limits.
+    /// The duration: first the smallest T at which the convex hull of the path's velocity and
+    /// acceleration control points lies within the limits (so they hold for every t); then,
+    /// with minimize_duration, the minimum-time stage: T a decision variable, cost T, the same
+    /// collision rows and the hull rows (ControlPointLimits) for velocity and acceleration,
+    /// from that feasible start; its result replaces the first only when every pair passes the
+    /// check at check_samples samples (failing instants join its grid, at most duration_rounds
+    /// solves). Last, T is raised (x 1.05) until the torques at the check samples are within
+    /// torque_fraction of the limits.
+    bool minimize_duration = true;
+    int duration_rounds = 3;
     double torque_fraction = 0.98;
     /// Samples of the final check (uniform over [0, T], both ends included).
     int check_samples = 1000;
@@ -135,6 +143,15 @@ class MotionPlanner {
     /// (or the kinematic one when there is none); empty when neither has inertias.
     std::vector<VecX> torques(const Trajectories& traj, const VecX& z) const;
 
+    /// The plan's trajectory on a uniform grid of `samples` points over [0, T]: t (dim samples)
+    /// and q, q_d, q_dd, tau (samples x joints, column k the joint plan.joint_order[k]; tau NaN
+    /// when no model has inertias). RaptorError for a plan that did not succeed.
+    struct Samples {
+        VecX t;
+        MatX q, q_d, q_dd, tau;
+    };
+    Samples sample(const MotionPlan& plan, int samples = 1000) const;
+
     /// Writes "t, q1..qn, q_d1..q_dn, q_dd1..q_ddn, tau1..taun" (the examples' CSV layout) on a
     /// uniform grid of `samples` rows over [0, T], joint k being plan.joint_order[k - 1];
     /// RaptorError when the file cannot be written.
@@ -154,6 +171,38 @@ class MotionPlanner {
 /// The default limits of a model: its URDF position, velocity and effort limits, no
 /// acceleration limits.
 MotionLimits model_limits(const Model& model);
+
+/// What make_motion_planner reads: the robot's URDF (read with accept_inconsistent_inertia; its
+/// collision elements become the spheres: collision_spheres_from_urdf, so a spherized URDF is
+/// taken as it is), its SRDF (the disable_collisions pairs) and, optionally, a dynamics URDF
+/// (published inertial parameters) whose DOFs that the robot lacks are locked: at `locks`,
+/// else at 0 clamped to their limits. acceleration_limits (dim nv): empty takes the known
+/// limits beside the dynamics URDF, then beside the robot's (known_acceleration_limits).
+/// contain_meshes: a URDF of the same robot whose collision elements are meshes; the spheres
+/// grow until they contain them (contain_meshes in CollisionGeometry.h), for a hand-made sphere
+/// model that must be conservative against the real geometry.
+struct MotionPlannerFiles {
+    std::string robot, srdf, dynamics, contain_meshes;
+    std::map<std::string, double> locks;
+    VecX acceleration_limits;
+};
+
+/// A planner built from files, and what was decided on the way.
+struct MotionPlannerSetup {
+    std::shared_ptr<MotionPlanner> planner;
+    /// The model's and the sphere cover's warnings, the locked dynamics joints ("dynamics:
+    /// panda_finger_joint1 locked at 0 (not a degree of freedom of ...)"), missing limits.
+    std::vector<std::string> notes;
+    /// Where the acceleration limits came from: "given", the file read, or "none".
+    std::string acceleration_source;
+    /// One line for reports: robot, joints, spheres, SRDF pairs, dynamics, acceleration source.
+    std::string description;
+};
+
+/// RaptorError naming the file for anything that does not load or match (an SRDF naming links
+/// the robot lacks, a dynamics model without one of the robot's joints, limits of a wrong size).
+MotionPlannerSetup make_motion_planner(const MotionPlannerFiles& files,
+                                       const MotionPlannerSettings& settings);
 
 }  // namespace RAPTOR
 

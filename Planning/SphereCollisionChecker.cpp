@@ -56,7 +56,8 @@ bool SphereCollisionChecker::is_clear(const VecX& q, double margin) {
         }
     }
     for (const auto& [a, b] : self_pairs) {
-        const double reach = spheres[a].radius + spheres[b].radius + margin;
+        const double reach =
+            spheres[a].self_collision_radius() + spheres[b].self_collision_radius() + margin;
         if ((centers_[a] - centers_[b]).squaredNorm() < reach * reach) {
             return false;
         }
@@ -75,7 +76,8 @@ SphereContact SphereCollisionChecker::closest(const VecX& q) {
         }
     }
     for (const auto& [a, b] : self_pairs) {
-        const double d = (centers_[a] - centers_[b]).norm() - spheres[a].radius - spheres[b].radius;
+        const double d = (centers_[a] - centers_[b]).norm() - spheres[a].self_collision_radius() -
+                         spheres[b].self_collision_radius();
         if (d < best.distance) {
             best = {a, -1, b, d};
         }
@@ -117,7 +119,8 @@ AllowedCollisions SphereCollisionChecker::far_pairs(const std::vector<VecX>& con
         for (size_t k = 0; k < self_pairs.size(); k++) {
             const auto [a, b] = self_pairs[k];
             nearest_self[k] = std::min(nearest_self[k], (centers_[a] - centers_[b]).norm() -
-                                                            spheres[a].radius - spheres[b].radius);
+                                                            spheres[a].self_collision_radius() -
+                                                            spheres[b].self_collision_radius());
         }
     }
     AllowedCollisions far;

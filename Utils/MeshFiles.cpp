@@ -1,5 +1,7 @@
 #include "MeshFiles.h"
 
+#include <cctype>
+#include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
@@ -62,6 +64,11 @@ std::string resolve_mesh_uri(const std::string& uri, const std::string& urdf_pat
                 candidates.push_back(up / inside);
                 break;
             }
+        }
+        // The URDF's folder and those above it as package roots (a folder NAME beside the URDF:
+        // MotionBenchMaker's "package://meshes/collision/link1.obj").
+        for (fs::path up = urdf_dir; !up.empty() && up != up.parent_path(); up = up.parent_path()) {
+            candidates.push_back(up / name / inside);
         }
     } else if (uri.rfind(file, 0) == 0) {
         candidates.push_back(fs::path(uri.substr(file.size())));
@@ -135,6 +142,93 @@ std::vector<float> read_stl(const std::string& path, const Eigen::Vector3d& scal
                           " vertices, expected a positive multiple of 3");
     }
     return out;
+}
+
+std::vector<float> read_obj(const std::string& path, const Eigen::Vector3d& scale) {
+    std::ifstream in(path);
+    if (!in) {
+        throw RaptorError(path + ": cannot be opened for reading");
+    }
+    std::vector<Eigen::Vector3d> vertices;
+    std::vector<float> out;
+    std::string line;
+    int line_number = 0;
+    while (std::getline(in, line)) {
+        line_number++;
+        std::istringstream words(line);
+        std::string kind;
+        if (!(words >> kind)) {
+            continue;
+        }
+        const std::string where = path + ":" + std::to_string(line_number);
+        if (kind == "v") {
+            double x, y, z;
+            if (!(words >> x >> y >> z) || !std::isfinite(x) || !std::isfinite(y) ||
+                !std::isfinite(z)) {
+                throw RaptorError(where + ": a vertex needs three finite numbers");
+            }
+            vertices.emplace_back(x * scale.x(), y * scale.y(), z * scale.z());
+        } else if (kind == "f") {
+            std::vector<int> corners;
+            std::string corner;
+            while (words >> corner) {
+                long index = 0;
+                try {
+                    index = std::stol(corner.substr(0, corner.find('/')));
+                } catch (const std::exception&) {
+                    throw RaptorError(where + ": face corner '" + corner + "' is not an index");
+                }
+                // 1-based; negative indices count back from the last vertex read.
+                const long resolved =
+                    index < 0 ? static_cast<long>(vertices.size()) + index : index - 1;
+                if (index == 0 || resolved < 0 || resolved >= static_cast<long>(vertices.size())) {
+                    throw RaptorError(where + ": face corner " + std::to_string(index) +
+                                      " names no vertex (" + std::to_string(vertices.size()) +
+                                      " read so far)");
+                }
+                corners.push_back(static_cast<int>(resolved));
+            }
+            for (size_t k = 2; k < corners.size(); k++) {
+                for (int c : {corners[0], corners[k - 1], corners[k]}) {
+                    for (int a = 0; a < 3; a++) {
+                        out.push_back(static_cast<float>(vertices[c](a)));
+                    }
+                }
+            }
+        }
+    }
+    if (out.empty()) {
+        throw RaptorError(path + ": no triangles (no 'f' line with three or more vertices)");
+    }
+    return out;
+}
+
+namespace {
+
+std::string lower_extension(const std::string& path) {
+    std::string ext = fs::path(path).extension().string();
+    for (char& c : ext) {
+        c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    }
+    return ext;
+}
+
+}  // namespace
+
+bool is_readable_mesh(const std::string& path) {
+    const std::string ext = lower_extension(path);
+    return ext == ".stl" || ext == ".obj";
+}
+
+std::vector<float> read_mesh(const std::string& path, const Eigen::Vector3d& scale) {
+    const std::string ext = lower_extension(path);
+    if (ext == ".stl") {
+        return read_stl(path, scale);
+    }
+    if (ext == ".obj") {
+        return read_obj(path, scale);
+    }
+    throw RaptorError(path + ": not a mesh format RAPTOR reads (STL and OBJ)");
 }
 
 }  // namespace RAPTOR

@@ -1,9 +1,10 @@
 // Runs a MoveIt-format benchmark (MotionBenchMaker's problem sets and any set in that layout)
 // through RAPTOR's MotionPlanner, for any arm given its URDF and SRDF.
 //
-//   raptor_motion_benchmark --robot URDF --srdf SRDF [--dynamics URDF] --problems DIR
-//       --output DIR [--threads N] [--time-limit S] [--lock JOINT=VALUE]... [--max-problems N]
-//       [--families A,B] [--acceleration-limits a1,...,an] [--quiet] [--verbose]
+//   raptor_motion_benchmark --robot URDF --srdf SRDF [--dynamics URDF] [--contain-meshes URDF]
+//       --problems DIR --output DIR [--threads N] [--time-limit S] [--lock JOINT=VALUE]...
+//       [--max-problems N]
+//       [--families A,B] [--acceleration-limits a1,...,an] [--hull-duration] [--quiet] [--verbose]
 //
 // DIR holds sceneNNNN.yaml / requestNNNN.yaml pairs or folders of them (one per family). For
 // each problem: OUTPUT/<family>/<NNNN>.csv when it succeeds (t, q1..qn, q_d1..q_dn, q_dd1..q_ddn,
@@ -19,10 +20,7 @@
 #include <map>
 #include <sstream>
 
-#include "CollisionGeometry.h"
 #include "MotionPlanner.h"
-#include "PlannerTask.h"
-#include "Srdf.h"
 
 using namespace RAPTOR;
 namespace fs = std::filesystem;
@@ -39,7 +37,7 @@ struct Entry {
     bool success = false;
     std::string failure;
     double plan_time = 0.0, motion_time = 0.0, path_length = 0.0, max_jerk = 0.0;
-    double min_clearance = 0.0, torque_ratio = 0.0;
+    double min_clearance = 0.0, torque_ratio = 0.0, velocity_ratio = 0.0, acceleration_ratio = 0.0;
     int seeds = 0;
     std::string seed;
 };
@@ -187,6 +185,8 @@ void write_summary(const fs::path& output, const std::vector<Entry>& entries,
              << ", \"max_jerk\": " << (e.success ? number(e.max_jerk) : "null")
              << ", \"min_clearance_m\": " << (e.success ? number(e.min_clearance) : "null")
              << ", \"torque_ratio\": " << (e.success ? number(e.torque_ratio) : "null")
+             << ", \"velocity_ratio\": " << (e.success ? number(e.velocity_ratio) : "null")
+             << ", \"acceleration_ratio\": " << (e.success ? number(e.acceleration_ratio) : "null")
              << ", \"seeds_tried\": " << e.seeds << ", \"seed\": " << json_string(e.seed)
              << ", \"failure\": " << (e.success ? "null" : json_string(e.failure)) << "}"
              << (k + 1 < entries.size() ? "," : "") << "\n";
@@ -264,7 +264,7 @@ void plot_family(const fs::path& output, const std::vector<Entry>& entries,
 }  // namespace
 
 int main(int argc, char** argv) {
-    std::string robot, srdf_path, dynamics_path, problems_dir, output_dir;
+    std::string robot, srdf_path, dynamics_path, contain_path, problems_dir, output_dir;
     std::vector<std::string> families;
     std::map<std::string, double> locks;
     std::string acceleration_text;
@@ -279,6 +279,8 @@ int main(int argc, char** argv) {
             robot = argv[++k];
         } else if (arg == "--srdf" && has_value) {
             srdf_path = argv[++k];
+        } else if (arg == "--contain-meshes" && has_value) {
+            contain_path = argv[++k];
         } else if (arg == "--dynamics" && has_value) {
             dynamics_path = argv[++k];
         } else if (arg == "--problems" && has_value) {
@@ -305,6 +307,8 @@ int main(int argc, char** argv) {
             locks[lock.substr(0, eq)] = std::atof(lock.substr(eq + 1).c_str());
         } else if (arg == "--quiet") {
             quiet = true;
+        } else if (arg == "--hull-duration") {
+            settings.minimize_duration = false;
         } else if (arg == "--verbose") {
             settings.verbose = true;
         } else {
@@ -313,87 +317,34 @@ int main(int argc, char** argv) {
         }
     }
     if (robot.empty() || srdf_path.empty() || problems_dir.empty() || output_dir.empty()) {
-        std::cerr << "usage: " << argv[0]
-                  << " --robot URDF --srdf SRDF [--dynamics URDF] --problems DIR --output DIR "
-                     "[--threads N] [--time-limit S] [--lock JOINT=VALUE]... [--max-problems N] "
-                     "[--families A,B] [--acceleration-limits a1,...,an] [--quiet] [--verbose]\n";
+        std::cerr
+            << "usage: " << argv[0]
+            << " --robot URDF --srdf SRDF [--dynamics URDF] [--contain-meshes URDF] --problems DIR "
+               "--output DIR "
+               "[--threads N] [--time-limit S] [--lock JOINT=VALUE]... [--max-problems N] "
+               "[--families A,B] [--acceleration-limits a1,...,an] [--hull-duration] [--quiet] "
+               "[--verbose]\n";
         return 2;
     }
     try {
-        ModelOptions options;
-        options.accept_inconsistent_inertia = true;
-        options.print_warnings = false;
-        auto model = std::make_shared<const Model>(Model::from_urdf(robot, options));
-        for (const std::string& w : model->warnings()) {
-            std::cerr << "warning: " << robot << ": " << w << "\n";
-        }
-        const Srdf srdf = read_srdf(srdf_path);
-        srdf.check_links(*model);
-        SphereCoverSettings cover_settings;
-        cover_settings.print_warnings = false;
-        const SphereCover cover = collision_spheres_from_urdf(*model, cover_settings);
-        for (const std::string& w : cover.warnings) {
-            std::cerr << "warning: " << robot << ": " << w << "\n";
-        }
-        MotionLimits limits = model_limits(*model);
-        std::string acceleration_source = "none";
-        std::shared_ptr<const Model> dynamics;
-        if (!dynamics_path.empty()) {
-            ModelOptions dyn_options;
-            dyn_options.print_warnings = false;
-            const Model probe = Model::from_urdf(dynamics_path, dyn_options);
-            std::map<std::string, double> locked;
-            for (int j = 0; j < probe.nv(); j++) {
-                const std::string& name = probe.joint_names()[j];
-                if (std::find(model->joint_names().begin(), model->joint_names().end(), name) ==
-                    model->joint_names().end()) {
-                    const double rest = std::min(std::max(0.0, probe.position_lower()(j)),
-                                                 probe.position_upper()(j));
-                    locked[name] = locks.count(name) ? locks.at(name) : rest;
-                }
-            }
-            dyn_options.locked_joints = locked;
-            dynamics = std::make_shared<const Model>(Model::from_urdf(dynamics_path, dyn_options));
-            for (const auto& [name, value] : locked) {
-                std::cout << "dynamics: " << name << " locked at " << value << " (not a degree "
-                          << "of freedom of " << robot << ")\n";
-            }
-            limits.torque = VecX(model->nv());
-            for (int j = 0; j < model->nv(); j++) {
-                limits.torque(j) =
-                    dynamics->effort_limits()(dynamics->joint_id(model->joint_names()[j]));
-            }
-        }
+        MotionPlannerFiles files;
+        files.robot = robot;
+        files.srdf = srdf_path;
+        files.dynamics = dynamics_path;
+        files.contain_meshes = contain_path;
+        files.locks = locks;
         if (!acceleration_text.empty()) {
             const std::vector<std::string> parts = split(acceleration_text, ',');
-            if (static_cast<int>(parts.size()) != model->nv()) {
-                throw RaptorError("--acceleration-limits: " + std::to_string(parts.size()) +
-                                  " values, the robot has " + std::to_string(model->nv()) +
-                                  " joints");
-            }
-            for (int j = 0; j < model->nv(); j++) {
-                limits.acceleration(j) = std::atof(parts[j].c_str());
-            }
-            acceleration_source = "--acceleration-limits";
-        } else {
-            for (const std::string& file : {dynamics_path, robot}) {
-                if (file.empty() || acceleration_source != "none") {
-                    continue;
-                }
-                std::string source;
-                const VecX known = planner::known_acceleration_limits(file, *model, source);
-                if (known.size() > 0) {
-                    limits.acceleration = known;
-                    acceleration_source = source;
-                }
-            }
-            if (acceleration_source == "none") {
-                std::cerr << "warning: no acceleration limits known for " << robot
-                          << " (give --acceleration-limits): velocity and torque limits only\n";
+            files.acceleration_limits = VecX(parts.size());
+            for (size_t j = 0; j < parts.size(); j++) {
+                files.acceleration_limits(j) = std::atof(parts[j].c_str());
             }
         }
-        MotionPlanner planner(model, cover.spheres, srdf.disabled_collisions, limits, dynamics,
-                              settings);
+        const MotionPlannerSetup setup = make_motion_planner(files, settings);
+        for (const std::string& note : setup.notes) {
+            std::cerr << "note: " << note << "\n";
+        }
+        const MotionPlanner& planner = *setup.planner;
         std::vector<Problem> problems = find_problems(problems_dir, families);
         std::vector<std::string> family_names;
         for (const Problem& p : problems) {
@@ -414,13 +365,11 @@ int main(int argc, char** argv) {
             problems = kept;
         }
         std::ostringstream header;
-        header << "Robot " << robot << " (" << model->nv() << " joints, " << cover.spheres.size()
-               << " collision spheres), SRDF " << srdf_path << " ("
-               << srdf.disabled_collisions.size() << " disabled pairs), dynamics "
-               << (dynamics ? dynamics_path : std::string("none")) << ", acceleration limits "
-               << acceleration_source << "; " << settings.threads << " thread(s), time limit "
+        header << setup.description << "; " << settings.threads << " thread(s), time limit "
                << settings.time_limit << " s per problem; B-spline degree " << settings.degree
-               << ", " << settings.control_points << " control points.";
+               << ", " << settings.control_points << " control points"
+               << (settings.minimize_duration ? ", minimum time" : ", duration by the hull rule")
+               << ".";
         std::cout << header.str() << "\n" << problems.size() << " problems\n";
         fs::create_directories(output_dir);
         std::vector<Entry> entries;
@@ -445,6 +394,8 @@ int main(int argc, char** argv) {
                     entry.max_jerk = plan.max_jerk;
                     entry.min_clearance = plan.min_clearance;
                     entry.torque_ratio = plan.torque_ratio;
+                    entry.velocity_ratio = plan.velocity_ratio;
+                    entry.acceleration_ratio = plan.acceleration_ratio;
                 }
                 entry.plan_time =
                     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

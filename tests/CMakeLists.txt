@@ -120,7 +120,7 @@ endforeach()
 raptor_add_test(ForwardKinematics)
 raptor_add_test(InverseDynamics)
 
-foreach(constraint_test TrajectoryLimits TorqueLimits)
+foreach(constraint_test TrajectoryLimits ControlPointLimits TorqueLimits)
   raptor_add_test(${constraint_test})
 endforeach()
 foreach(constraint_test KinematicsConstraints CollisionAvoidance TrajectoryTerminalConstraints)
@@ -130,6 +130,7 @@ raptor_add_test(KinovaCollisionSpheres)
 raptor_add_test(KinovaData)
 raptor_add_test(Regrid)
 raptor_add_test(CollisionGeometry)
+raptor_add_test(MeshCover)
 raptor_add_test(SignedDistance)
 
 # MotionBenchMaker (benchmarks/data/motionbenchmaker): the problems extracted once into the build

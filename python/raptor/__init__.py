@@ -13,8 +13,8 @@ import numpy as np
 
 from . import _paths
 from ._raptor import *  # noqa: F401,F403
-from ._raptor import (_Problem, _make_python_constraint, _make_python_cost, _plan_file,
-                      _plan_text, _set_robots_directory, RaptorError)
+from ._raptor import (_Problem, _make_motion_planner, _make_python_constraint, _make_python_cost,
+                      _plan_file, _plan_text, _set_robots_directory, RaptorError)
 from ._raptor import __version__  # noqa: F401
 
 __license__ = _paths.LICENSE  # BSD-3-Clause: the LICENSE file beside this one
@@ -247,6 +247,45 @@ def load_planning_scene(scene):
     if isinstance(scene, dict):
         return parse_planning_scene(_to_yaml(scene, "scene"), "<dict>")
     return read_planning_scene(os.fspath(scene))
+
+
+def make_motion_planner(robot, srdf, dynamics=None, contain_meshes=None, locks=None,
+                        acceleration_limits=None, settings=None, **options):
+    """A MotionPlanner for MoveIt scenes and requests (Planning/README.md, 'Motion planning')
+    from a robot URDF (its collision spheres, or meshes covered by spheres), its SRDF, and
+    optionally a dynamics URDF (torque limits), a mesh URDF the spheres must contain, locked
+    dynamics joints {name: value} and acceleration limits (default: the known ones). Settings:
+    a MotionPlannerSettings, or its fields as keywords (threads=2, time_limit=5, ...). Returns a
+    MotionPlannerSetup: planner, notes (warnings, locked joints), description."""
+    settings = settings or MotionPlannerSettings()  # noqa: F405
+    for name, value in options.items():
+        if not hasattr(settings, name):
+            raise TypeError(f"make_motion_planner: unknown setting {name!r}")
+        setattr(settings, name, value)
+    accelerations = np.zeros(0) if acceleration_limits is None else \
+        np.asarray(acceleration_limits, dtype=float)
+    return _make_motion_planner(os.fspath(robot), os.fspath(srdf),
+                                os.fspath(dynamics) if dynamics else "",
+                                os.fspath(contain_meshes) if contain_meshes else "",
+                                dict(locks or {}), accelerations, settings)
+
+
+def _motion_plan(self, scene, request, samples=1000):
+    """Plans a MoveIt scene and request (each a YAML file's path, the same as a dict, or a loaded
+    PlanningScene / MotionPlanRequest). Returns a MotionPlan: success, failure, duration,
+    plan_time, min_clearance, the limit ratios, path_length, max_jerk, seed, ... and, when it
+    succeeded, samples: a dict of t (samples,) and q, q_d, q_dd, tau (samples, joints), joints in
+    plan.joint_order (the request's goal order)."""
+    if not isinstance(scene, PlanningScene):  # noqa: F405
+        scene = load_planning_scene(scene)
+    if not isinstance(request, MotionPlanRequest):  # noqa: F405
+        request = load_motion_plan_request(request)
+    result = self._plan(scene, request)
+    result.samples = self._sample(result, samples) if result.success else None
+    return result
+
+
+MotionPlanner.plan = _motion_plan  # noqa: F405
 
 
 def load_motion_plan_request(request):

@@ -1,6 +1,7 @@
 // MoveIt scenes and requests, SRDFs (Planning/PlanningScene.h, MotionPlanRequest.h, Srdf.h).
 #include "Convert.h"
 #include "MotionPlanRequest.h"
+#include "MotionPlanner.h"
 #include "PlanningScene.h"
 #include "Srdf.h"
 
@@ -92,6 +93,105 @@ void bind_planning(py::module_& m) {
             [](const Srdf& s, std::shared_ptr<Model> model) { s.check_links(*model); },
             py::arg("model"));
     m.def("read_srdf", &read_srdf, py::arg("path"));
+
+    py::class_<MotionPlannerSettings>(m, "MotionPlannerSettings",
+                                      "MotionPlanner's settings (Planning/MotionPlanner.h)")
+        .def(py::init<>())
+        .def_readwrite("degree", &MotionPlannerSettings::degree)
+        .def_readwrite("control_points", &MotionPlannerSettings::control_points)
+        .def_readwrite("instances", &MotionPlannerSettings::instances)
+        .def_readwrite("safety_margin", &MotionPlannerSettings::safety_margin)
+        .def_readwrite("activation_distance", &MotionPlannerSettings::activation_distance)
+        .def_readwrite("self_collision", &MotionPlannerSettings::self_collision)
+        .def_readwrite("max_seeds", &MotionPlannerSettings::max_seeds)
+        .def_readwrite("threads", &MotionPlannerSettings::threads)
+        .def_readwrite("time_limit", &MotionPlannerSettings::time_limit)
+        .def_readwrite("seed_clearance", &MotionPlannerSettings::seed_clearance)
+        .def_readwrite("minimize_duration", &MotionPlannerSettings::minimize_duration)
+        .def_readwrite("duration_rounds", &MotionPlannerSettings::duration_rounds)
+        .def_readwrite("torque_fraction", &MotionPlannerSettings::torque_fraction)
+        .def_readwrite("check_samples", &MotionPlannerSettings::check_samples)
+        .def_readwrite("verbose", &MotionPlannerSettings::verbose);
+
+    py::class_<MotionPlan>(m, "MotionPlan", py::dynamic_attr(),
+                           "What MotionPlanner.plan returns: the verdict, the B-spline and its "
+                           "report (samples: t, q, q_d, q_dd, tau when it succeeded)")
+        .def_readonly("success", &MotionPlan::success)
+        .def_readonly("failure", &MotionPlan::failure)
+        .def_readonly("warnings", &MotionPlan::warnings)
+        .def_readonly("q_start", &MotionPlan::q_start)
+        .def_readonly("q_goal", &MotionPlan::q_goal)
+        .def_readonly("joint_order", &MotionPlan::joint_order)
+        .def_readonly("dofs", &MotionPlan::dofs)
+        .def_readonly("degree", &MotionPlan::degree)
+        .def_readonly("control_points", &MotionPlan::control_points)
+        .def_readonly("z", &MotionPlan::z)
+        .def_readonly("duration", &MotionPlan::duration)
+        .def_readonly("seed", &MotionPlan::seed)
+        .def_readonly("seeds_tried", &MotionPlan::seeds_tried)
+        .def_readonly("plan_time", &MotionPlan::plan_time)
+        .def_readonly("optimization_time", &MotionPlan::optimization_time)
+        .def_readonly("min_clearance", &MotionPlan::min_clearance)
+        .def_readonly("closest_pair", &MotionPlan::closest_pair)
+        .def_readonly("velocity_ratio", &MotionPlan::velocity_ratio)
+        .def_readonly("acceleration_ratio", &MotionPlan::acceleration_ratio)
+        .def_readonly("torque_ratio", &MotionPlan::torque_ratio)
+        .def_readonly("path_length", &MotionPlan::path_length)
+        .def_readonly("max_jerk", &MotionPlan::max_jerk);
+
+    py::class_<MotionPlanner, std::shared_ptr<MotionPlanner>>(
+        m, "MotionPlanner",
+        "Plans MoveIt scenes and requests for a sphere-covered arm (Planning/README.md, "
+        "'Motion planning'); build it with make_motion_planner")
+        .def_readonly("settings", &MotionPlanner::settings)
+        .def_property_readonly("sphere_count",
+                               [](const MotionPlanner& p) { return p.spheres.size(); })
+        .def(
+            "_plan",
+            [](const MotionPlanner& planner, const PlanningScene& scene,
+               const MotionPlanRequest& request) {
+                py::gil_scoped_release unlocked;
+                return planner.plan(scene, request);
+            },
+            py::arg("scene"), py::arg("request"))
+        .def(
+            "_sample",
+            [](const MotionPlanner& planner, const MotionPlan& plan, int samples) {
+                const MotionPlanner::Samples s = planner.sample(plan, samples);
+                py::dict out;
+                out["t"] = s.t;
+                out["q"] = s.q;
+                out["q_d"] = s.q_d;
+                out["q_dd"] = s.q_dd;
+                out["tau"] = s.tau;
+                return out;
+            },
+            py::arg("plan"), py::arg("samples"))
+        .def("write_csv", &MotionPlanner::write_csv, py::arg("plan"), py::arg("path"),
+             py::arg("samples") = 1000);
+
+    py::class_<MotionPlannerSetup>(m, "MotionPlannerSetup")
+        .def_readonly("planner", &MotionPlannerSetup::planner)
+        .def_readonly("notes", &MotionPlannerSetup::notes)
+        .def_readonly("acceleration_source", &MotionPlannerSetup::acceleration_source)
+        .def_readonly("description", &MotionPlannerSetup::description);
+    m.def(
+        "_make_motion_planner",
+        [](const std::string& robot, const std::string& srdf, const std::string& dynamics,
+           const std::string& contain, const std::map<std::string, double>& locks,
+           const VecX& acceleration_limits, const MotionPlannerSettings& settings) {
+            MotionPlannerFiles files;
+            files.robot = robot;
+            files.srdf = srdf;
+            files.dynamics = dynamics;
+            files.contain_meshes = contain;
+            files.locks = locks;
+            files.acceleration_limits = acceleration_limits;
+            py::gil_scoped_release unlocked;
+            return make_motion_planner(files, settings);
+        },
+        py::arg("robot"), py::arg("srdf"), py::arg("dynamics"), py::arg("contain_meshes"),
+        py::arg("locks"), py::arg("acceleration_limits"), py::arg("settings"));
     m.def("parse_srdf", &parse_srdf, py::arg("text"), py::arg("source") = "<string>");
 }
 

@@ -66,3 +66,67 @@ def test_dicts_are_read_like_files():
             "primitive_poses": [{"position": [0, 0, 0]}]}]}})
     with pytest.raises(raptor.RaptorError, match="goal_constraints: missing"):
         raptor.load_motion_plan_request({"start_state": {}})
+
+
+PANDA_DYNAMICS = os.path.join(SOURCE, "Robots", "franka-panda", "panda.urdf")
+
+
+@pytest.fixture(scope="module")
+def motion_planner():
+    setup = raptor.make_motion_planner(os.path.join(MBM, "panda_spherized.urdf"),
+                                       os.path.join(MBM, "panda.srdf"), dynamics=PANDA_DYNAMICS,
+                                       threads=1, time_limit=30.0)
+    assert any("panda_finger_joint1 locked at 0" in note for note in setup.notes)
+    assert "Robots/franka-panda/panda_planning.json" in setup.acceleration_source
+    return setup.planner
+
+
+def test_motion_planner_on_a_benchmark_problem(motion_planner):
+    folder = os.path.join(PROBLEMS, "box_panda")
+    plan = motion_planner.plan(os.path.join(folder, "scene0001.yaml"),
+                               os.path.join(folder, "request0001.yaml"), samples=500)
+    assert plan.success, plan.failure
+    s = plan.samples
+    assert s["t"].shape == (500,) and s["q"].shape == (500, 7) and s["tau"].shape == (500, 7)
+    assert s["t"][0] == 0.0 and s["t"][-1] == pytest.approx(plan.duration)
+    assert plan.joint_order[0] == "panda_joint1"
+    np.testing.assert_allclose(s["q"][0], plan.q_start[plan.dofs], atol=1e-12)
+    np.testing.assert_allclose(s["q"][-1], plan.q_goal[plan.dofs], atol=1e-12)
+    np.testing.assert_allclose(s["q_d"][[0, -1]], 0.0, atol=1e-9)  # rest to rest
+    velocity = np.array([2.175, 2.175, 2.175, 2.175, 2.61, 2.61, 2.61])
+    assert np.all(np.abs(s["q_d"]) <= velocity + 1e-9)
+    assert 0.0 < plan.velocity_ratio <= 1.0 + 1e-9 and 0.0 < plan.torque_ratio <= 0.98
+    assert plan.min_clearance >= 0.0
+    # The same trajectory as the C++ CSV writer.
+    csv = os.path.join(BUILD, "python_motion_plan.csv")
+    motion_planner.write_csv(plan, csv, 500)
+    table = np.loadtxt(csv, delimiter=",", skiprows=1)
+    np.testing.assert_allclose(table[:, 1:8], s["q"], rtol=1e-8, atol=1e-9)
+    np.testing.assert_allclose(table[:, 22:29], s["tau"], rtol=1e-7, atol=1e-7)
+
+
+def test_motion_planner_on_dicts_and_failures(motion_planner):
+    start = [0, -0.785, 0, -2.356, 0, 1.571, 0.785]
+    names = [f"panda_joint{k}" for k in range(1, 8)]
+    goal = [0.5, -0.5, 0.2, -2.0, 0.1, 1.8, 0.9]
+    request = {"group_name": "panda_arm",
+               "start_state": {"joint_state": {"name": names, "position": start}},
+               "goal_constraints": [{"joint_constraints": [
+                   {"joint_name": n, "position": q} for n, q in zip(names, goal)]}]}
+    scene = {"world": {"collision_objects": []}}
+    plan = motion_planner.plan(scene, request, samples=100)
+    assert plan.success, plan.failure
+    assert plan.seed == "straight line"
+    np.testing.assert_allclose(plan.samples["q"][-1], goal, atol=1e-12)
+    # A goal inside a box: failed with the reason, not raised, no samples.
+    blocked = {"world": {"collision_objects": [{
+        "id": "wall", "primitives": [{"type": "box", "dimensions": [2.0, 2.0, 0.05]}],
+        "primitive_poses": [{"position": [0.0, 0.0, 0.333], "orientation": [0, 0, 0, 1]}]}]}}
+    failed = motion_planner.plan(blocked, request)
+    assert not failed.success and failed.samples is None
+    assert "start in collision" in failed.failure and "wall" in failed.failure
+    with pytest.raises(raptor.RaptorError):
+        motion_planner.write_csv(failed, os.path.join(BUILD, "never.csv"))
+    with pytest.raises(TypeError):
+        raptor.make_motion_planner(os.path.join(MBM, "panda_spherized.urdf"),
+                                   os.path.join(MBM, "panda.srdf"), no_such_setting=1)
