@@ -240,9 +240,13 @@ SphereCover collision_spheres_from_urdf(const Model& model, const SphereCoverSet
     return cover;
 }
 
-std::vector<std::string> contain_meshes(std::vector<CollisionSphere>& spheres,
-                                        const Model& mesh_model, double spacing,
-                                        const std::vector<std::string>& package_dirs) {
+MeshSamples mesh_samples(const std::vector<CollisionSphere>& spheres, const Model& mesh_model,
+                         double spacing, const std::vector<std::string>& package_dirs) {
+    MeshSamples out;
+    for (const CollisionSphere& sphere : spheres) {
+        out.radius.push_back(sphere.radius);
+    }
+    out.points.resize(spheres.size());
     // Each link's meshes, placed in the link's frame (in double precision).
     std::map<std::string, std::vector<std::array<Eigen::Vector3d, 3>>> link_triangles;
     for (const CollisionShape& shape : mesh_model.collision_shapes()) {
@@ -254,22 +258,21 @@ std::vector<std::string> contain_meshes(std::vector<CollisionSphere>& spheres,
         const std::string path =
             resolve_mesh_uri(shape.mesh_uri, mesh_model.source(), package_dirs, &tried);
         if (path.empty()) {
-            throw RaptorError("contain_meshes: " + mesh_model.source() + ", link '" + frame.name +
+            throw RaptorError("mesh_samples: " + mesh_model.source() + ", link '" + frame.name +
                               "': mesh '" + shape.mesh_uri + "' cannot be resolved (tried " +
                               tried + ")");
         }
         const std::vector<float> triangles = read_mesh(path, shape.size);
-        auto& out = link_triangles[frame.name];
+        auto& placed = link_triangles[frame.name];
         for (size_t v = 0; v + 8 < triangles.size(); v += 9) {
             std::array<Eigen::Vector3d, 3> t;
             for (int c = 0; c < 3; c++) {
                 t[c] = shape.origin.act(Eigen::Vector3d(
                     triangles[v + 3 * c], triangles[v + 3 * c + 1], triangles[v + 3 * c + 2]));
             }
-            out.push_back(t);
+            placed.push_back(t);
         }
     }
-    std::vector<std::string> report;
     for (const auto& [link, triangles] : link_triangles) {
         std::vector<int> mine;
         std::vector<LocalSphere> local;
@@ -280,23 +283,35 @@ std::vector<std::string> contain_meshes(std::vector<CollisionSphere>& spheres,
             }
         }
         if (mine.empty()) {
-            throw RaptorError("contain_meshes: link '" + link + "' has a collision mesh in " +
+            throw RaptorError("mesh_samples: link '" + link + "' has a collision mesh in " +
                               mesh_model.source() + " but no sphere");
         }
-        const double growth = grow_to_contain(local, TriangleMesh(triangles), spacing);
+        std::vector<std::vector<Eigen::Vector3d>> shares;
+        const double growth =
+            grow_to_contain(local, TriangleMesh(triangles), spacing, &shares, &out.covering_radius);
         for (size_t k = 0; k < mine.size(); k++) {
-            CollisionSphere& sphere = spheres[mine[k]];
-            if (sphere.self_radius < 0.0) {
-                sphere.self_radius = sphere.radius;
-            }
-            sphere.radius = local[k].radius;
+            out.radius[mine[k]] = local[k].radius;
+            out.points[mine[k]] = std::move(shares[k]);
         }
         if (growth > 0.0) {
-            report.push_back(link + ": " + std::to_string(mine.size()) +
-                             " spheres grown by up to " + to_string(1000.0 * growth) + " mm");
+            out.report.push_back(link + ": " + std::to_string(mine.size()) +
+                                 " spheres grown by up to " + to_string(1000.0 * growth) + " mm");
         }
     }
-    return report;
+    return out;
+}
+
+std::vector<std::string> contain_meshes(std::vector<CollisionSphere>& spheres,
+                                        const Model& mesh_model, double spacing,
+                                        const std::vector<std::string>& package_dirs) {
+    const MeshSamples samples = mesh_samples(spheres, mesh_model, spacing, package_dirs);
+    for (size_t k = 0; k < spheres.size(); k++) {
+        if (spheres[k].self_radius < 0.0) {
+            spheres[k].self_radius = spheres[k].radius;
+        }
+        spheres[k].radius = samples.radius[k];
+    }
+    return samples.report;
 }
 
 }  // namespace RAPTOR

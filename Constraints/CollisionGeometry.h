@@ -94,6 +94,25 @@ std::vector<std::string> contain_meshes(std::vector<CollisionSphere>& spheres,
                                         const Model& mesh_model, double spacing = 0.002,
                                         const std::vector<std::string>& package_dirs = {});
 
+/// A robot's collision meshes as surface samples shared out among its spheres, for checks that
+/// are exact on the meshes to within the covering radius (SphereCollisionChecker::use_meshes):
+/// sphere k grown to `radius[k]` contains its share `points[k]` (in the sphere's frame) with
+/// `covering_radius` to spare, and every face point lies within covering_radius of a sample.
+/// So an obstacle at least radius[k] from sphere k's centre cannot touch that share, and
+/// otherwise the share touches it only if some point p has signed distance < covering_radius.
+struct MeshSamples {
+    std::vector<double> radius;
+    std::vector<std::vector<Eigen::Vector3d>> points;
+    double covering_radius = 0.0;
+    /// What contain_meshes reports (one line per link that needed growth).
+    std::vector<std::string> report;
+};
+
+/// The same walk as contain_meshes, keeping the spheres as they are and returning the grown
+/// radii and each sphere's share of the samples.
+MeshSamples mesh_samples(const std::vector<CollisionSphere>& spheres, const Model& mesh_model,
+                         double spacing = 0.002, const std::vector<std::string>& package_dirs = {});
+
 }  // namespace RAPTOR
 
 #endif

@@ -318,8 +318,8 @@ std::vector<LocalSphere> cover_mesh(const TriangleMesh& mesh, double max_excess,
     return out;
 }
 
-double grow_to_contain(std::vector<LocalSphere>& spheres, const TriangleMesh& mesh,
-                       double spacing) {
+double grow_to_contain(std::vector<LocalSphere>& spheres, const TriangleMesh& mesh, double spacing,
+                       std::vector<std::vector<Vec3>>* shares, double* covering_radius) {
     if (spheres.empty()) {
         throw RaptorError("grow_to_contain: no spheres to grow");
     }
@@ -330,6 +330,9 @@ double grow_to_contain(std::vector<LocalSphere>& spheres, const TriangleMesh& me
     // every later sample and snowball. The largest growth is the cover's deficiency plus the
     // covering radius, the least any growth of these spheres can be.
     std::vector<double> original, need(spheres.size(), 0.0);
+    if (shares != nullptr) {
+        shares->assign(spheres.size(), {});
+    }
     for (const LocalSphere& s : spheres) {
         original.push_back(s.radius);
     }
@@ -344,6 +347,12 @@ double grow_to_contain(std::vector<LocalSphere>& spheres, const TriangleMesh& me
             }
         }
         need[best] = std::max(need[best], least);
+        if (shares != nullptr) {
+            (*shares)[best].push_back(p);
+        }
+    }
+    if (covering_radius != nullptr) {
+        *covering_radius = h;
     }
     for (size_t k = 0; k < spheres.size(); k++) {
         spheres[k].radius += need[k];

@@ -61,7 +61,11 @@ std::vector<LocalSphere> cover_mesh(const TriangleMesh& mesh, double max_excess,
 /// the covering radius to spare, and each sphere grows by the most its samples need. Returns
 /// the largest growth of a radius (0 when they already contain it). For a hand-made sphere model (a
 /// spherized URDF) that must contain the real collision meshes.
-double grow_to_contain(std::vector<LocalSphere>& spheres, const TriangleMesh& mesh, double spacing);
+/// shares (when given): per sphere, the samples it was grown to hold (every sample in exactly
+/// one share); *covering_radius: the samples' covering radius.
+double grow_to_contain(std::vector<LocalSphere>& spheres, const TriangleMesh& mesh, double spacing,
+                       std::vector<std::vector<Eigen::Vector3d>>* shares = nullptr,
+                       double* covering_radius = nullptr);
 
 }  // namespace RAPTOR
 

@@ -8,9 +8,12 @@
 #include <iomanip>
 #include <iostream>
 #include <limits>
+#include <map>
 #include <mutex>
+#include <set>
 #include <sstream>
 #include <thread>
+#include <tuple>
 
 #include "CollisionGeometry.h"
 #include "ControlPointLimits.h"
@@ -76,6 +79,7 @@ struct PathCheck {
     std::vector<VecX> qs;
     SphereContact closest;
     std::vector<std::pair<double, double>> failing;
+    std::vector<SphereContact> mesh_contacts;  // the failing samples' contacts on a mesh
 };
 
 PathCheck check_path(SphereCollisionChecker& checker, const BSplineCurves& curve, const VecX& z,
@@ -90,6 +94,9 @@ PathCheck check_path(SphereCollisionChecker& checker, const BSplineCurves& curve
         }
         if (c.sphere >= 0 && c.distance < 0.0) {
             out.failing.emplace_back(static_cast<double>(i) / (out.qs.size() - 1), c.distance);
+            if (c.on_mesh) {
+                out.mesh_contacts.push_back(c);
+            }
         }
     }
     return out;
@@ -190,13 +197,15 @@ MotionPlannerSetup make_motion_planner(const MotionPlannerFiles& files,
     for (const std::string& w : cover.warnings) {
         setup.notes.push_back(files.robot + ": " + w);
     }
-    if (!files.contain_meshes.empty()) {
-        ModelOptions mesh_options = options;
-        const Model meshes = Model::from_urdf(files.contain_meshes, mesh_options);
-        for (const std::string& line : contain_meshes(cover.spheres, meshes)) {
-            setup.notes.push_back("spheres grown to contain the meshes of " + files.contain_meshes +
-                                  ": " + line);
+    std::shared_ptr<const MeshSamples> meshes;
+    if (!files.meshes.empty()) {
+        const Model mesh_model = Model::from_urdf(files.meshes, options);
+        auto samples = std::make_shared<MeshSamples>(mesh_samples(cover.spheres, mesh_model));
+        for (const std::string& line : samples->report) {
+            setup.notes.push_back("the meshes of " + files.meshes + " stick out of the spheres: " +
+                                  line + " to contain them (the check uses the meshes)");
         }
+        meshes = samples;
     }
     MotionLimits limits = model_limits(*model);
     std::shared_ptr<const Model> dynamics;
@@ -263,9 +272,8 @@ MotionPlannerSetup make_motion_planner(const MotionPlannerFiles& files,
     std::ostringstream description;
     description << "Robot " << files.robot << " (" << model->nv() << " joints, "
                 << cover.spheres.size() << " collision spheres"
-                << (files.contain_meshes.empty()
-                        ? std::string()
-                        : ", grown to contain the meshes of " + files.contain_meshes)
+                << (files.meshes.empty() ? std::string()
+                                         : ", checked on the meshes of " + files.meshes)
                 << "), SRDF " << files.srdf << " (" << srdf.disabled_collisions.size()
                 << " disabled pairs), dynamics "
                 << (dynamics ? files.dynamics : std::string("none")) << ", acceleration limits "
@@ -273,6 +281,7 @@ MotionPlannerSetup make_motion_planner(const MotionPlannerFiles& files,
     setup.description = description.str();
     setup.planner = std::make_shared<MotionPlanner>(model, cover.spheres, srdf.disabled_collisions,
                                                     limits, dynamics, settings);
+    setup.planner->meshes = meshes;
     return setup;
 }
 
@@ -452,13 +461,27 @@ MotionPlan MotionPlanner::plan(const Obstacles& obstacles, const AllowedCollisio
     check_settings.skip_adjacent_bodies = settings.skip_adjacent_bodies;
     check_settings.allowed = robot_allowed;
     check_settings.allowed.merge(scene_allowed);
-    const SphereCollisionChecker checker(model, spheres, obstacles, check_settings);
+    SphereCollisionChecker checker(model, spheres, obstacles, check_settings);
+    // The rows are on the spheres, so the ends must be clear on them; with meshes, on the
+    // meshes as well (the check every trajectory passes).
     SphereCollisionChecker probe = checker;
     const SphereContact at_start = probe.closest(q_start), at_goal = probe.closest(q_goal);
-    for (const auto& [name, contact] :
-         {std::pair<const char*, SphereContact>{"start", at_start}, {"goal", at_goal}}) {
+    if (meshes) {
+        std::lock_guard<std::mutex> lock(mesh_mutex_);
+        if (!prepared_meshes_ || prepared_meshes_->samples != meshes) {
+            prepared_meshes_ = SphereCollisionChecker::prepare_meshes(*model, spheres, meshes);
+        }
+        checker.use_meshes(prepared_meshes_);
+    }
+    SphereCollisionChecker mesh_probe = checker;
+    const SphereContact mesh_start = mesh_probe.closest(q_start);
+    const SphereContact mesh_goal = mesh_probe.closest(q_goal);
+    for (const auto& [name, contact, on] :
+         {std::make_tuple("start", at_start, &probe), std::make_tuple("goal", at_goal, &probe),
+          std::make_tuple("start", mesh_start, &mesh_probe),
+          std::make_tuple("goal", mesh_goal, &mesh_probe)}) {
         if (contact.sphere >= 0 && contact.distance < 0.0) {
-            result.failure = std::string(name) + " in collision: " + probe.describe(contact);
+            result.failure = std::string(name) + " in collision: " + on->describe(contact);
             result.plan_time = seconds_since(started);
             return result;
         }
@@ -551,6 +574,9 @@ MotionPlan MotionPlanner::plan(const Obstacles& obstacles, const AllowedCollisio
             path = seed.waypoints;
         }
         VecX z = control_points_along(path, C);
+        // The spheres of the rows: a sphere whose share of the mesh touches an obstacle at the
+        // check grows (against obstacles only) for the re-solve.
+        std::vector<CollisionSphere> row_spheres = spheres;
         const double activation = settings.activation_distance;
         VecX grid = make_time_grid(1.0, settings.instances, Uniform);
         auto path_curve = std::make_shared<BSplineCurves>(grid, n, p, C);
@@ -572,7 +598,7 @@ MotionPlan MotionPlanner::plan(const Obstacles& obstacles, const AllowedCollisio
             path_curve = std::make_shared<BSplineCurves>(grid, n, p, C);
             Ipopt::SmartPtr<Optimizer> problem = new Optimizer();
             problem->traj = path_curve;
-            auto collision = std::make_shared<CollisionAvoidance>(model, path_curve, spheres,
+            auto collision = std::make_shared<CollisionAvoidance>(model, path_curve, row_spheres,
                                                                   obstacles, optimized);
             if (collision->m > 0) {
                 problem->add_constraint(collision);
@@ -617,8 +643,41 @@ MotionPlan MotionPlanner::plan(const Obstacles& obstacles, const AllowedCollisio
             // near get rows.
             const int added =
                 add_failing_instants(grid, check, settings.repair.max_added_per_round);
-            const AllowedCollisions kept = still_far(far, mine.far_pairs(check.qs, activation));
-            if (added == 0 && kept.size() == far.size()) {
+            AllowedCollisions kept = still_far(far, mine.far_pairs(check.qs, activation));
+            // A mesh contact: its sphere grows by the depth and 2 mm (no further than its
+            // clearance at the start and the goal allows: the rows there are fixed), and the
+            // pair gets rows.
+            bool grew = false;
+            std::set<std::pair<std::string, std::string>> touched;
+            std::map<int, double> depth;  // sphere: its share's deepest contact
+            for (const SphereContact& c : check.mesh_contacts) {
+                depth[c.sphere] = std::max(depth[c.sphere], -c.distance);
+                touched.insert({spheres[c.sphere].name, obstacles.name(c.obstacle)});
+            }
+            for (const auto& [k, deepest] : depth) {
+                CollisionSphere& sphere = row_spheres[k];
+                const double room =
+                    std::min(mine.sphere_clearance(q_start, k), mine.sphere_clearance(q_goal, k)) -
+                    (sphere.radius - spheres[k].radius) - margin - 1e-6;
+                const double growth = std::min(deepest + 0.002, room);
+                if (growth > 1e-4) {
+                    if (sphere.self_radius < 0.0) {
+                        sphere.self_radius = spheres[k].radius;
+                    }
+                    sphere.radius += growth;
+                    grew = true;
+                }
+            }
+            if (!touched.empty()) {
+                AllowedCollisions without;
+                for (const auto& pair : kept.pairs()) {
+                    if (!touched.count(pair) && !touched.count({pair.second, pair.first})) {
+                        without.allow(pair.first, pair.second);
+                    }
+                }
+                kept = without;
+            }
+            if (added == 0 && !grew && kept.size() == far.size()) {
                 out.why = "collision at the check samples: " + mine.describe(out.closest);
                 return out;
             }
@@ -646,7 +705,7 @@ MotionPlan MotionPlanner::plan(const Obstacles& obstacles, const AllowedCollisio
                 optimized.allowed_spheres = time_far;
                 Ipopt::SmartPtr<Optimizer> problem = new Optimizer();
                 problem->traj = timed;
-                auto collision = std::make_shared<CollisionAvoidance>(model, timed, spheres,
+                auto collision = std::make_shared<CollisionAvoidance>(model, timed, row_spheres,
                                                                       obstacles, optimized);
                 if (collision->m > 0) {
                     problem->add_constraint(collision);
@@ -693,7 +752,9 @@ MotionPlan MotionPlanner::plan(const Obstacles& obstacles, const AllowedCollisio
                                                    settings.check_samples);
                 if (check.failing.empty()) {
                     z = z_fast;
-                    T = T_fast;
+                    // Ipopt holds the hull rows to within its tolerance: the exact hull rule
+                    // on the new path makes the limits hold exactly.
+                    T = std::max(T_fast, hull_duration(BSplineCurves(1.0, 2, n, Uniform, p, C), z));
                     out.closest = check.closest;
                     break;
                 }

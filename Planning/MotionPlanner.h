@@ -8,16 +8,19 @@
 
 #include <map>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
 #include "BSplineCurves.h"
 #include "CollisionAvoidance.h"
+#include "CollisionGeometry.h"
 #include "IpoptSetup.h"
 #include "JointSpaceSeeds.h"
 #include "MotionPlanRequest.h"
 #include "Optimizer.h"
 #include "PlanningScene.h"
+#include "SphereCollisionChecker.h"
 
 namespace RAPTOR {
 
@@ -163,9 +166,18 @@ class MotionPlanner {
     MotionLimits limits;
     std::shared_ptr<const Model> dynamics;
     MotionPlannerSettings settings;
+    /// The robot's collision meshes as samples shared out among the spheres (mesh_samples):
+    /// when set, the start, the goal and every check of a trajectory measure sphere-obstacle
+    /// pairs on the meshes (SphereCollisionChecker::use_meshes), and a sphere whose share
+    /// touches an obstacle grows in the rows of the re-solve. nullptr: the spheres decide.
+    std::shared_ptr<const MeshSamples> meshes;
 
   private:
     std::vector<int> dynamics_dofs_;  // the dynamics model's DOF of each model DOF
+    /// `meshes` in the checker's form, made on the first plan() that uses them (they are the
+    /// same for every scene); remade when `meshes` is replaced.
+    mutable std::mutex mesh_mutex_;
+    mutable std::shared_ptr<const SphereCollisionChecker::MeshShares> prepared_meshes_;
 };
 
 /// The default limits of a model: its URDF position, velocity and effort limits, no
@@ -178,11 +190,12 @@ MotionLimits model_limits(const Model& model);
 /// (published inertial parameters) whose DOFs that the robot lacks are locked: at `locks`,
 /// else at 0 clamped to their limits. acceleration_limits (dim nv): empty takes the known
 /// limits beside the dynamics URDF, then beside the robot's (known_acceleration_limits).
-/// contain_meshes: a URDF of the same robot whose collision elements are meshes; the spheres
-/// grow until they contain them (contain_meshes in CollisionGeometry.h), for a hand-made sphere
-/// model that must be conservative against the real geometry.
+/// meshes: a URDF of the same robot whose collision elements are meshes (links matched by
+/// name): every check against obstacles is made on them (MotionPlanner::meshes, mesh_samples
+/// with samples 2 mm apart), so a hand-made sphere model that leaves parts of the meshes out
+/// still gives trajectories clear on the meshes.
 struct MotionPlannerFiles {
-    std::string robot, srdf, dynamics, contain_meshes;
+    std::string robot, srdf, dynamics, meshes;
     std::map<std::string, double> locks;
     VecX acceleration_limits;
 };

@@ -65,21 +65,149 @@ bool SphereCollisionChecker::is_clear(const VecX& q, double margin) {
     return true;
 }
 
+std::shared_ptr<const SphereCollisionChecker::MeshShares> SphereCollisionChecker::prepare_meshes(
+    const Model& model, const std::vector<CollisionSphere>& spheres,
+    std::shared_ptr<const MeshSamples> meshes) {
+    if (!meshes) {
+        return nullptr;
+    }
+    if (meshes->radius.size() != spheres.size() || meshes->points.size() != spheres.size()) {
+        throw RaptorError("SphereCollisionChecker::use_meshes: samples for " +
+                          std::to_string(meshes->radius.size()) + " spheres, the checker has " +
+                          std::to_string(spheres.size()));
+    }
+    auto out = std::make_shared<MeshShares>();
+    out->samples = meshes;
+    // The bounding sphere of items [begin, end): centre the mean, radius the farthest reach.
+    auto bound = [](int begin, int end, auto center_of, auto radius_of) {
+        MeshShares::Bound b;
+        b.begin = begin;
+        b.end = end;
+        for (int i = begin; i < end; i++) {
+            b.center += center_of(i);
+        }
+        b.center /= end - begin;
+        for (int i = begin; i < end; i++) {
+            b.radius = std::max(b.radius, (center_of(i) - b.center).norm() + radius_of(i));
+        }
+        return b;
+    };
+    for (size_t k = 0; k < spheres.size(); k++) {
+        const Frame& frame = model.frames()[model.frame_id(spheres[k].frame)];
+        std::vector<Eigen::Vector3d> points;
+        for (const Eigen::Vector3d& p : meshes->points[k]) {
+            points.push_back(frame.placement.act(p));
+        }
+        std::vector<MeshShares::Bound> runs, blocks;
+        const int n = static_cast<int>(points.size());
+        for (int begin = 0; begin < n; begin += 32) {
+            runs.push_back(bound(
+                begin, std::min(begin + 32, n), [&](int i) { return points[i]; },
+                [](int) { return 0.0; }));
+        }
+        const int r = static_cast<int>(runs.size());
+        for (int begin = 0; begin < r; begin += 32) {
+            blocks.push_back(bound(
+                begin, std::min(begin + 32, r), [&](int i) { return runs[i].center; },
+                [&](int i) { return runs[i].radius; }));
+        }
+        out->points.push_back(std::move(points));
+        out->runs.push_back(std::move(runs));
+        out->blocks.push_back(std::move(blocks));
+    }
+    return out;
+}
+
+void SphereCollisionChecker::use_meshes(std::shared_ptr<const MeshSamples> meshes) {
+    use_meshes(prepare_meshes(*model, spheres, std::move(meshes)));
+}
+
+void SphereCollisionChecker::use_meshes(std::shared_ptr<const MeshShares> prepared) {
+    shares_ = std::move(prepared);
+    mesh_pairs_.clear();
+    if (!shares_) {
+        return;
+    }
+    if (shares_->points.size() != spheres.size()) {
+        throw RaptorError("SphereCollisionChecker::use_meshes: prepared for " +
+                          std::to_string(shares_->points.size()) + " spheres, the checker has " +
+                          std::to_string(spheres.size()));
+    }
+    std::vector<CollisionSphere> grown = spheres;
+    for (size_t k = 0; k < spheres.size(); k++) {
+        grown[k].radius = std::max(spheres[k].radius, shares_->samples->radius[k]);
+    }
+    mesh_pairs_ = CollisionAvoidance::reachable_pairs(*model, grown, obstacles, 0.0,
+                                                      settings.allowed, settings.allowed_spheres);
+}
+
+double SphereCollisionChecker::sphere_clearance(const VecX& q, int k) {
+    compute_centers(q);
+    double least = std::numeric_limits<double>::infinity();
+    for (const auto& [s, o] : obstacle_pairs) {
+        if (s == k) {
+            least = std::min(least, obstacles.signed_distance(o, centers_[s]) - spheres[s].radius);
+        }
+    }
+    return least;
+}
+
 SphereContact SphereCollisionChecker::closest(const VecX& q) {
     compute_centers(q);
     SphereContact best;
     best.distance = std::numeric_limits<double>::infinity();
-    for (const auto& [s, o] : obstacle_pairs) {
-        const double d = obstacles.signed_distance(o, centers_[s]) - spheres[s].radius;
-        if (d < best.distance) {
-            best = {s, o, -1, d};
+    if (shares_) {
+        const MeshShares& shares = *shares_;
+        const double h = shares.samples->covering_radius;
+        for (const auto& [s, o] : mesh_pairs_) {
+            const double broad = obstacles.signed_distance(o, centers_[s]) -
+                                 std::max(spheres[s].radius, shares.samples->radius[s]);
+            if (broad >= 0.0 || shares.points[s].empty()) {
+                if (broad < best.distance) {
+                    best = {s, o, -1, broad, false};
+                }
+                continue;
+            }
+            const int b = sphere_body_[s];
+            auto place = [&](const Eigen::Vector3d& p) {
+                return b < 0 ? p : Eigen::Vector3d(body_poses_[b].act(p));
+            };
+            // The least signed distance of the share's points; a block or run whose bounding
+            // sphere is farther than the least so far cannot lower it.
+            double d = std::numeric_limits<double>::infinity();
+            const auto& runs = shares.runs[s];
+            const auto& points = shares.points[s];
+            for (const MeshShares::Bound& block : shares.blocks[s]) {
+                if (obstacles.signed_distance(o, place(block.center)) - block.radius >= d) {
+                    continue;
+                }
+                for (int r = block.begin; r < block.end; r++) {
+                    if (obstacles.signed_distance(o, place(runs[r].center)) - runs[r].radius >= d) {
+                        continue;
+                    }
+                    for (int i = runs[r].begin; i < runs[r].end; i++) {
+                        d = std::min(d, obstacles.signed_distance(o, place(points[i])));
+                    }
+                }
+            }
+            d -= h;
+            if (d < best.distance) {
+                best = {s, o, -1, d, true};
+            }
+        }
+    } else {
+        for (const auto& [s, o] : obstacle_pairs) {
+            const double d = obstacles.signed_distance(o, centers_[s]) - spheres[s].radius;
+            if (d < best.distance) {
+                best = {s, o, -1, d, false};
+            }
         }
     }
     for (const auto& [a, b] : self_pairs) {
         const double d = (centers_[a] - centers_[b]).norm() - spheres[a].self_collision_radius() -
                          spheres[b].self_collision_radius();
         if (d < best.distance) {
-            best = {a, -1, b, d};
+            best = {a, -1, b, d, false};
         }
     }
     return best;
@@ -91,7 +219,8 @@ std::string SphereCollisionChecker::describe(const SphereContact& contact) const
     }
     std::ostringstream out;
     const CollisionSphere& a = spheres[contact.sphere];
-    out << a.frame << " (sphere " << a.name << ") against ";
+    out << a.frame << (contact.on_mesh ? " (its mesh, the part sphere " : " (sphere ") << a.name
+        << (contact.on_mesh ? " holds) against " : ") against ");
     if (contact.obstacle >= 0) {
         out << obstacles.description(contact.obstacle);
     } else {

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "CollisionAvoidance.h"
+#include "CollisionGeometry.h"
 
 namespace RAPTOR {
 
@@ -17,6 +18,9 @@ struct SphereContact {
     int obstacle = -1;
     int other = -1;
     double distance = 0.0;
+    /// Measured on the robot's mesh (the share of `sphere`'s samples; use_meshes), not on the
+    /// sphere.
+    bool on_mesh = false;
 };
 
 /// Collision queries of a sphere-covered arm at single configurations: the state validity
@@ -35,6 +39,37 @@ class SphereCollisionChecker {
     bool is_clear(const VecX& q, double margin = 0.0);
     /// The pair with the smallest clearance at q (sphere = -1 when no pair is checked).
     SphereContact closest(const VecX& q);
+    /// The smallest clearance of sphere k (its own radius) to the obstacles it is checked
+    /// against at q (+inf when none).
+    double sphere_clearance(const VecX& q, int k);
+
+    /// Measures sphere-obstacle pairs on the robot's meshes (mesh_samples, CollisionGeometry.h)
+    /// in closest(): sphere k grown to meshes->radius[k] is the broad phase (clear by d >= 0:
+    /// d is a lower bound of its share's clearance); when it is not clear, the share's
+    /// clearance to within the covering radius h: min over its points of signed distance - h
+    /// (on_mesh contacts). A negative value means the mesh may be within h of touching; a
+    /// positive one that it is that far clear. Self pairs, is_clear (the sampler's check) and
+    /// far_pairs stay on the spheres. nullptr turns it off.
+    void use_meshes(std::shared_ptr<const MeshSamples> meshes);
+
+    /// use_meshes' form of the samples for this checker's model and spheres: each share in its
+    /// body's frame, in runs of 32 consecutive points (one triangle's, mostly) and blocks of 32
+    /// runs, each with its bounding sphere, so that a pair skips what its obstacle cannot reach.
+    /// Independent of the obstacles: prepare it once and hand it to each scene's checker.
+    struct MeshShares {
+        struct Bound {
+            Eigen::Vector3d center = Eigen::Vector3d::Zero();
+            double radius = 0.0;
+            int begin = 0, end = 0;  // points of a run, runs of a block
+        };
+        std::shared_ptr<const MeshSamples> samples;
+        std::vector<std::vector<Eigen::Vector3d>> points;
+        std::vector<std::vector<Bound>> runs, blocks;
+    };
+    static std::shared_ptr<const MeshShares> prepare_meshes(
+        const Model& model, const std::vector<CollisionSphere>& spheres,
+        std::shared_ptr<const MeshSamples> meshes);
+    void use_meshes(std::shared_ptr<const MeshShares> prepared);
     /// "panda_link5 (sphere panda_link5_c3) against box 'shelf_top', 12.3 mm deep" or
     /// "... against panda_link7 (sphere ...), 4.0 mm clear".
     std::string describe(const SphereContact& contact) const;
@@ -59,6 +94,8 @@ class SphereCollisionChecker {
     std::vector<Eigen::Vector3d> sphere_local_;  // centre in its body's frame
     std::vector<Transform> body_poses_;
     std::vector<Eigen::Vector3d> centers_;
+    std::shared_ptr<const MeshShares> shares_;
+    std::vector<std::pair<int, int>> mesh_pairs_;  // obstacle pairs reachable by the grown spheres
 };
 
 }  // namespace RAPTOR

@@ -1,7 +1,7 @@
 // Runs a MoveIt-format benchmark (MotionBenchMaker's problem sets and any set in that layout)
 // through RAPTOR's MotionPlanner, for any arm given its URDF and SRDF.
 //
-//   raptor_motion_benchmark --robot URDF --srdf SRDF [--dynamics URDF] [--contain-meshes URDF]
+//   raptor_motion_benchmark --robot URDF --srdf SRDF [--dynamics URDF] [--meshes URDF]
 //       --problems DIR --output DIR [--threads N] [--time-limit S] [--lock JOINT=VALUE]...
 //       [--max-problems N]
 //       [--families A,B] [--acceleration-limits a1,...,an] [--hull-duration] [--quiet] [--verbose]
@@ -264,7 +264,7 @@ void plot_family(const fs::path& output, const std::vector<Entry>& entries,
 }  // namespace
 
 int main(int argc, char** argv) {
-    std::string robot, srdf_path, dynamics_path, contain_path, problems_dir, output_dir;
+    std::string robot, srdf_path, dynamics_path, meshes_path, problems_dir, output_dir;
     std::vector<std::string> families;
     std::map<std::string, double> locks;
     std::string acceleration_text;
@@ -279,8 +279,8 @@ int main(int argc, char** argv) {
             robot = argv[++k];
         } else if (arg == "--srdf" && has_value) {
             srdf_path = argv[++k];
-        } else if (arg == "--contain-meshes" && has_value) {
-            contain_path = argv[++k];
+        } else if (arg == "--meshes" && has_value) {
+            meshes_path = argv[++k];
         } else if (arg == "--dynamics" && has_value) {
             dynamics_path = argv[++k];
         } else if (arg == "--problems" && has_value) {
@@ -319,7 +319,7 @@ int main(int argc, char** argv) {
     if (robot.empty() || srdf_path.empty() || problems_dir.empty() || output_dir.empty()) {
         std::cerr
             << "usage: " << argv[0]
-            << " --robot URDF --srdf SRDF [--dynamics URDF] [--contain-meshes URDF] --problems DIR "
+            << " --robot URDF --srdf SRDF [--dynamics URDF] [--meshes URDF] --problems DIR "
                "--output DIR "
                "[--threads N] [--time-limit S] [--lock JOINT=VALUE]... [--max-problems N] "
                "[--families A,B] [--acceleration-limits a1,...,an] [--hull-duration] [--quiet] "
@@ -331,7 +331,7 @@ int main(int argc, char** argv) {
         files.robot = robot;
         files.srdf = srdf_path;
         files.dynamics = dynamics_path;
-        files.contain_meshes = contain_path;
+        files.meshes = meshes_path;
         files.locks = locks;
         if (!acceleration_text.empty()) {
             const std::vector<std::string> parts = split(acceleration_text, ',');

@@ -141,16 +141,16 @@ struct Contact {
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(planned_trajectories_are_clean_on_the_meshes_and_within_kdl_torques) {
-    // The benchmark's spherized Panda as published. Its spheres do not contain the collision
-    // meshes (faces stick out by centimetres; see benchmarks/README.md): a plan clean on the
-    // spheres can touch an obstacle with a mesh (with two threads, a different seed won
-    // cage_panda once and its panda_link5 touched side_frontB). One thread keeps the plans, and
-    // this verdict, the same from run to run.
+    // The benchmark's spherized Panda plans, its collision meshes check (files.meshes): the
+    // published spheres leave parts of the meshes out (faces by centimetres), and a plan that
+    // only the spheres checked touched side_frontB of cage_panda with panda_link5's mesh, 5.2 mm
+    // deep. One thread and no deadline keep the plans, and this verdict, the same every run.
     const std::string dynamics_urdf = std::string(RAPTOR_ROBOTS_DIR) + "/franka-panda/panda.urdf";
     MotionPlannerFiles files;
     files.robot = kPanda + "panda_spherized.urdf";
     files.srdf = kPanda + "panda.srdf";
     files.dynamics = dynamics_urdf;
+    files.meshes = kPanda + "panda.urdf";
     files.acceleration_limits.resize(7);
     files.acceleration_limits << 15, 7.5, 10, 12.5, 15, 20, 20;
     MotionPlannerSettings settings;
@@ -195,7 +195,6 @@ BOOST_AUTO_TEST_CASE(planned_trajectories_are_clean_on_the_meshes_and_within_kdl
     }
 
     int solved = 0, checked_samples = 0;
-    std::vector<std::string> contacts;  // family: link against object
     for (const std::string family :
          {"bookshelf_small_panda", "bookshelf_tall_panda", "bookshelf_thin_panda", "box_panda",
           "cage_panda", "table_pick_panda", "table_under_pick_panda"}) {
@@ -326,24 +325,14 @@ BOOST_AUTO_TEST_CASE(planned_trajectories_are_clean_on_the_meshes_and_within_kdl
         }
         checked_samples += rows;
         BOOST_TEST(rows == 1000);
-        if (first.found) {
-            BOOST_TEST_MESSAGE(family << ": the meshes collide: " << first.what << ", up to "
-                                      << 1000 * first.depth << " mm deep");
-            contacts.push_back(family + ": " + first.what.substr(0, first.what.find(" at t")));
-        }
+        BOOST_TEST(!first.found, family << ": the meshes collide: " << first.what << ", up to "
+                                        << 1000 * first.depth << " mm deep");
         BOOST_TEST(worst_torque <= 1.0,
                    family << ": torque at " << 100 * worst_torque << " % of a limit");
     }
     BOOST_TEST_MESSAGE(solved << " of 7 solved; " << checked_samples
                               << " samples checked on the meshes");
     BOOST_TEST(solved >= 5);  // the first problem of each family; the benchmark's rate is higher
-    // The published spheres leave parts of the meshes out, and the planner checks the spheres:
-    // the one mesh contact these seven plans have is cage_panda's link5 grazing side_frontB
-    // (benchmarks/README.md, "MotionBenchMaker results"). Any other contact fails.
-    for (const std::string& contact : contacts) {
-        BOOST_TEST(contact == "cage_panda: panda_link5 against side_frontB",
-                   "a mesh contact beyond the known one: " << contact);
-    }
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -8,6 +8,8 @@
 
 #include "CollisionGeometry.h"
 #include "JointTransforms.h"
+#include "MeshCover.h"
+#include "MeshFiles.h"
 #include "MinimizePathLength.h"
 #include "Plain.h"
 #include "RaptorError.h"
@@ -120,6 +122,80 @@ BOOST_AUTO_TEST_CASE(the_checker_measures_what_collision_avoidance_rows_measure)
     }
     BOOST_TEST(clear > 0);
     BOOST_TEST(blocked > 0);
+}
+
+BOOST_AUTO_TEST_CASE(mesh_checks_bound_the_meshes_clearance) {
+    // The spherized Panda's spheres with the collision meshes' samples (mesh_samples): the
+    // checker's clearance is a lower bound of the meshes' (measured by 20 random points on every
+    // face, placed by our kinematics) and, where it measured a mesh, within 3 mm of it.
+    auto model = spherized_panda();
+    const std::vector<CollisionSphere> spheres = panda_spheres(*model);
+    ModelOptions options;
+    options.accept_inconsistent_inertia = true;
+    options.print_warnings = false;
+    const Model mesh_model = Model::from_urdf(kPanda + "panda.urdf", options);
+    auto samples = std::make_shared<const MeshSamples>(mesh_samples(spheres, mesh_model));
+    BOOST_TEST(samples->covering_radius <= 0.002 / std::sqrt(3.0) * 1.001);
+    BOOST_TEST(!samples->report.empty());  // the published spheres leave parts out
+    BoxObstacle box;
+    box.center = Eigen::Vector3d(0.45, 0.1, 0.4);
+    box.rotation = Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    box.half_sizes = Eigen::Vector3d(0.05, 0.2, 0.1);
+    box.name = "box";
+    const Obstacles obstacles({box}, {}, {});
+    SphereCollisionChecker checker(model, spheres, obstacles, CollisionSettings());
+    checker.use_meshes(samples);
+    // Random points on each moving link's mesh, in its body's frame.
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    std::vector<std::pair<int, std::vector<Eigen::Vector3d>>> link_points;
+    for (const CollisionShape& shape : mesh_model.collision_shapes()) {
+        const Frame& frame = mesh_model.frames()[shape.frame];
+        if (frame.body < 0) {
+            continue;
+        }
+        const TriangleMesh mesh(
+            read_mesh(resolve_mesh_uri(shape.mesh_uri, mesh_model.source(), {}), shape.size));
+        const Frame& ours = model->frames()[model->frame_id(frame.name)];
+        std::vector<Eigen::Vector3d> points;
+        for (int t = 0; t < mesh.size(); t++) {
+            const auto& c = mesh.triangle(t);
+            for (int i = 0; i < 20; i++) {
+                double a = u(rng), b = u(rng);
+                if (a + b > 1.0) {
+                    a = 1.0 - a;
+                    b = 1.0 - b;
+                }
+                points.push_back(ours.placement.act(
+                    shape.origin.act(c[0] + a * (c[1] - c[0]) + b * (c[2] - c[0]))));
+            }
+        }
+        link_points.emplace_back(ours.body, std::move(points));
+    }
+    std::vector<Transform> poses;
+    int on_mesh = 0;
+    for (int trial = 0; trial < 30; trial++) {
+        VecX q(model->nv());
+        for (int j = 0; j < model->nv(); j++) {
+            q(j) = model->position_lower()(j) +
+                   u(rng) * (model->position_upper()(j) - model->position_lower()(j));
+        }
+        compute_body_poses(*model, q, poses);
+        double measured = std::numeric_limits<double>::infinity();
+        for (const auto& [body, points] : link_points) {
+            for (const Eigen::Vector3d& p : points) {
+                measured = std::min(measured, obstacles.signed_distance(0, poses[body].act(p)));
+            }
+        }
+        const SphereContact contact = checker.closest(q);
+        BOOST_TEST(contact.distance <= measured + 1e-9);
+        if (contact.on_mesh) {
+            on_mesh++;
+            BOOST_TEST(contact.distance >= measured - 0.003);
+            BOOST_TEST(checker.describe(contact).find("its mesh") != std::string::npos);
+        }
+    }
+    BOOST_TEST(on_mesh > 0);
 }
 
 BOOST_AUTO_TEST_CASE(far_pairs_leave_out_exactly_the_pairs_that_stay_far) {

@@ -249,11 +249,11 @@ def load_planning_scene(scene):
     return read_planning_scene(os.fspath(scene))
 
 
-def make_motion_planner(robot, srdf, dynamics=None, contain_meshes=None, locks=None,
+def make_motion_planner(robot, srdf, dynamics=None, meshes=None, locks=None,
                         acceleration_limits=None, settings=None, **options):
     """A MotionPlanner for MoveIt scenes and requests (Planning/README.md, 'Motion planning')
     from a robot URDF (its collision spheres, or meshes covered by spheres), its SRDF, and
-    optionally a dynamics URDF (torque limits), a mesh URDF the spheres must contain, locked
+    optionally a dynamics URDF (torque limits), a mesh URDF every check is made on, locked
     dynamics joints {name: value} and acceleration limits (default: the known ones). Settings:
     a MotionPlannerSettings, or its fields as keywords (threads=2, time_limit=5, ...). Returns a
     MotionPlannerSetup: planner, notes (warnings, locked joints), description."""
@@ -266,7 +266,7 @@ def make_motion_planner(robot, srdf, dynamics=None, contain_meshes=None, locks=N
         np.asarray(acceleration_limits, dtype=float)
     return _make_motion_planner(os.fspath(robot), os.fspath(srdf),
                                 os.fspath(dynamics) if dynamics else "",
-                                os.fspath(contain_meshes) if contain_meshes else "",
+                                os.fspath(meshes) if meshes else "",
                                 dict(locks or {}), accelerations, settings)
 
 

@@ -178,20 +178,20 @@ void bind_planning(py::module_& m) {
     m.def(
         "_make_motion_planner",
         [](const std::string& robot, const std::string& srdf, const std::string& dynamics,
-           const std::string& contain, const std::map<std::string, double>& locks,
+           const std::string& meshes, const std::map<std::string, double>& locks,
            const VecX& acceleration_limits, const MotionPlannerSettings& settings) {
             MotionPlannerFiles files;
             files.robot = robot;
             files.srdf = srdf;
             files.dynamics = dynamics;
-            files.contain_meshes = contain;
+            files.meshes = meshes;
             files.locks = locks;
             files.acceleration_limits = acceleration_limits;
             py::gil_scoped_release unlocked;
             return make_motion_planner(files, settings);
         },
-        py::arg("robot"), py::arg("srdf"), py::arg("dynamics"), py::arg("contain_meshes"),
-        py::arg("locks"), py::arg("acceleration_limits"), py::arg("settings"));
+        py::arg("robot"), py::arg("srdf"), py::arg("dynamics"), py::arg("meshes"), py::arg("locks"),
+        py::arg("acceleration_limits"), py::arg("settings"));
     m.def("parse_srdf", &parse_srdf, py::arg("text"), py::arg("source") = "<string>");
 }
 
