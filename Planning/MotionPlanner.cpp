@@ -471,7 +471,7 @@ MotionPlan MotionPlanner::plan(const Obstacles& obstacles, const AllowedCollisio
         if (!prepared_meshes_ || prepared_meshes_->samples != meshes) {
             prepared_meshes_ = SphereCollisionChecker::prepare_meshes(*model, spheres, meshes);
         }
-        checker.use_meshes(prepared_meshes_);
+        checker.use_meshes(prepared_meshes_, settings.mesh_self_pairs);
     }
     SphereCollisionChecker mesh_probe = checker;
     const SphereContact mesh_start = mesh_probe.closest(q_start);
@@ -650,9 +650,34 @@ MotionPlan MotionPlanner::plan(const Obstacles& obstacles, const AllowedCollisio
             bool grew = false;
             std::set<std::pair<std::string, std::string>> touched;
             std::map<int, double> depth;  // sphere: its share's deepest contact
+            std::map<std::pair<int, int>, double> self_depth;  // self pair: the same
             for (const SphereContact& c : check.mesh_contacts) {
-                depth[c.sphere] = std::max(depth[c.sphere], -c.distance);
-                touched.insert({spheres[c.sphere].name, obstacles.name(c.obstacle)});
+                if (c.obstacle >= 0) {
+                    depth[c.sphere] = std::max(depth[c.sphere], -c.distance);
+                    touched.insert({spheres[c.sphere].name, obstacles.name(c.obstacle)});
+                } else {
+                    auto& d = self_depth[{c.sphere, c.other}];
+                    d = std::max(d, -c.distance);
+                    touched.insert({spheres[c.sphere].name, spheres[c.other].name});
+                }
+            }
+            // A self contact of two meshes: both spheres' self radii grow by half the depth and
+            // 1 mm, as far as the pair's clearance at the start and the goal allows.
+            for (const auto& [pair, deepest] : self_depth) {
+                const auto [a, b] = pair;
+                CollisionSphere &sa = row_spheres[a], &sb = row_spheres[b];
+                const double grown = sa.self_collision_radius() + sb.self_collision_radius() -
+                                     spheres[a].self_collision_radius() -
+                                     spheres[b].self_collision_radius();
+                const double room = std::min(mine.self_pair_clearance(q_start, a, b),
+                                             mine.self_pair_clearance(q_goal, a, b)) -
+                                    grown - margin - 1e-6;
+                const double growth = std::min(deepest + 0.002, room);
+                if (growth > 1e-4) {
+                    sa.self_radius = sa.self_collision_radius() + 0.5 * growth;
+                    sb.self_radius = sb.self_collision_radius() + 0.5 * growth;
+                    grew = true;
+                }
             }
             for (const auto& [k, deepest] : depth) {
                 CollisionSphere& sphere = row_spheres[k];

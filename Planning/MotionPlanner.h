@@ -72,6 +72,10 @@ struct MotionPlannerSettings {
     /// check at check_samples samples (failing instants join its grid, at most duration_rounds
     /// solves). Last, T is raised (x 1.05) until the torques at the check samples are within
     /// torque_fraction of the limits.
+    /// With MotionPlanner::meshes: check self pairs on the meshes too (SphereCollisionChecker::
+    /// use_meshes(..., true)); off by default: correct but, as written, minutes per plan on the
+    /// Panda (its narrow phase compares thousands of samples per pair).
+    bool mesh_self_pairs = false;
     bool minimize_duration = true;
     int duration_rounds = 3;
     double torque_fraction = 0.98;

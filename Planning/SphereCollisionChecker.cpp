@@ -1,5 +1,6 @@
 #include "SphereCollisionChecker.h"
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <limits>
@@ -118,12 +119,15 @@ std::shared_ptr<const SphereCollisionChecker::MeshShares> SphereCollisionChecker
     return out;
 }
 
-void SphereCollisionChecker::use_meshes(std::shared_ptr<const MeshSamples> meshes) {
-    use_meshes(prepare_meshes(*model, spheres, std::move(meshes)));
+void SphereCollisionChecker::use_meshes(std::shared_ptr<const MeshSamples> meshes,
+                                        bool self_pairs) {
+    use_meshes(prepare_meshes(*model, spheres, std::move(meshes)), self_pairs);
 }
 
-void SphereCollisionChecker::use_meshes(std::shared_ptr<const MeshShares> prepared) {
+void SphereCollisionChecker::use_meshes(std::shared_ptr<const MeshShares> prepared,
+                                        bool self_pairs) {
     shares_ = std::move(prepared);
+    mesh_self_pairs_ = self_pairs;
     mesh_pairs_.clear();
     if (!shares_) {
         return;
@@ -139,6 +143,12 @@ void SphereCollisionChecker::use_meshes(std::shared_ptr<const MeshShares> prepar
     }
     mesh_pairs_ = CollisionAvoidance::reachable_pairs(*model, grown, obstacles, 0.0,
                                                       settings.allowed, settings.allowed_spheres);
+}
+
+double SphereCollisionChecker::self_pair_clearance(const VecX& q, int a, int b) {
+    compute_centers(q);
+    return (centers_[a] - centers_[b]).norm() - spheres[a].self_collision_radius() -
+           spheres[b].self_collision_radius();
 }
 
 double SphereCollisionChecker::sphere_clearance(const VecX& q, int k) {
@@ -174,7 +184,9 @@ SphereContact SphereCollisionChecker::closest(const VecX& q) {
             };
             // The least signed distance of the share's points; a block or run whose bounding
             // sphere is farther than the least so far cannot lower it.
-            double d = std::numeric_limits<double>::infinity();
+            // Only values below the least so far matter.
+            double d = std::isfinite(best.distance) ? best.distance + h
+                                                    : std::numeric_limits<double>::infinity();
             const auto& runs = shares.runs[s];
             const auto& points = shares.points[s];
             for (const MeshShares::Bound& block : shares.blocks[s]) {
@@ -204,6 +216,18 @@ SphereContact SphereCollisionChecker::closest(const VecX& q) {
         }
     }
     for (const auto& [a, b] : self_pairs) {
+        if (shares_ && mesh_self_pairs_ && !shares_->points[a].empty() &&
+            !shares_->points[b].empty()) {
+            // The grown spheres hold the shares: clear by d >= 0, a lower bound of the meshes'.
+            const double broad = (centers_[a] - centers_[b]).norm() - shares_->samples->radius[a] -
+                                 shares_->samples->radius[b];
+            const bool narrow = broad < 0.0;
+            const double d = narrow ? mesh_self_clearance(a, b, best.distance) : broad;
+            if (d < best.distance) {
+                best = {a, -1, b, d, narrow};
+            }
+            continue;
+        }
         const double d = (centers_[a] - centers_[b]).norm() - spheres[a].self_collision_radius() -
                          spheres[b].self_collision_radius();
         if (d < best.distance) {
@@ -211,6 +235,63 @@ SphereContact SphereCollisionChecker::closest(const VecX& q) {
         }
     }
     return best;
+}
+
+double SphereCollisionChecker::mesh_self_clearance(int a, int b, double cutoff) {
+    const MeshShares& shares = *shares_;
+    const double h = shares.samples->covering_radius;
+    // Every surface point lies within h of a sample: samples 2h + d apart keep the surfaces d
+    // apart. Only distances below the caller's cutoff matter. Branch and bound: block pairs in
+    // the order of their bounding spheres' distance, stopping at the first that cannot come
+    // below the least so far; within a pair, run pairs likewise skipped.
+    const int body_a = sphere_body_[a], body_b = sphere_body_[b];
+    auto place = [&](int body, const Eigen::Vector3d& p) {
+        return body < 0 ? p : Eigen::Vector3d(body_poses_[body].act(p));
+    };
+    double d = std::isfinite(cutoff) ? cutoff + 2.0 * h : std::numeric_limits<double>::infinity();
+    const auto& blocks_a = shares.blocks[a];
+    const auto& blocks_b = shares.blocks[b];
+    const auto& runs_a = shares.runs[a];
+    const auto& runs_b = shares.runs[b];
+    const auto& points_a = shares.points[a];
+    const auto& points_b = shares.points[b];
+    block_pairs_.clear();
+    const int nb = static_cast<int>(blocks_b.size());
+    for (int ia = 0; ia < static_cast<int>(blocks_a.size()); ia++) {
+        const Eigen::Vector3d ca = place(body_a, blocks_a[ia].center);
+        for (int ib = 0; ib < nb; ib++) {
+            const double bound = (ca - place(body_b, blocks_b[ib].center)).norm() -
+                                 blocks_a[ia].radius - blocks_b[ib].radius;
+            if (bound < d) {
+                block_pairs_.emplace_back(bound, ia * nb + ib);
+            }
+        }
+    }
+    std::sort(block_pairs_.begin(), block_pairs_.end());
+    for (const auto& [bound, index] : block_pairs_) {
+        if (bound >= d) {
+            break;
+        }
+        const MeshShares::Bound& block_a = blocks_a[index / nb];
+        const MeshShares::Bound& block_b = blocks_b[index % nb];
+        for (int ra = block_a.begin; ra < block_a.end; ra++) {
+            const Eigen::Vector3d cra = place(body_a, runs_a[ra].center);
+            for (int rb = block_b.begin; rb < block_b.end; rb++) {
+                if ((cra - place(body_b, runs_b[rb].center)).norm() - runs_a[ra].radius -
+                        runs_b[rb].radius >=
+                    d) {
+                    continue;
+                }
+                for (int i = runs_a[ra].begin; i < runs_a[ra].end; i++) {
+                    const Eigen::Vector3d pa = place(body_a, points_a[i]);
+                    for (int j = runs_b[rb].begin; j < runs_b[rb].end; j++) {
+                        d = std::min(d, (pa - place(body_b, points_b[j])).norm());
+                    }
+                }
+            }
+        }
+    }
+    return d - 2.0 * h;
 }
 
 std::string SphereCollisionChecker::describe(const SphereContact& contact) const {

@@ -42,15 +42,19 @@ class SphereCollisionChecker {
     /// The smallest clearance of sphere k (its own radius) to the obstacles it is checked
     /// against at q (+inf when none).
     double sphere_clearance(const VecX& q, int k);
+    /// The clearance of spheres a and b (their self-collision radii) at q.
+    double self_pair_clearance(const VecX& q, int a, int b);
 
     /// Measures sphere-obstacle pairs on the robot's meshes (mesh_samples, CollisionGeometry.h)
     /// in closest(): sphere k grown to meshes->radius[k] is the broad phase (clear by d >= 0:
     /// d is a lower bound of its share's clearance); when it is not clear, the share's
     /// clearance to within the covering radius h: min over its points of signed distance - h
     /// (on_mesh contacts). A negative value means the mesh may be within h of touching; a
-    /// positive one that it is that far clear. Self pairs, is_clear (the sampler's check) and
+    /// positive one that it is that far clear. With self_pairs, self pairs of two spheres with
+    /// shares likewise: the grown spheres first, else the least distance between their shares'
+    /// points minus 2h (on_mesh); without, on the spheres. is_clear (the sampler's check) and
     /// far_pairs stay on the spheres. nullptr turns it off.
-    void use_meshes(std::shared_ptr<const MeshSamples> meshes);
+    void use_meshes(std::shared_ptr<const MeshSamples> meshes, bool self_pairs = false);
 
     /// use_meshes' form of the samples for this checker's model and spheres: each share in its
     /// body's frame, in runs of 32 consecutive points (one triangle's, mostly) and blocks of 32
@@ -69,7 +73,10 @@ class SphereCollisionChecker {
     static std::shared_ptr<const MeshShares> prepare_meshes(
         const Model& model, const std::vector<CollisionSphere>& spheres,
         std::shared_ptr<const MeshSamples> meshes);
-    void use_meshes(std::shared_ptr<const MeshShares> prepared);
+    /// self_pairs: measure self pairs on the meshes too (off by default: a narrow phase between
+    /// two shares costs milliseconds, and a plan checks 1000 configurations; see
+    /// Planning/README.md).
+    void use_meshes(std::shared_ptr<const MeshShares> prepared, bool self_pairs = false);
     /// "panda_link5 (sphere panda_link5_c3) against box 'shelf_top', 12.3 mm deep" or
     /// "... against panda_link7 (sphere ...), 4.0 mm clear".
     std::string describe(const SphereContact& contact) const;
@@ -90,6 +97,12 @@ class SphereCollisionChecker {
 
   private:
     void compute_centers(const VecX& q);
+    /// The clearance of the mesh shares of spheres a and b at the last compute_centers, to
+    /// within twice the covering radius (a lower bound), when it is below cutoff; otherwise a
+    /// value >= cutoff.
+    double mesh_self_clearance(int a, int b, double cutoff);
+    std::vector<std::pair<double, int>> block_pairs_;  // scratch of mesh_self_clearance
+    bool mesh_self_pairs_ = false;
     std::vector<int> sphere_body_;
     std::vector<Eigen::Vector3d> sphere_local_;  // centre in its body's frame
     std::vector<Transform> body_poses_;

@@ -11,11 +11,15 @@
 #include <kdl/treeidsolver_recursive_newton_euler.hpp>
 #include <kdl_parser/kdl_parser.hpp>
 
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
 
 #include "CollisionGeometry.h"
+#include "MotionPlanRequest.h"
 #include "MotionPlanner.h"
 #include "Srdf.h"
 
@@ -31,7 +35,7 @@ using Mesh = fcl::BVHModel<fcl::OBBRSSd>;
 
 /// Vertices and triangles of an OBJ file ("v x y z", "f a b c ..." with a/b/c index forms;
 /// polygons fanned into triangles).
-std::shared_ptr<Mesh> read_obj(const std::string& path, const Eigen::Vector3d& scale) {
+std::shared_ptr<Mesh> fcl_mesh_from_obj(const std::string& path, const Eigen::Vector3d& scale) {
     std::ifstream in(path);
     BOOST_REQUIRE_MESSAGE(in, "cannot read " << path);
     std::vector<fcl::Vector3d> vertices;
@@ -104,7 +108,7 @@ struct MeshRobot {
                 const auto* mesh = static_cast<const urdf::Mesh*>(collision->geometry.get());
                 std::string file = mesh->filename;
                 file = file.substr(file.find("meshes/"));
-                const auto shape = read_obj(
+                const auto shape = fcl_mesh_from_obj(
                     kPanda + file, Eigen::Vector3d(mesh->scale.x, mesh->scale.y, mesh->scale.z));
                 parts.push_back({name, to_fcl(collision->origin),
                                  std::make_shared<fcl::CollisionObjectd>(shape)});
@@ -137,6 +141,130 @@ struct Contact {
     std::string what;
     double depth = 0.0;  // m, the deepest penetration FCL reports along the trajectory
 };
+
+/// What the benchmark's own tools say about one CSV of a plan in a scene.
+struct Verdict {
+    int rows = 0;
+    Contact first;              // the first mesh contact (scene or non-disabled self pair)
+    double worst_torque = 0.0;  // max |tau| / limit, KDL's torques
+};
+
+/// Every row of a CSV in the examples' layout (joints in joint_order, the model DOFs dofs):
+/// position, velocity and acceleration limits (a failed requirement names the row), FCL on the
+/// meshes against the scene's objects and the non-disabled self pairs, KDL's torques against
+/// the CSV's and the limits.
+Verdict check_csv(MeshRobot& robot, const KDL::Tree& dynamics_tree, KDL::TreeIdSolver_RNE& kdl_rnea,
+                  const Model& model, const MotionLimits& limits, const Srdf& srdf,
+                  const PlanningScene& scene, const std::vector<std::string>& joint_order,
+                  const std::vector<int>& dofs, const std::string& csv) {
+    // The scene's objects.
+    std::vector<std::pair<std::string, std::shared_ptr<fcl::CollisionObjectd>>> objects;
+    for (const BoxObstacle& box : scene.obstacles.boxes) {
+        fcl::Transform3d T = fcl::Transform3d::Identity();
+        T.linear() = box.rotation;
+        T.translation() = box.center;
+        objects.emplace_back(box.name, std::make_shared<fcl::CollisionObjectd>(
+                                           std::make_shared<fcl::Boxd>(2.0 * box.half_sizes), T));
+    }
+    for (const CylinderObstacle& cylinder : scene.obstacles.cylinders) {
+        fcl::Transform3d T = fcl::Transform3d::Identity();
+        T.linear() = cylinder.rotation;
+        T.translation() = cylinder.center;
+        objects.emplace_back(
+            cylinder.name,
+            std::make_shared<fcl::CollisionObjectd>(
+                std::make_shared<fcl::Cylinderd>(cylinder.radius, 2.0 * cylinder.half_length), T));
+    }
+    BOOST_REQUIRE(scene.obstacles.spheres.empty());
+    for (auto& object : objects) {
+        object.second->computeAABB();
+    }
+    std::ifstream in(csv);
+    std::string line;
+    std::getline(in, line);
+    const int n = static_cast<int>(joint_order.size());
+    Verdict verdict;
+    Contact& first = verdict.first;
+    while (std::getline(in, line)) {
+        std::vector<double> v;
+        std::stringstream cells(line);
+        std::string cell;
+        while (std::getline(cells, cell, ',')) {
+            v.push_back(std::stod(cell));
+        }
+        BOOST_REQUIRE(static_cast<int>(v.size()) == 1 + 4 * n);
+        std::map<std::string, double> joints, rates, accelerations;
+        for (int k = 0; k < n; k++) {
+            joints[joint_order[k]] = v[1 + k];
+            rates[joint_order[k]] = v[1 + n + k];
+            accelerations[joint_order[k]] = v[1 + 2 * n + k];
+            BOOST_REQUIRE(std::abs(v[1 + n + k]) <= limits.velocity(dofs[k]) + 1e-9);
+            BOOST_REQUIRE(std::abs(v[1 + 2 * n + k]) <= limits.acceleration(dofs[k]) + 1e-9);
+            BOOST_REQUIRE(v[1 + k] >= limits.q_lower(dofs[k]) - 1e-9);
+            BOOST_REQUIRE(v[1 + k] <= limits.q_upper(dofs[k]) + 1e-9);
+        }
+        robot.place(joints);
+        fcl::CollisionRequestd ask(1, true);  // one contact, with its depth
+        for (const MeshRobot::Part& part : robot.parts) {
+            for (const auto& [name, object] : objects) {
+                if (scene.allowed.allowed(part.link, name)) {
+                    continue;
+                }
+                fcl::CollisionResultd result;
+                if (fcl::collide(part.object.get(), object.get(), ask, result) > 0) {
+                    if (!first.found) {
+                        first = {true, part.link + " against " + name +
+                                           " at t = " + std::to_string(v[0])};
+                    }
+                    first.depth = std::max(first.depth, result.getContact(0).penetration_depth);
+                }
+            }
+        }
+        for (size_t a = 0; a < robot.parts.size(); a++) {
+            for (size_t b = a + 1; b < robot.parts.size(); b++) {
+                const std::string& la = robot.parts[a].link;
+                const std::string& lb = robot.parts[b].link;
+                if (la == lb || srdf.disabled_collisions.allowed(la, lb) ||
+                    scene.allowed.allowed(la, lb)) {
+                    continue;
+                }
+                fcl::CollisionResultd result;
+                if (!first.found && fcl::collide(robot.parts[a].object.get(),
+                                                 robot.parts[b].object.get(), ask, result) > 0) {
+                    first = {true, la + " against " + lb + " at t = " + std::to_string(v[0])};
+                }
+            }
+        }
+        // KDL's torques on our published-parameter Panda, fingers held at 0.
+        KDL::JntArray q(dynamics_tree.getNrOfJoints()), qd(q.rows()), qdd(q.rows()), tau(q.rows());
+        KDL::WrenchMap no_wrenches;
+        for (const auto& [name, segment] : dynamics_tree.getSegments()) {
+            const KDL::Joint& joint = segment.segment.getJoint();
+            if (joint.getType() != KDL::Joint::None && joints.count(joint.getName())) {
+                q(segment.q_nr) = joints[joint.getName()];
+                qd(segment.q_nr) = rates[joint.getName()];
+                qdd(segment.q_nr) = accelerations[joint.getName()];
+            }
+            no_wrenches[name] = KDL::Wrench::Zero();
+        }
+        BOOST_REQUIRE(kdl_rnea.CartToJnt(q, qd, qdd, no_wrenches, tau) >= 0);
+        for (const auto& [name, segment] : dynamics_tree.getSegments()) {
+            const KDL::Joint& joint = segment.segment.getJoint();
+            if (joint.getType() != KDL::Joint::None && joints.count(joint.getName())) {
+                const int dof = model.joint_id(joint.getName());
+                const int column = static_cast<int>(
+                    std::find(joint_order.begin(), joint_order.end(), joint.getName()) -
+                    joint_order.begin());
+                // The CSV's torque is ours; KDL's agrees and is within the limit.
+                BOOST_REQUIRE(std::abs(tau(segment.q_nr) - v[1 + 3 * n + column]) < 1e-6);
+                verdict.worst_torque = std::max(verdict.worst_torque,
+                                                std::abs(tau(segment.q_nr)) / limits.torque(dof));
+            }
+        }
+        verdict.rows++;
+    }
+    return verdict;
+}
 
 }  // namespace
 
@@ -207,122 +335,14 @@ BOOST_AUTO_TEST_CASE(planned_trajectories_are_clean_on_the_meshes_and_within_kdl
             continue;  // the success rate is the benchmark's figure; a failure is no false claim
         }
         solved++;
-        // The scene's objects.
-        std::vector<std::pair<std::string, std::shared_ptr<fcl::CollisionObjectd>>> objects;
-        for (const BoxObstacle& box : scene.obstacles.boxes) {
-            fcl::Transform3d T = fcl::Transform3d::Identity();
-            T.linear() = box.rotation;
-            T.translation() = box.center;
-            objects.emplace_back(box.name,
-                                 std::make_shared<fcl::CollisionObjectd>(
-                                     std::make_shared<fcl::Boxd>(2.0 * box.half_sizes), T));
-        }
-        for (const CylinderObstacle& cylinder : scene.obstacles.cylinders) {
-            fcl::Transform3d T = fcl::Transform3d::Identity();
-            T.linear() = cylinder.rotation;
-            T.translation() = cylinder.center;
-            objects.emplace_back(
-                cylinder.name,
-                std::make_shared<fcl::CollisionObjectd>(
-                    std::make_shared<fcl::Cylinderd>(cylinder.radius, 2.0 * cylinder.half_length),
-                    T));
-        }
-        BOOST_TEST(scene.obstacles.spheres.empty());
-        for (auto& object : objects) {
-            object.second->computeAABB();
-        }
         // The rows of the CSV the benchmark program writes.
         const std::string csv = std::string(RAPTOR_TEST_OUTPUT_DIR) + "/check_" + family + ".csv";
         planner.write_csv(plan, csv, 1000);
-        std::ifstream in(csv);
-        std::string line;
-        std::getline(in, line);
-        const int n = static_cast<int>(plan.joint_order.size());
-        int rows = 0;
-        Contact first;
-        double worst_torque = 0.0;
-        while (std::getline(in, line)) {
-            std::vector<double> v;
-            std::stringstream cells(line);
-            std::string cell;
-            while (std::getline(cells, cell, ',')) {
-                v.push_back(std::stod(cell));
-            }
-            BOOST_REQUIRE(static_cast<int>(v.size()) == 1 + 4 * n);
-            std::map<std::string, double> joints, rates, accelerations;
-            for (int k = 0; k < n; k++) {
-                joints[plan.joint_order[k]] = v[1 + k];
-                rates[plan.joint_order[k]] = v[1 + n + k];
-                accelerations[plan.joint_order[k]] = v[1 + 2 * n + k];
-                BOOST_REQUIRE(std::abs(v[1 + n + k]) <= limits.velocity(plan.dofs[k]) + 1e-9);
-                BOOST_REQUIRE(std::abs(v[1 + 2 * n + k]) <=
-                              limits.acceleration(plan.dofs[k]) + 1e-9);
-                BOOST_REQUIRE(v[1 + k] >= limits.q_lower(plan.dofs[k]) - 1e-9);
-                BOOST_REQUIRE(v[1 + k] <= limits.q_upper(plan.dofs[k]) + 1e-9);
-            }
-            robot.place(joints);
-            fcl::CollisionRequestd ask(1, true);  // one contact, with its depth
-            for (const MeshRobot::Part& part : robot.parts) {
-                for (const auto& [name, object] : objects) {
-                    if (scene.allowed.allowed(part.link, name)) {
-                        continue;
-                    }
-                    fcl::CollisionResultd result;
-                    if (fcl::collide(part.object.get(), object.get(), ask, result) > 0) {
-                        if (!first.found) {
-                            first = {true, part.link + " against " + name +
-                                               " at t = " + std::to_string(v[0])};
-                        }
-                        first.depth = std::max(first.depth, result.getContact(0).penetration_depth);
-                    }
-                }
-            }
-            for (size_t a = 0; a < robot.parts.size(); a++) {
-                for (size_t b = a + 1; b < robot.parts.size(); b++) {
-                    const std::string& la = robot.parts[a].link;
-                    const std::string& lb = robot.parts[b].link;
-                    if (la == lb || srdf.disabled_collisions.allowed(la, lb) ||
-                        scene.allowed.allowed(la, lb)) {
-                        continue;
-                    }
-                    fcl::CollisionResultd result;
-                    if (!first.found &&
-                        fcl::collide(robot.parts[a].object.get(), robot.parts[b].object.get(), ask,
-                                     result) > 0) {
-                        first = {true, la + " against " + lb + " at t = " + std::to_string(v[0])};
-                    }
-                }
-            }
-            // KDL's torques on our published-parameter Panda, fingers held at 0.
-            KDL::JntArray q(dynamics_tree.getNrOfJoints()), qd(q.rows()), qdd(q.rows()),
-                tau(q.rows());
-            KDL::WrenchMap no_wrenches;
-            for (const auto& [name, segment] : dynamics_tree.getSegments()) {
-                const KDL::Joint& joint = segment.segment.getJoint();
-                if (joint.getType() != KDL::Joint::None && joints.count(joint.getName())) {
-                    q(segment.q_nr) = joints[joint.getName()];
-                    qd(segment.q_nr) = rates[joint.getName()];
-                    qdd(segment.q_nr) = accelerations[joint.getName()];
-                }
-                no_wrenches[name] = KDL::Wrench::Zero();
-            }
-            BOOST_REQUIRE(kdl_rnea.CartToJnt(q, qd, qdd, no_wrenches, tau) >= 0);
-            for (const auto& [name, segment] : dynamics_tree.getSegments()) {
-                const KDL::Joint& joint = segment.segment.getJoint();
-                if (joint.getType() != KDL::Joint::None && joints.count(joint.getName())) {
-                    const int dof = model->joint_id(joint.getName());
-                    const int column =
-                        static_cast<int>(std::find(plan.joint_order.begin(), plan.joint_order.end(),
-                                                   joint.getName()) -
-                                         plan.joint_order.begin());
-                    // The CSV's torque is ours; KDL's agrees and is within the limit.
-                    BOOST_REQUIRE(std::abs(tau(segment.q_nr) - v[1 + 3 * n + column]) < 1e-6);
-                    worst_torque =
-                        std::max(worst_torque, std::abs(tau(segment.q_nr)) / limits.torque(dof));
-                }
-            }
-            rows++;
-        }
+        const Verdict verdict = check_csv(robot, dynamics_tree, kdl_rnea, *model, limits, srdf,
+                                          scene, plan.joint_order, plan.dofs, csv);
+        const int rows = verdict.rows;
+        const Contact& first = verdict.first;
+        const double worst_torque = verdict.worst_torque;
         checked_samples += rows;
         BOOST_TEST(rows == 1000);
         BOOST_TEST(!first.found, family << ": the meshes collide: " << first.what << ", up to "
@@ -333,6 +353,68 @@ BOOST_AUTO_TEST_CASE(planned_trajectories_are_clean_on_the_meshes_and_within_kdl
     BOOST_TEST_MESSAGE(solved << " of 7 solved; " << checked_samples
                               << " samples checked on the meshes");
     BOOST_TEST(solved >= 5);  // the first problem of each family; the benchmark's rate is higher
+}
+
+/// The same verdict on a whole results folder of raptor_motion_benchmark (benchmarks/README.md):
+///   RAPTOR_MBM_RESULTS=DIR build/tests/raptor_tests
+///       --run_test=test_MotionBenchmarkCheck/every_csv_of_a_results_folder (one line)
+/// Skipped unless RAPTOR_MBM_RESULTS is set (420 plans take minutes). The limits are the
+/// program's: the benchmark URDF's position and velocity limits, Franka's accelerations, the
+/// published-parameter Panda's torques.
+BOOST_AUTO_TEST_CASE(every_csv_of_a_results_folder,
+                     *boost::unit_test::precondition([](boost::unit_test::test_unit_id) {
+                         return std::getenv("RAPTOR_MBM_RESULTS") != nullptr;
+                     })) {
+    namespace fs = std::filesystem;
+    const fs::path results = std::getenv("RAPTOR_MBM_RESULTS");
+    const std::string dynamics_urdf = std::string(RAPTOR_ROBOTS_DIR) + "/franka-panda/panda.urdf";
+    MotionPlannerFiles files;
+    files.robot = kPanda + "panda_spherized.urdf";
+    files.srdf = kPanda + "panda.srdf";
+    files.dynamics = dynamics_urdf;
+    files.acceleration_limits.resize(7);
+    files.acceleration_limits << 15, 7.5, 10, 12.5, 15, 20, 20;
+    const MotionPlannerSetup setup = make_motion_planner(files, MotionPlannerSettings());
+    const Model& model = *setup.planner->model;
+    const Srdf srdf = read_srdf(files.srdf);
+    MeshRobot robot;
+    KDL::Tree dynamics_tree;
+    BOOST_REQUIRE(kdl_parser::treeFromFile(dynamics_urdf, dynamics_tree));
+    KDL::TreeIdSolver_RNE kdl_rnea(dynamics_tree, KDL::Vector(0, 0, -9.81));
+    std::vector<fs::path> csvs;
+    for (const auto& entry : fs::recursive_directory_iterator(results)) {
+        if (entry.path().extension() == ".csv") {
+            csvs.push_back(entry.path());
+        }
+    }
+    std::sort(csvs.begin(), csvs.end());
+    BOOST_REQUIRE_MESSAGE(!csvs.empty(), "no CSV in " << results);
+    int contacts = 0;
+    double worst_torque = 0.0;
+    for (const fs::path& csv : csvs) {
+        const std::string family = csv.parent_path().filename().string();
+        const std::string id = csv.stem().string();
+        const std::string folder = kProblems + "/" + family + "/";
+        const PlanningScene scene = read_planning_scene(folder + "scene" + id + ".yaml");
+        const PlanningQuery query =
+            resolve_request(read_motion_plan_request(folder + "request" + id + ".yaml"), model,
+                            scene.robot_state, false);
+        const Verdict verdict =
+            check_csv(robot, dynamics_tree, kdl_rnea, model, setup.planner->limits, srdf, scene,
+                      query.joint_order, query.dofs, csv.string());
+        BOOST_TEST(verdict.rows >= 1000);
+        if (verdict.first.found) {
+            contacts++;
+            BOOST_TEST_MESSAGE(family << "/" << id << ": the meshes collide: " << verdict.first.what
+                                      << ", up to " << 1000 * verdict.first.depth << " mm deep");
+        }
+        worst_torque = std::max(worst_torque, verdict.worst_torque);
+    }
+    BOOST_TEST_MESSAGE(csvs.size() << " trajectories checked, " << contacts
+                                   << " with a mesh contact; largest torque " << 100 * worst_torque
+                                   << " % of a limit");
+    BOOST_TEST(contacts == 0);
+    BOOST_TEST(worst_torque <= 1.0);
 }
 
 BOOST_AUTO_TEST_SUITE_END()
