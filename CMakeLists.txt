@@ -87,7 +87,7 @@ find_file(RAPTOR_HSL_LOADER_HEADER HSLLoader.h PATHS ${IPOPT_INCLUDE_DIRS} NO_DE
 
 # One folder per component; headers are installed flat into include/RAPTOR/.
 set(RAPTOR_COMPONENTS Utils Trajectories KinematicsDynamics Constraints Costs Optimizer Visualization
-  SystemIdentification Planning)
+  SystemIdentification Planning Certification)
 
 set(RAPTOR_SOURCES)
 set(RAPTOR_HEADERS)

@@ -1,5 +1,7 @@
 #include "Optimizer.h"
 
+#include "Certify.h"
+
 #include <IpIpoptData.hpp>
 #include <algorithm>
 #include <cmath>
@@ -772,6 +774,12 @@ Ipopt::ApplicationReturnStatus Optimizer::solve(const SolverSettings& settings,
         return_to(*best);
     }
     best_round = best ? best->round : repair_rounds;
+    certification.reset();
+    certify_rounds = 0;
+    if (repair.enabled && repair.certify && traj && solution.size() > 0 &&
+        !is_setup_failure(solve_status)) {
+        certify_and_repair(*app, repair);
+    }
     final_grid_size = traj ? static_cast<int>(traj->tspan.size()) : 0;
     jacobian_memory = memory_before;
     jacobian_memory_.clear();
@@ -782,6 +790,69 @@ Ipopt::ApplicationReturnStatus Optimizer::solve(const SolverSettings& settings,
         }
     }
     return solve_status;
+}
+
+void Optimizer::certify_and_repair(Ipopt::IpoptApplication& app, const RepairSettings& repair) {
+    for (;;) {
+        auto report = std::make_shared<CertificationReport>(certify(*this, solution));
+        certification = report;
+        if (report->count(Verdict::Violated) == 0 || certify_rounds >= repair.certify_rounds ||
+            (stop_request != nullptr && stop_request->load())) {
+            return;
+        }
+        // Each violated family: its time joins the grid, its block's margin grows by 1.5 x
+        // the rigorous excess (the whole family's when known, else the found point's).
+        const Candidate before = candidate(best_round);
+        const VecX grid = traj->tspan;
+        std::vector<double> times(grid.data(), grid.data() + grid.size());
+        const double span = grid(grid.size() - 1) - grid(0);
+        repair_margins_.resize(constraints.size(), 0.0);
+        for (size_t b = 0; b < report->families.size() && b < constraints.size(); b++) {
+            const FamilyCertificate& f = report->families[b];
+            if (f.verdict != Verdict::Violated) {
+                continue;
+            }
+            const double at_point = f.worst.value.lo > f.worst.bound
+                                        ? f.worst.value.hi - f.worst.bound
+                                        : f.worst.bound - f.worst.value.lo;
+            const double excess = std::max(at_point, f.worst.margin < 0.0 ? -f.worst.margin : 0.0);
+            repair_margins_[b] += 1.5 * excess + 1e-9;
+            bool present = false;
+            for (double s : times) {
+                present = present || std::abs(s - f.worst.time) <= 1e-9 * std::max(1.0, span);
+            }
+            if (!present) {
+                times.push_back(f.worst.time);
+            }
+        }
+        std::sort(times.begin(), times.end());
+        const bool grown =
+            times.size() > static_cast<size_t>(grid.size()) &&
+            rebuild(Eigen::Map<const VecX>(times.data(), static_cast<Eigen::Index>(times.size())));
+        if (!grown && !rebuild(grid)) {
+            return;
+        }
+        initial_guess = solution;
+        repair_rounds++;
+        certify_rounds++;
+        solve_status = app.OptimizeTNLP(this);
+        iterations_all_rounds += iterations;
+        solve_time_all_rounds += solve_time;
+        if (is_setup_failure(solve_status) || solution.size() == 0) {
+            return_to(before);
+            return;
+        }
+        fine_grid = verify_on_fine_grid(solution, repair);
+        const bool kept = (solve_status == Ipopt::Solve_Succeeded ||
+                           solve_status == Ipopt::Solved_To_Acceptable_Level) &&
+                          (!fine_grid.checked || fine_grid.ok);
+        if (!kept) {
+            return_to(before);
+            certification = report;
+            return;
+        }
+        best_round = repair_rounds;
+    }
 }
 
 std::string Optimizer::unverified_summary() const {

@@ -27,7 +27,16 @@ struct RepairSettings {
     /// instances: blocks that cannot be rebuilt on the fine grid, or a problem that cannot be
     /// (the Python module turns it off and raises a RuntimeWarning instead).
     bool warn_unverified = true;
+    /// After the fine-grid repair, certify the returned solution for every t (Certification/
+    /// README.md) and, where a family is violated, add the violation's time to the grid and
+    /// tighten that block's margin by 1.5 x its rigorous excess, then re-solve: at most
+    /// certify_rounds times, keeping a re-solve only when Ipopt succeeds and the fine grid stays
+    /// clean. The last report is in Optimizer::certification.
+    bool certify = false;
+    int certify_rounds = 3;
 };
+
+struct CertificationReport;
 
 /// What the fine-grid verification found (Optimizer::fine_grid after solve()).
 struct FineGridVerdict {
@@ -184,6 +193,11 @@ class Optimizer : public Ipopt::TNLP {
     int iterations_all_rounds = 0;     // Ipopt iterations summed over the solve and re-solves
     double solve_time_all_rounds = 0;  // seconds, the same
     FineGridVerdict fine_grid;
+    /// After solve() with RepairSettings::certify: the returned solution's certification for
+    /// every t (Certify.h); null otherwise.
+    std::shared_ptr<const CertificationReport> certification;
+    /// Re-solves made for certification (included in repair_rounds).
+    int certify_rounds = 0;
 
     /// eval_jac_g keeps the Jacobians of this many recent points and serves a point it has seen
     /// from them (0, the default: it does not; memory grows in the callback while it fills).
@@ -211,6 +225,8 @@ class Optimizer : public Ipopt::TNLP {
     Candidate candidate(int round) const;
     /// Back to a candidate of an earlier round: its grid, margins, solution and figures.
     void return_to(const Candidate& c);
+    /// RepairSettings::certify: certify the solution, re-solve where a family is violated.
+    void certify_and_repair(Ipopt::IpoptApplication& app, const RepairSettings& repair);
     /// Empties the lists (kept in previous_*) and calls build_on_grid; restores them when it
     /// refuses. Applies the repair margins to the new blocks. for_check: the fine-grid check,
     /// which needs no costs (the default build_on_grid leaves them out then).

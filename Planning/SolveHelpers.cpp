@@ -1,5 +1,7 @@
 #include "SolveHelpers.h"
 
+#include "Certify.h"
+
 #include <cmath>
 #include <filesystem>
 #include <iostream>
@@ -135,6 +137,19 @@ bool fine_grid_ok(const FineGridReport& report) {
     std::cout << "fine grid: "
               << (ok ? "inside all limits and clear of every obstacle" : "VIOLATED") << "\n";
     return ok;
+}
+
+void print_certification(const Optimizer& problem) {
+    if (problem.certification) {
+        std::cout << problem.certification->summary() << "\n";
+        if (problem.certify_rounds > 0) {
+            std::cout << "  (after " << problem.certify_rounds << " re-solve"
+                      << (problem.certify_rounds == 1 ? "" : "s")
+                      << " for certification: violated families' times added, margins tightened)\n";
+        }
+        return;
+    }
+    std::cout << certify(problem, problem.solution).summary() << "\n";
 }
 
 }  // namespace RAPTOR

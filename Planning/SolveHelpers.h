@@ -42,6 +42,10 @@ bool write_solution_files(const std::string& folder, const std::string& name,
 /// line when something was left unverified between the instances (Optimizer::unverified_summary).
 void print_solve_summary(const Optimizer& problem, Ipopt::ApplicationReturnStatus status);
 
+/// The solution's certification for every t (Certification/README.md): the report solve()
+/// made (RepairSettings::certify), with its re-solves, or one made now.
+void print_certification(const Optimizer& problem);
+
 /// Prints and returns the smallest sphere clearance of a motion z (negative: it collides).
 double print_clearance(CollisionAvoidance& collision, const VecX& z, const std::string& what);
 

@@ -33,17 +33,22 @@ else()
 endif()
 
 if(RAPTOR_BUILD_EXAMPLES)
+  # A program over every example problem (KinovaProblems.h, PlannerProblems.h).
+  function(raptor_example_benchmark name source)
+    add_executable(${name} ${source})
+    target_link_libraries(${name} PRIVATE kinova_trajectory_problem ${ARGN})
+    target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+      ${PROJECT_SOURCE_DIR}/Examples/Kinova/CollisionAvoidanceInverseKinematics
+      ${PROJECT_SOURCE_DIR}/Examples/Kinova/MinimumTorqueTrajectory)
+    target_compile_definitions(${name} PRIVATE RAPTOR_ROBOTS_DIR="${RAPTOR_ROBOTS_DIR}"
+      RAPTOR_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/Examples")
+    target_compile_options(${name} PRIVATE -Wall -Wextra)
+  endfunction()
   # MUMPS against RAPTOR's KKT solver on every example problem (dmumps_c.h: libmumps-seq-dev,
   # which coinor-libipopt-dev brings).
-  add_executable(raptor_solver_comparison SolverComparison.cpp)
-  target_link_libraries(raptor_solver_comparison PRIVATE kinova_trajectory_problem
-    ${CMAKE_DL_LIBS})
-  target_include_directories(raptor_solver_comparison PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
-    ${PROJECT_SOURCE_DIR}/Examples/Kinova/CollisionAvoidanceInverseKinematics
-    ${PROJECT_SOURCE_DIR}/Examples/Kinova/MinimumTorqueTrajectory)
-  target_compile_definitions(raptor_solver_comparison PRIVATE RAPTOR_ROBOTS_DIR="${RAPTOR_ROBOTS_DIR}"
-    RAPTOR_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/Examples")
-  target_compile_options(raptor_solver_comparison PRIVATE -Wall -Wextra)
+  raptor_example_benchmark(raptor_solver_comparison SolverComparison.cpp ${CMAKE_DL_LIBS})
+  # Certification for every t against the solve and the 1000-sample check, per example.
+  raptor_example_benchmark(raptor_certification_cost CertificationCost.cpp)
 endif()
 
 if(RAPTOR_BUILD_EXAMPLES)

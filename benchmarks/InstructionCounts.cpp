@@ -42,6 +42,23 @@ int main(int argc, char** argv) {
             solver.compute(q[it % pool], v[it % pool], a[it % pool]);
             sink += solver.tau(0);
         }
+    } else if (algorithm == "interval_rnea" || algorithm == "interval_rnea_point") {
+        // Certification's interval RNEA on boxes 1e-3 wide (interval_rnea_point: of width 0),
+        // to set against "rnea" (Certification/README.md).
+        IntervalRnea solver(model);
+        const double width = algorithm == "interval_rnea" ? 1e-3 : 0.0;
+        std::vector<std::vector<Interval>> qi(pool), vi(pool), ai(pool);
+        for (int k = 0; k < pool; k++) {
+            for (int j = 0; j < n; j++) {
+                qi[k].emplace_back(q[k](j), q[k](j) + width);
+                vi[k].emplace_back(v[k](j), v[k](j) + width);
+                ai[k].emplace_back(a[k](j), a[k](j) + width);
+            }
+        }
+        for (int it = 0; it < iterations; it++) {
+            solver.compute(qi[it % pool], vi[it % pool], ai[it % pool]);
+            sink += solver.tau[0].hi;
+        }
     } else if (algorithm == "rnea_derivatives") {
         RneaDerivatives solver(model);
         for (int it = 0; it < iterations; it++) {

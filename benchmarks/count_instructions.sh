@@ -20,7 +20,7 @@ count() {
   echo "$out"
 }
 printf "%-40s %14s\n" "algorithm" "instructions/call"
-for algorithm in rnea rnea_derivatives rnea_weighted_hessian rnea_second_order_tensors frame_jacobian frame_hessian; do
+for algorithm in rnea interval_rnea interval_rnea_point rnea_derivatives rnea_weighted_hessian rnea_second_order_tensors frame_jacobian frame_hessian; do
   i1=$(count "$algorithm" "$ITER1")
   i2=$(count "$algorithm" "$ITER2")
   printf "%-40s %14d\n" "$algorithm" $(( (i2 - i1) / (ITER2 - ITER1) ))

@@ -13,6 +13,7 @@ endif()
 target_compile_options(_raptor PRIVATE -Wall -Wextra)
 set_target_properties(_raptor PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${RAPTOR_PYTHON_PACKAGE_DIR})
 configure_file(raptor/__init__.py ${RAPTOR_PYTHON_PACKAGE_DIR}/__init__.py COPYONLY)
+configure_file(raptor/batch.py ${RAPTOR_PYTHON_PACKAGE_DIR}/batch.py COPYONLY)
 configure_file(${PROJECT_SOURCE_DIR}/LICENSE ${RAPTOR_PYTHON_PACKAGE_DIR}/LICENSE COPYONLY)
 
 # cmake --install: <prefix>/lib/python3.X/site-packages/raptor (README: the PYTHONPATH line).
@@ -29,7 +30,7 @@ file(WRITE ${RAPTOR_PYTHON_PACKAGE_DIR}/_paths.py
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/install/_paths.py
   "${RAPTOR_PATHS_HEADER}ROBOTS_DIR = os.path.normpath(os.path.join(os.path.dirname(__file__), \"${RAPTOR_PYTHON_TO_ROBOTS}\"))\nVERSION = \"${PROJECT_VERSION}\"\nLICENSE = \"${RAPTOR_LICENSE}\"\n")
 install(TARGETS _raptor LIBRARY DESTINATION ${RAPTOR_PYTHON_INSTALL_DIR}/raptor)
-install(FILES raptor/__init__.py ${CMAKE_CURRENT_BINARY_DIR}/install/_paths.py ${PROJECT_SOURCE_DIR}/LICENSE
+install(FILES raptor/__init__.py raptor/batch.py ${CMAKE_CURRENT_BINARY_DIR}/install/_paths.py ${PROJECT_SOURCE_DIR}/LICENSE
   DESTINATION ${RAPTOR_PYTHON_INSTALL_DIR}/raptor)
 
 if(RAPTOR_BUILD_TESTS)

@@ -131,6 +131,11 @@ raptor_add_test(KinovaData)
 raptor_add_test(Regrid)
 raptor_add_test(CollisionGeometry)
 raptor_add_test(MeshCover)
+# Certification for every t (Certification/): intervals and polynomial pieces, the limits, a
+# whole problem.
+foreach(certification_test PolynomialPieces CertifyLimits CertifyCollisions CertifyTorques Certify)
+  raptor_add_test(${certification_test})
+endforeach()
 raptor_add_test(SignedDistance)
 
 # MotionBenchMaker (benchmarks/data/motionbenchmaker): the problems extracted once into the build
@@ -256,6 +261,12 @@ add_test(NAME benchmark_smoke_instruction_counts COMMAND raptor_instruction_coun
 add_test(NAME benchmark_smoke_instruction_counts_trajectory COMMAND raptor_instruction_counts
   inverse_dynamics_weighted_hessian_n16 1)
 add_test(NAME benchmark_smoke_reference_scene COMMAND raptor_reference_scene 1)
+if(TARGET raptor_certification_cost)
+  add_test(NAME benchmark_smoke_certification_cost COMMAND raptor_certification_cost --repeats 1
+    --problems armour)
+  set_tests_properties(benchmark_smoke_certification_cost PROPERTIES
+    PASS_REGULAR_EXPRESSION "armour .* 4 certified, 0 violated, 0 undecided")
+endif()
 if(TARGET raptor_solver_comparison)
   add_test(NAME benchmark_smoke_solver_comparison COMMAND raptor_solver_comparison --repeats 1
     --problems reference_scene,minimum_torque)

@@ -30,12 +30,16 @@ namespace {
 const std::string kPanda = std::string(RAPTOR_MBM_DIR) + "/panda/";
 const std::string kProblems = RAPTOR_MBM_PROBLEMS;
 
-std::shared_ptr<const Model> spherized_panda() {
+/// A MotionBenchMaker Panda file (its massless frame links need the lenient inertia check).
+Model benchmark_panda(const std::string& file) {
     ModelOptions options;
     options.accept_inconsistent_inertia = true;
     options.print_warnings = false;
-    return std::make_shared<const Model>(
-        Model::from_urdf(kPanda + "panda_spherized.urdf", options));
+    return Model::from_urdf(kPanda + file, options);
+}
+
+std::shared_ptr<const Model> spherized_panda() {
+    return std::make_shared<const Model>(benchmark_panda("panda_spherized.urdf"));
 }
 
 std::vector<CollisionSphere> panda_spheres(const Model& model) {
@@ -133,10 +137,7 @@ BOOST_AUTO_TEST_CASE(mesh_checks_bound_the_meshes_clearance) {
     // face, placed by our kinematics) and, where it measured a mesh, within 3 mm of it.
     auto model = spherized_panda();
     const std::vector<CollisionSphere> spheres = panda_spheres(*model);
-    ModelOptions options;
-    options.accept_inconsistent_inertia = true;
-    options.print_warnings = false;
-    const Model mesh_model = Model::from_urdf(kPanda + "panda.urdf", options);
+    const Model mesh_model = benchmark_panda("panda.urdf");
     auto samples = std::make_shared<const MeshSamples>(mesh_samples(spheres, mesh_model));
     BOOST_TEST(samples->covering_radius <= 0.002 / std::sqrt(3.0) * 1.001);
     BOOST_TEST(!samples->report.empty());  // the published spheres leave parts out
@@ -208,10 +209,7 @@ BOOST_AUTO_TEST_CASE(mesh_self_checks_bound_the_meshes_distance) {
     // 1.2 mm of every point of it, and their exact distance to link5's mesh).
     auto model = spherized_panda();
     const std::vector<CollisionSphere> spheres = panda_spheres(*model);
-    ModelOptions options;
-    options.accept_inconsistent_inertia = true;
-    options.print_warnings = false;
-    const Model mesh_model = Model::from_urdf(kPanda + "panda.urdf", options);
+    const Model mesh_model = benchmark_panda("panda.urdf");
     CollisionSettings settings;
     settings.self_collision = true;
     settings.skip_adjacent_bodies = false;

@@ -13,6 +13,13 @@
 namespace RAPTOR {
 namespace test {
 
+/// Ipopt's settings for the tests' solves: the library's, printing nothing.
+inline SolverSettings quiet() {
+    SolverSettings settings;
+    settings.quiet = true;
+    return settings;
+}
+
 using Index = Ipopt::Index;
 
 /// Dense Jacobian and Lagrangian Hessian assembled through the TNLP interface, against central

@@ -10,6 +10,7 @@
 #include "KinovaCollisionSpheres.h"
 #include "KinovaConstants.h"
 #include "KinovaTrajectoryOptimizer.h"
+#include "OptimizerChecks.h"
 #include "TrajectoryReport.h"
 
 #include <limits>
@@ -21,12 +22,6 @@ BOOST_AUTO_TEST_SUITE(test_Repair)
 using namespace RAPTOR;
 
 namespace {
-
-SolverSettings quiet() {
-    SolverSettings settings;
-    settings.quiet = true;
-    return settings;
-}
 
 Kinova::TrajectoryTask polynomial_task(int N) {
     Kinova::TrajectoryTask task = Kinova::TrajectoryTask::default_scene();
@@ -137,7 +132,7 @@ BOOST_AUTO_TEST_CASE(a_collision_between_instances_is_repaired) {
         problem->set_parameters(test::kinova(), polynomial_task(8));
         RepairSettings repair;
         repair.enabled = repair_on;
-        const auto status = problem->solve(quiet(), repair);
+        const auto status = problem->solve(test::quiet(), repair);
         BOOST_TEST(status == Ipopt::Solve_Succeeded);
         const FineGridReport report = independent_check(*problem);
         BOOST_TEST_MESSAGE("N = 8, repair " << repair_on << ": clearance " << report.min_clearance
@@ -169,7 +164,7 @@ BOOST_AUTO_TEST_CASE(a_collision_between_instances_is_repaired) {
 BOOST_AUTO_TEST_CASE(a_velocity_excess_between_instances_is_repaired) {
     Ipopt::SmartPtr<Kinova::TrajectoryOptimizer> problem = new Kinova::TrajectoryOptimizer();
     problem->set_parameters(test::kinova(), polynomial_task(32));
-    BOOST_TEST(problem->solve(quiet()) == Ipopt::Solve_Succeeded);
+    BOOST_TEST(problem->solve(test::quiet()) == Ipopt::Solve_Succeeded);
     const FineGridReport report = independent_check(*problem);
     BOOST_TEST_MESSAGE("N = 32: velocity margin " << report.velocity_margin << ", rounds "
                                                   << problem->repair_rounds);
@@ -191,7 +186,7 @@ BOOST_AUTO_TEST_CASE(where_the_grid_cannot_grow_the_bounds_are_tightened) {
     task.tspan = VecX::LinSpaced(16, 0.0, task.T);
     problem->first_grid = task.tspan;
     problem->set_parameters(test::kinova(), task);
-    BOOST_TEST(problem->solve(quiet()) == Ipopt::Solve_Succeeded);
+    BOOST_TEST(problem->solve(test::quiet()) == Ipopt::Solve_Succeeded);
     BOOST_TEST_MESSAGE("uniform grids only: rounds " << problem->repair_rounds << ", worst "
                                                      << problem->fine_grid.worst);
     BOOST_TEST(problem->repair_rounds >= 1);
@@ -207,7 +202,7 @@ BOOST_AUTO_TEST_CASE(where_the_grid_cannot_grow_the_bounds_are_tightened) {
 
 BOOST_AUTO_TEST_CASE(a_problem_without_build_on_grid_is_verified_by_the_library) {
     Ipopt::SmartPtr<NoGrid> problem = new NoGrid();
-    BOOST_TEST(problem->solve(quiet()) == Ipopt::Solve_Succeeded);
+    BOOST_TEST(problem->solve(test::quiet()) == Ipopt::Solve_Succeeded);
     BOOST_TEST(problem->fine_grid.checked, problem->fine_grid.not_checked);
     BOOST_TEST(problem->fine_grid.ok);
     BOOST_TEST(problem->fine_grid.samples == 1000);
@@ -223,8 +218,8 @@ BOOST_AUTO_TEST_CASE(the_library_rebuild_repairs_as_the_problems_own_builder_doe
     own->set_parameters(test::kinova(), polynomial_task(8));
     Ipopt::SmartPtr<LibraryRebuild> library = new LibraryRebuild();
     library->set_parameters(test::kinova(), polynomial_task(8));
-    BOOST_TEST(own->solve(quiet()) == Ipopt::Solve_Succeeded);
-    BOOST_TEST(library->solve(quiet()) == Ipopt::Solve_Succeeded);
+    BOOST_TEST(own->solve(test::quiet()) == Ipopt::Solve_Succeeded);
+    BOOST_TEST(library->solve(test::quiet()) == Ipopt::Solve_Succeeded);
     BOOST_TEST(library->repair_rounds >= 1);
     BOOST_TEST(library->repair_rounds == own->repair_rounds);
     BOOST_TEST(library->final_grid_size == own->final_grid_size);
@@ -238,7 +233,7 @@ BOOST_AUTO_TEST_CASE(the_library_rebuild_repairs_as_the_problems_own_builder_doe
     unrepaired->set_parameters(test::kinova(), polynomial_task(8));
     RepairSettings off;
     off.enabled = false;
-    BOOST_TEST(unrepaired->solve(quiet(), off) == Ipopt::Solve_Succeeded);
+    BOOST_TEST(unrepaired->solve(test::quiet(), off) == Ipopt::Solve_Succeeded);
     const std::shared_ptr<Constraints> collision = unrepaired->constraints[3];
     const FineGridVerdict verdict =
         unrepaired->verify_on_fine_grid(unrepaired->solution, RepairSettings());
@@ -257,7 +252,7 @@ BOOST_AUTO_TEST_CASE(a_user_block_without_on_grid_is_named_and_the_rest_is_verif
     problem->set_parameters(test::kinova(), polynomial_task(8));
     auto user = std::make_shared<FirstCoefficientAbove>(problem->traj->varLength, -10.0);
     problem->add_constraint(user);
-    BOOST_TEST(problem->solve(quiet()) == Ipopt::Solve_Succeeded);
+    BOOST_TEST(problem->solve(test::quiet()) == Ipopt::Solve_Succeeded);
     BOOST_TEST(problem->fine_grid.checked);
     BOOST_TEST(problem->fine_grid.ok);
     BOOST_TEST(problem->repair_rounds >= 1);
@@ -278,8 +273,8 @@ BOOST_AUTO_TEST_CASE(a_repair_never_returns_something_worse_than_it_started_with
     first->set_parameters(test::kinova(), polynomial_task(8));
     RepairSettings off;
     off.enabled = false;
-    BOOST_TEST(first->solve(quiet(), off) == Ipopt::Solve_Succeeded);
-    SolverSettings settings = quiet();
+    BOOST_TEST(first->solve(test::quiet(), off) == Ipopt::Solve_Succeeded);
+    SolverSettings settings = test::quiet();
     settings.integer_options["max_iter"] = 200;
     const auto status = problem->solve(settings);
     BOOST_TEST_MESSAGE("rounds " << problem->repair_rounds << ", best " << problem->best_round);
@@ -302,7 +297,7 @@ BOOST_AUTO_TEST_CASE(a_repair_never_returns_something_worse_than_it_started_with
 
 BOOST_AUTO_TEST_CASE(solve_needs_a_problem_held_by_a_smart_pointer) {
     NoGrid on_the_stack;
-    BOOST_CHECK_THROW(on_the_stack.solve(quiet()), RaptorError);
+    BOOST_CHECK_THROW(on_the_stack.solve(test::quiet()), RaptorError);
 }
 
 BOOST_AUTO_TEST_CASE(repair_margins_tighten_only_rows_with_an_instance) {

@@ -90,6 +90,7 @@ int main(int argc, char** argv) {
         options.solver.derivative_test = derivative_test;
         // Solve, verify on a 1000-sample grid and repair (--no-repair: off).
         options.repair.enabled = options.repair.enabled && !derivative_test;
+        options.repair.certify = true;  // and certify it for every t (Certification/README.md)
         const Ipopt::ApplicationReturnStatus status = planner::solve_planner(*problem, options);
         if (report_setup_failure(status)) {
             return 1;
@@ -108,6 +109,7 @@ int main(int argc, char** argv) {
             print_active_rows(*problem);
         }
         problem->print_fine_grid_verdict();
+        print_certification(*problem);  // for every t, not only at the samples
         const bool fine_grid_ok = write_solution_files(
             output.empty() ? t.output : output, "trajectory", t.model,
             problem->make_trajectory(1000, Uniform), problem->solution,

@@ -83,4 +83,14 @@
 #include "Trajectories.h"
 #include "TrajectoryGroup.h"
 
+#include "Certify.h"
+#include "CertifyCollisions.h"
+#include "CertifyLimits.h"
+#include "CertifyTorques.h"
+#include "Interval.h"
+#include "IntervalKinematics.h"
+#include "IntervalRnea.h"
+#include "PolynomialPieces.h"
+#include "TimeSubdivision.h"
+
 #endif

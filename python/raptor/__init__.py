@@ -171,20 +171,32 @@ class Problem:
     def num_constraints(self):
         return self._problem.num_constraints
 
-    def solve(self, ipopt_options=None, quiet=True, repair=True, repair_rounds=4, samples=1000):
+    def solve(self, ipopt_options=None, quiet=True, repair=True, repair_rounds=4, samples=1000,
+              certify=False):
         """Solves with Ipopt (RAPTOR's settings; ipopt_options: any Ipopt option by name, and
         linear_solver 'raptor' or 'mumps'); returns a result with solution, status, success,
         objective, iterations, solve_time, max_violation (and its block and row), feasible,
         blocks (per-block worst violation), fine_grid (the verification's verdict) and more.
-        The GIL is released while Ipopt runs."""
+        The GIL is released while Ipopt runs. certify=True: the repaired solution is then
+        certified for every t and re-solved where a family is violated (RepairSettings::certify;
+        result.certification is its report, as certify() returns, and result.certify_rounds
+        the re-solves it took)."""
         result = self._problem.solve(dict(ipopt_options or {}), quiet, repair, repair_rounds,
-                                     samples)
+                                     samples, certify)
         _warn_unverified(result)
         return result
 
     def verify_on_fine_grid(self, z, samples=1000):
         """Every block evaluated at z on `samples` uniform instants (needs build)."""
         return self._problem.verify_on_fine_grid(z, samples)
+
+    def certify(self, z, max_depth=40, max_subintervals=100000, extremum_tolerance=1e-9):
+        """Certifies z for every t in [0, T] (Certification/README.md): per block and family a
+        verdict 'certified' (with a rigorous margin), 'violated' (time, value, bound) or
+        'undecided' (the interval, or the reason: no interval method for that block yet).
+        Returns a namespace: certified, summary, duration, subintervals, seconds, families."""
+        return self._problem.certify(np.asarray(z, dtype=float), max_depth, max_subintervals,
+                                     extremum_tolerance)
 
 
 def _warn_unverified(result):

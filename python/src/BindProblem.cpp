@@ -1,5 +1,6 @@
 // raptor._Problem (an Optimizer composed from Python), the solve result, and the URDF planner.
 #include "BindBlocks.h"
+#include "Certify.h"
 #include "Planner.h"
 
 namespace RAPTOR {
@@ -159,6 +160,44 @@ Ipopt::ApplicationReturnStatus run_solve(Optimizer& p, const SolverSettings& set
     return without_gil([&] { return p.solve(settings, repair); });
 }
 
+/// certify()'s report as a namespace: certified, summary, duration, subintervals, seconds and
+/// families (dicts: block, family, verdict, margin, margin_attained, joint, joint_name, time,
+/// value, bound, undecided_from, undecided_to, reason, subintervals, description).
+py::object certification(const CertificationReport& report) {
+    py::list families;
+    for (const FamilyCertificate& f : report.families) {
+        py::dict d;
+        d["block"] = f.block;
+        d["family"] = f.family;
+        d["verdict"] = to_string(f.verdict);
+        d["reason"] = f.reason;
+        d["subintervals"] = f.subintervals;
+        d["description"] = f.describe();
+        const bool has_joint = f.reason.empty() && !f.joints.empty();
+        d["joint"] = has_joint ? py::cast(f.worst.joint) : py::none();
+        d["joint_name"] = has_joint ? py::cast(f.joint_name) : py::none();
+        d["margin"] = has_joint ? py::cast(f.worst.margin) : py::none();
+        d["margin_attained"] = has_joint ? py::cast(f.worst.margin_attained) : py::none();
+        const bool violated = f.verdict == Verdict::Violated;
+        d["time"] = violated ? py::cast(f.worst.time) : py::none();
+        d["value"] =
+            violated ? py::cast(std::make_pair(f.worst.value.lo, f.worst.value.hi)) : py::none();
+        d["bound"] = violated ? py::cast(f.worst.bound) : py::none();
+        const bool undecided = f.verdict == Verdict::Undecided && has_joint;
+        d["undecided_from"] = undecided ? py::cast(f.worst.from) : py::none();
+        d["undecided_to"] = undecided ? py::cast(f.worst.to) : py::none();
+        families.append(d);
+    }
+    py::dict out;
+    out["certified"] = report.certified();
+    out["summary"] = report.summary();
+    out["duration"] = report.duration;
+    out["subintervals"] = report.subintervals;
+    out["seconds"] = report.seconds;
+    out["families"] = families;
+    return name_space(out);
+}
+
 /// A holder that keeps the Optimizer alive the way Ipopt counts references.
 struct ProblemHandle {
     Ipopt::SmartPtr<PythonProblem> p = new PythonProblem();
@@ -243,17 +282,37 @@ void bind_problem(py::module_& m) {
                                [](ProblemHandle& h) { return h.p->num_constraints(); })
         .def("solve",
              [](ProblemHandle& h, const py::dict& ipopt_options, bool quiet, bool repair,
-                int repair_rounds, int samples) {
+                int repair_rounds, int samples, bool certify) {
                  if (!h.p->traj) {
                      throw RaptorError("Problem.solve: no trajectory (set_trajectory first)");
                  }
-                 const auto status = run_solve(*h.p, solver_settings(ipopt_options, quiet),
-                                               repair_settings(repair, repair_rounds, samples));
-                 return solve_result(*h.p, status);
+                 RepairSettings settings = repair_settings(repair, repair_rounds, samples);
+                 settings.certify = certify;
+                 const auto status =
+                     run_solve(*h.p, solver_settings(ipopt_options, quiet), settings);
+                 py::object result = solve_result(*h.p, status);
+                 result.attr("certification") =
+                     h.p->certification ? certification(*h.p->certification) : py::none();
+                 result.attr("certify_rounds") = h.p->certify_rounds;
+                 return result;
              })
-        .def("verify_on_fine_grid", [](ProblemHandle& h, const VecX& z, int samples) {
-            const RepairSettings r = repair_settings(true, 0, samples);
-            return verdict(without_gil([&] { return h.p->verify_on_fine_grid(z, r); }));
+        .def("verify_on_fine_grid",
+             [](ProblemHandle& h, const VecX& z, int samples) {
+                 const RepairSettings r = repair_settings(true, 0, samples);
+                 return verdict(without_gil([&] { return h.p->verify_on_fine_grid(z, r); }));
+             })
+        .def("certify", [](ProblemHandle& h, const VecX& z, int max_depth, int max_subintervals,
+                           double extremum_tolerance) {
+            if (!h.p->traj) {
+                throw RaptorError("Problem.certify: no trajectory (set_trajectory first)");
+            }
+            CertifySettings settings;
+            settings.max_depth = max_depth;
+            settings.max_subintervals = max_subintervals;
+            settings.extremum_tolerance = extremum_tolerance;
+            const CertificationReport report =
+                without_gil([&] { return certify(*h.p, z, settings); });
+            return certification(report);
         });
 
     m.def(

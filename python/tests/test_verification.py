@@ -173,3 +173,55 @@ def test_a_python_constraint_with_on_grid_is_verified_and_repaired(gen3):
     assert result.repair_rounds >= 1
     assert 1000 in calls and len(calls) >= 2  # the fine check and at least one refined grid
     assert speed_on_fine_grid(traj, result.solution, 0) <= limit + 1e-6
+
+
+def test_certify_finds_what_the_instances_miss_and_proves_the_rest(gen3):
+    # The 16-instance optimum (repair off) exceeds the velocity limit between its instances:
+    # certification names a time where it certainly does; its clearance and torques are proven
+    # for every t; the end conditions (rows at fixed instants) have no interval method and say so.
+    problem, traj = flagship(gen3)
+    first = problem.solve(repair=False)
+    report = problem.certify(first.solution)
+    families = {f["block"]: f for f in report.families}
+    velocity = families["VelocityLimits"]
+    assert velocity["verdict"] == "violated" and velocity["value"][0] > velocity["bound"]
+    _, q_d, _ = traj.at(first.solution, velocity["time"])
+    assert q_d[velocity["joint"]] > velocity["bound"]
+    assert families["CollisionAvoidance"]["verdict"] == "certified"  # clear for every t
+    assert families["CollisionAvoidance"]["margin"] > 0.0
+    assert families["TorqueLimits"]["verdict"] == "certified"  # interval RNEA, every t
+    assert 0.0 < families["TorqueLimits"]["margin"] <= families["TorqueLimits"]["margin_attained"]
+    assert "no interval method" in families["TrajectoryInitialConstraints"]["reason"]
+    assert not report.certified and "VelocityLimits velocity: violated at t = " in report.summary
+    # With limits 5 % wider the same trajectory is certified for every t, and the rigorous
+    # margin sits just below the one 1000 samples show.
+    wider = raptor.Problem()
+    wider.set_trajectory(traj)
+    limit = 1.05 * gen3.velocity_limits
+    wider.add_constraint(raptor.VelocityLimits(traj, -limit, limit))
+    proven = wider.certify(first.solution)
+    assert proven.certified and proven.summary.startswith("certified: every family")
+    fine = traj.on_grid(np.linspace(0.0, traj.T, 1000))
+    fine.compute(first.solution, False)
+    sampled = np.min(limit - np.abs(fine.q_d))
+    margin = proven.families[0]["margin"]
+    assert 0.0 < margin <= sampled and sampled - margin < 1e-3
+
+
+def test_solve_with_certify_returns_a_certified_trajectory(gen3):
+    # The repaired optimum sits on a velocity limit and Ipopt's tolerance leaves it 5e-7 over
+    # (the 1000-sample check allows 1e-6): certification says violated. solve(certify=True)
+    # adds that time, tightens the margin by the excess and re-solves: certified.
+    problem, _ = flagship(gen3)
+    plain = problem.solve()
+    velocity = {f["block"]: f for f in problem.certify(plain.solution).families}["VelocityLimits"]
+    assert plain.fine_grid.ok and velocity["verdict"] == "violated"
+    assert velocity["value"][0] - velocity["bound"] < 1e-5
+    problem, _ = flagship(gen3)
+    result = problem.solve(certify=True)
+    assert result.success and result.fine_grid.ok and result.certify_rounds >= 1
+    families = {f["block"]: f for f in result.certification.families}
+    assert families["VelocityLimits"]["verdict"] == "certified"
+    assert families["CollisionAvoidance"]["verdict"] == "certified"
+    assert families["TorqueLimits"]["verdict"] == "certified"
+    assert abs(result.objective - plain.objective) < 1e-3 * abs(plain.objective)

@@ -7,7 +7,8 @@
 //
 // Prints the scene, shows that the straight joint-space motion collides, solves with Ipopt
 // (exact sparse Jacobian and Hessian, RAPTOR's KKT solver), prints the solve summary and the
-// constraint table, checks the solution on a 1000-sample grid, and writes trajectory.csv (t, q,
+// constraint table, checks the solution on a 1000-sample grid, certifies what it can for every t
+// (Certification/README.md), and writes trajectory.csv (t, q,
 // q_d, q_dd, tau) and, when gnuplot is installed, trajectory.png into the output folder.
 #include <IpIpoptApplication.hpp>
 #include <filesystem>
@@ -89,6 +90,7 @@ int main(int argc, char** argv) {
         settings.derivative_test_perturbation = 1e-7;
         // Solve, verify on a 1000-sample grid and repair (RepairSettings; --no-repair: off).
         repair.enabled = repair.enabled && !derivative_test;
+        repair.certify = true;  // and certify it for every t (Certification/README.md)
         const Ipopt::ApplicationReturnStatus status = problem->solve(settings, repair);
         if (report_setup_failure(status)) {
             return 1;
@@ -101,6 +103,7 @@ int main(int argc, char** argv) {
         std::cout << "solution z = " << problem->solution.transpose() << "\n\n";
         problem->summarize_constraints();
         problem->print_fine_grid_verdict();
+        print_certification(*problem);  // for every t, not only at the samples
         if (timing) {
             std::cout << "\n";
             problem->print_timing_table();

@@ -110,6 +110,7 @@ int main(int argc, char** argv) {
         settings.derivative_test = derivative_test;
         settings.derivative_test_perturbation = 1e-7;
         repair.enabled = repair.enabled && !derivative_test;
+        repair.certify = true;  // and certify it for every t (Certification/README.md)
         const Ipopt::ApplicationReturnStatus status = problem->solve(settings, repair);
         if (report_setup_failure(status)) {
             return 1;
@@ -125,6 +126,7 @@ int main(int argc, char** argv) {
         std::cout << "\nactive limits (the rows that set T):\n";
         print_active_rows(*problem);
         problem->print_fine_grid_verdict();
+        print_certification(*problem);  // for every t, not only at the samples
         if (timing) {
             std::cout << "\n";
             problem->print_timing_table();

@@ -71,6 +71,7 @@ int main(int argc, char** argv) {
         settings.derivative_test = derivative_test;
         // Solve, verify on a 1000-sample grid and repair (RepairSettings; --no-repair: off).
         repair.enabled = repair.enabled && !derivative_test;
+        repair.certify = true;  // and certify it for every t (Certification/README.md)
         const Ipopt::ApplicationReturnStatus status = problem->solve(settings, repair);
         if (report_setup_failure(status)) {
             return 1;
@@ -88,6 +89,7 @@ int main(int argc, char** argv) {
                   << "% below the straight-line motion\n";
         problem->summarize_constraints();
         problem->print_fine_grid_verdict();
+        print_certification(*problem);  // for every t, not only at the samples
 
         FineGridLimits limits;
         limits.q_lower = Eigen::Map<const VecX>(Kinova::JOINT_LIMITS_LOWER, 7);
