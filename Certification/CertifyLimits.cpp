@@ -129,6 +129,7 @@ JointCertificate certify_bounds(const std::vector<BernsteinPiece>& pieces, doubl
                 undecided = true;
                 c.from = piece.start.lo;
                 c.to = end_time(piece).hi;
+                c.shortfall = std::max({0.0, sub_up(h.hi, upper), sub_up(lower, h.lo)});
             }
             continue;
         }

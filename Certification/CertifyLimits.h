@@ -48,8 +48,10 @@ struct JointCertificate {
     double time = 0.0;
     Interval value;
     double bound = 0.0;
-    /// Undecided: the first time interval that stayed undecided.
+    /// Undecided: the first time interval that stayed undecided, and by how much the enclosure
+    /// there may break the bound (>= 0; what a repair tightens by).
     double from = 0.0, to = 0.0;
+    double shortfall = 0.0;
     /// Rigorous: x stays at least margin inside both bounds for every t (certified: >= 0).
     double margin = 0.0;
     /// The same distance at attained values: the true margin lies in [margin, margin_attained].

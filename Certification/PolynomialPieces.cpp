@@ -3,14 +3,26 @@
 #include "ArmourBezierCurves.h"
 #include "BSplineCurves.h"
 #include "BezierCurves.h"
+#include "FourierCurves.h"
+#include "IntervalKinematics.h"
 #include "Polynomial.h"
 #include "TimeScaled.h"
+#include "TrajectoryGroup.h"
 
+#include <cmath>
 #include <typeinfo>
 
 namespace RAPTOR {
 
 BernsteinPiece BernsteinPiece::derivative() const {
+    if (rate) {
+        return *rate;
+    }
+    if (remainder) {
+        throw RaptorError(
+            "BernsteinPiece::derivative: this piece encloses its function with a remainder and "
+            "carries no enclosure of its derivative (a derivative order its class does not give)");
+    }
     BernsteinPiece d{start, length, {}};
     const int n = degree();
     if (n <= 0) {
@@ -55,6 +67,31 @@ void BernsteinPiece::split(BernsteinPiece& left, BernsteinPiece& right) const {
     left.length = half;
     right.start = start + half;
     right.length = half;
+    left.remainder = right.remainder = remainder;
+    left.rate.reset();
+    right.rate.reset();
+    if (rate) {
+        auto l = std::make_shared<BernsteinPiece>(), r = std::make_shared<BernsteinPiece>();
+        rate->split(*l, *r);
+        left.rate = std::move(l);
+        right.rate = std::move(r);
+    }
+}
+
+BernsteinPiece BernsteinPiece::retimed(const Interval& scale, const Interval& shift,
+                                       const Interval& factor) const {
+    BernsteinPiece p = *this;
+    p.start = start * scale + shift;
+    p.length = length * scale;
+    if (!(factor.lo == 1.0 && factor.hi == 1.0)) {
+        for (Interval& c : p.coefficients) {
+            c = c * factor;
+        }
+    }
+    if (rate) {
+        p.rate = std::make_shared<BernsteinPiece>(rate->retimed(scale, shift, factor / scale));
+    }
+    return p;
 }
 
 PolynomialPieces PolynomialPieces::derivative(int order) const {
@@ -80,25 +117,130 @@ double binomial(int n, int k) {
     return c;
 }
 
+/// Monomial coefficients in u in [0, 1] to Bernstein ones: b_i = sum_{k<=i} C(i,k)/C(n,k) m_k.
+std::vector<Interval> to_bernstein(const std::vector<Interval>& m) {
+    const int n = static_cast<int>(m.size()) - 1;
+    std::vector<Interval> b(n + 1, Interval(0.0));
+    for (int i = 0; i <= n; i++) {
+        for (int k = 0; k <= i; k++) {
+            b[i] += Interval(binomial(i, k)) / Interval(binomial(n, k)) * m[k];
+        }
+    }
+    return b;
+}
+
 void polynomial(const Polynomial& p, const VecX& z, PolynomialPieces& out) {
     const int n = p.degree;
     const Interval T(p.T);
     for (int j = 0; j < p.Nact; j++) {
-        // Monomials in u = t / T: m_k = a_k T^k; then b_i = sum_{k<=i} C(i,k)/C(n,k) m_k.
+        // Monomials in u = t / T: m_k = a_k T^k.
         std::vector<Interval> m(n + 1);
         Interval power(1.0);
         for (int k = 0; k <= n; k++) {
             m[k] = Interval(z(j * (n + 1) + k)) * power;
             power = power * T;
         }
-        BernsteinPiece piece{Interval(0.0), T, std::vector<Interval>(n + 1, Interval(0.0))};
-        for (int i = 0; i <= n; i++) {
-            for (int k = 0; k <= i; k++) {
-                piece.coefficients[i] += Interval(binomial(i, k)) / Interval(binomial(n, k)) * m[k];
-            }
-        }
-        out.joints[j].push_back(piece);
+        out.joints[j].push_back({Interval(0.0), T, to_bernstein(m)});
     }
+}
+
+/// Upper bound of |x|.
+double magnitude(const Interval& x) {
+    return std::max(std::abs(x.lo), std::abs(x.hi));
+}
+
+/// FourierCurves (harmonics n, base frequency w) as enclosing pieces: on [s, s + L] each
+/// sin(l w t) and cos(l w t) is its Taylor polynomial in u = (t - s) / L about s, of degree
+/// kFourierDegree, plus the Lagrange remainder |l w L|^(N+1) / (N+1)! (every derivative of sin
+/// and cos is within [-1, 1]). q, q_d and q_dd are the class's sums of them (FourierCurves.h),
+/// each with its own remainder: q's rate is q_d's piece, q_d's rate q_dd's.
+std::string fourier(const FourierCurves& f, double w, const VecX& z, PolynomialPieces& out) {
+    const int n = f.degree, N = kFourierDegree;
+    if (!(w != 0.0) || !std::isfinite(w)) {
+        return f.name() + ": base frequency " + std::to_string(w) + " (must be finite, not 0)";
+    }
+    const double turns = n * std::abs(w) * f.T / kFourierTurn;
+    if (!(turns <= 100000.0)) {
+        return f.name() + ": n w T = " + std::to_string(n * std::abs(w) * f.T) +
+               " needs more than 100000 pieces";
+    }
+    const int count = std::max(1, static_cast<int>(std::ceil(turns)));
+    const Interval W(w), T(f.T);
+    // 1 / k! and 1 / (N+1)!, in intervals.
+    std::vector<Interval> inverse_factorial(N + 2, Interval(1.0));
+    for (int k = 1; k <= N + 1; k++) {
+        inverse_factorial[k] = inverse_factorial[k - 1] / Interval(static_cast<double>(k));
+    }
+    std::vector<std::vector<Interval>> sin_m(n, std::vector<Interval>(N + 1)), cos_m = sin_m;
+    std::vector<double> rest(n);
+    for (int piece = 0; piece < count; piece++) {
+        const Interval start = T * Interval(piece) / Interval(count);
+        const Interval end = piece + 1 == count ? T : T * Interval(piece + 1) / Interval(count);
+        const Interval length = end - start;
+        for (int l = 1; l <= n; l++) {
+            const Interval lw = Interval(l) * W;
+            const Interval theta = lw * start, x = lw * length;
+            const Interval S = interval_sin(theta), C = interval_cos(theta);
+            const Interval sin_d[4] = {S, C, -S, -C}, cos_d[4] = {C, -S, -C, S};
+            Interval power(1.0);
+            for (int k = 0; k <= N; k++) {
+                const Interval scale = power * inverse_factorial[k];
+                sin_m[l - 1][k] = scale * sin_d[k % 4];
+                cos_m[l - 1][k] = scale * cos_d[k % 4];
+                power = power * x;
+            }
+            Interval bound(magnitude(x));
+            Interval r(1.0);
+            for (int k = 0; k <= N; k++) {
+                r = r * bound;
+            }
+            rest[l - 1] = (r * inverse_factorial[N + 1]).hi;
+        }
+        for (int j = 0; j < f.Nact; j++) {
+            const int o = j * (2 * n + 1);
+            std::shared_ptr<BernsteinPiece> next;
+            for (int level = 2; level >= 0; level--) {
+                std::vector<Interval> m(N + 1, Interval(0.0));
+                Interval remainder(0.0);
+                if (level == 0) {
+                    m[0] = Interval(z(o + 2 * n));
+                }
+                for (int l = 1; l <= n; l++) {
+                    const Interval a(z(o + 2 * (l - 1))), b(z(o + 2 * (l - 1) + 1));
+                    const Interval lw = Interval(l) * W;
+                    Interval on_sin, on_cos;
+                    if (level == 0) {
+                        on_sin = a / lw;
+                        on_cos = -b / lw;
+                    } else if (level == 1) {
+                        on_sin = b;
+                        on_cos = a;
+                    } else {
+                        on_sin = -(lw * a);
+                        on_cos = lw * b;
+                    }
+                    for (int k = 0; k <= N; k++) {
+                        m[k] += on_sin * sin_m[l - 1][k] + on_cos * cos_m[l - 1][k];
+                    }
+                    remainder += (Interval(magnitude(on_sin)) + Interval(magnitude(on_cos))) *
+                                 Interval(rest[l - 1]);
+                }
+                auto p = std::make_shared<BernsteinPiece>();
+                p->start = start;
+                p->length = length;
+                p->coefficients = to_bernstein(m);
+                const Interval widen(-remainder.hi, remainder.hi);
+                for (Interval& c : p->coefficients) {
+                    c += widen;
+                }
+                p->remainder = true;
+                p->rate = next;
+                next = p;
+            }
+            out.joints[j].push_back(*next);
+        }
+    }
+    return "";
 }
 
 void bezier(const BezierCurves& b, const VecX& z, PolynomialPieces& out) {
@@ -193,6 +335,27 @@ PolynomialPieces polynomial_pieces(const Trajectories& traj, const VecX& z) {
         armour(*a, z, out);
     } else if (const auto* s = exactly<BSplineCurves>(traj)) {
         bspline(*s, z, out);
+    } else if (const auto* fixed = exactly<FixedFrequencyFourierCurves>(traj)) {
+        out.unsupported = fourier(*fixed, fixed->w(), z, out);
+    } else if (const auto* f = exactly<FourierCurves>(traj)) {
+        out.unsupported = fourier(*f, z(traj.varLength - 1), z, out);
+    } else if (const auto* group = exactly<TrajectoryGroup>(traj)) {
+        for (size_t m = 0; m < group->members.size(); m++) {
+            const Trajectories& member = *group->members[m];
+            const PolynomialPieces part =
+                polynomial_pieces(member, z.segment(group->z_offsets[m], member.varLength));
+            if (!part.unsupported.empty()) {
+                out.unsupported =
+                    traj.name() + ": member " + std::to_string(m) + ": " + part.unsupported;
+                break;
+            }
+            const Interval shift(group->time_offsets[m]);
+            for (int j = 0; j < traj.Nact; j++) {
+                for (const BernsteinPiece& piece : part.joints[j]) {
+                    out.joints[j].push_back(piece.retimed(Interval(1.0), shift, Interval(1.0)));
+                }
+            }
+        }
     } else if (const auto* scaled = exactly<TimeScaled>(traj)) {
         const double T = z(scaled->duration_index());
         if (!(T > 0.0)) {
@@ -207,17 +370,18 @@ PolynomialPieces polynomial_pieces(const Trajectories& traj, const VecX& z) {
         }
         for (auto& joint : path.joints) {
             for (BernsteinPiece& piece : joint) {
-                piece.start = piece.start * Interval(T);
-                piece.length = piece.length * Interval(T);
+                piece = piece.retimed(Interval(T), Interval(0.0), Interval(1.0));
             }
         }
         return path;
     } else {
-        out.joints.clear();
         out.unsupported = traj.name() +
-                          ": no polynomial form in t (certified by the classes "
-                          "Polynomial, BezierCurves, ArmourBezierCurves, "
-                          "BSplineCurves and TimeScaled around them)";
+                          ": no piecewise polynomial enclosure in t (certified: Polynomial, "
+                          "BezierCurves, ArmourBezierCurves, BSplineCurves, FourierCurves, "
+                          "FixedFrequencyFourierCurves, TimeScaled and TrajectoryGroup of them)";
+    }
+    if (!out.unsupported.empty()) {
+        out.joints.clear();
     }
     return out;
 }

@@ -105,9 +105,11 @@ void certify_over_time(const PolynomialPieces& pieces, int count, const MarginBo
         f.subintervals++;
         evaluate(node, 2, value);
         std::vector<int> failing;
+        double shortfall = 0.0;  // the most any failing item's enclosure may fall below 0
         for (size_t k = 0; k < node.items.size(); k++) {
             if (value[k].lo < 0.0) {
                 failing.push_back(node.items[k]);
+                shortfall = std::max(shortfall, -value[k].lo);
             }
         }
         if (failing.empty()) {
@@ -140,6 +142,7 @@ void certify_over_time(const PolynomialPieces& pieces, int count, const MarginBo
                 f.worst.verdict = Verdict::Undecided;
                 f.worst.from = start_of(node).lo;
                 f.worst.to = end_of(node).hi;
+                f.worst.shortfall = shortfall;
             }
             continue;
         }

@@ -794,14 +794,24 @@ Ipopt::ApplicationReturnStatus Optimizer::solve(const SolverSettings& settings,
 
 void Optimizer::certify_and_repair(Ipopt::IpoptApplication& app, const RepairSettings& repair) {
     for (;;) {
-        auto report = std::make_shared<CertificationReport>(certify(*this, solution));
+        auto report =
+            std::make_shared<CertificationReport>(certify(*this, solution, repair.certification));
         certification = report;
-        if (report->count(Verdict::Violated) == 0 || certify_rounds >= repair.certify_rounds ||
+        // Undecided after the subdivision (not for want of a method): repairable too.
+        auto repairable = [](const FamilyCertificate& f) {
+            return f.verdict == Verdict::Violated ||
+                   (f.verdict == Verdict::Undecided && f.reason.empty() &&
+                    f.worst.to > f.worst.from);
+        };
+        const bool any = std::any_of(report->families.begin(), report->families.end(), repairable);
+        if (!any || certify_rounds >= repair.certify_rounds ||
             (stop_request != nullptr && stop_request->load())) {
             return;
         }
         // Each violated family: its time joins the grid, its block's margin grows by 1.5 x
-        // the rigorous excess (the whole family's when known, else the found point's).
+        // the rigorous excess (the whole family's when known, else the found point's). Each
+        // undecided one: the undecided interval's midpoint, 1.5 x its possible excess (at least
+        // certify_undecided_margin).
         const Candidate before = candidate(best_round);
         const VecX grid = traj->tspan;
         std::vector<double> times(grid.data(), grid.data() + grid.size());
@@ -809,20 +819,28 @@ void Optimizer::certify_and_repair(Ipopt::IpoptApplication& app, const RepairSet
         repair_margins_.resize(constraints.size(), 0.0);
         for (size_t b = 0; b < report->families.size() && b < constraints.size(); b++) {
             const FamilyCertificate& f = report->families[b];
-            if (f.verdict != Verdict::Violated) {
+            if (!repairable(f)) {
                 continue;
             }
-            const double at_point = f.worst.value.lo > f.worst.bound
-                                        ? f.worst.value.hi - f.worst.bound
-                                        : f.worst.bound - f.worst.value.lo;
-            const double excess = std::max(at_point, f.worst.margin < 0.0 ? -f.worst.margin : 0.0);
-            repair_margins_[b] += 1.5 * excess + 1e-9;
+            double time = f.worst.time;
+            if (f.verdict == Verdict::Violated) {
+                const double at_point = f.worst.value.lo > f.worst.bound
+                                            ? f.worst.value.hi - f.worst.bound
+                                            : f.worst.bound - f.worst.value.lo;
+                const double excess =
+                    std::max(at_point, f.worst.margin < 0.0 ? -f.worst.margin : 0.0);
+                repair_margins_[b] += 1.5 * excess + 1e-9;
+            } else {
+                repair_margins_[b] +=
+                    std::max(1.5 * f.worst.shortfall, repair.certify_undecided_margin);
+                time = 0.5 * (f.worst.from + f.worst.to);
+            }
             bool present = false;
             for (double s : times) {
-                present = present || std::abs(s - f.worst.time) <= 1e-9 * std::max(1.0, span);
+                present = present || std::abs(s - time) <= 1e-9 * std::max(1.0, span);
             }
             if (!present) {
-                times.push_back(f.worst.time);
+                times.push_back(time);
             }
         }
         std::sort(times.begin(), times.end());

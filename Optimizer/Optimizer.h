@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "CertifyLimits.h"
 #include "Constraints.h"
 #include "Costs.h"
 #include "IpoptSetup.h"
@@ -29,11 +30,20 @@ struct RepairSettings {
     bool warn_unverified = true;
     /// After the fine-grid repair, certify the returned solution for every t (Certification/
     /// README.md) and, where a family is violated, add the violation's time to the grid and
-    /// tighten that block's margin by 1.5 x its rigorous excess, then re-solve: at most
-    /// certify_rounds times, keeping a re-solve only when Ipopt succeeds and the fine grid stays
-    /// clean. The last report is in Optimizer::certification.
+    /// tighten that block's margin by 1.5 x its rigorous excess; where one is undecided after
+    /// the subdivision (its enclosures straddled a bound: a limit touched within rounding, a
+    /// budget spent), add the undecided interval's midpoint and tighten by
+    /// max(1.5 x the enclosure's possible excess, certify_undecided_margin). Then re-solve: at
+    /// most certify_rounds times, keeping a re-solve only when Ipopt succeeds and the fine grid
+    /// stays clean. Families undecided for want of a method (end conditions, a user's block)
+    /// are left as they are. The last report is in Optimizer::certification.
     bool certify = false;
     int certify_rounds = 3;
+    /// The least tightening of an undecided family's block (its units: rad, rad/s, m, N m):
+    /// above Ipopt's bound relaxation (bound_relax_factor 1e-8) so the re-solve moves off.
+    double certify_undecided_margin = 1e-7;
+    /// The certification's own settings (depth, budget, tolerances).
+    CertifySettings certification;
 };
 
 struct CertificationReport;

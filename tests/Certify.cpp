@@ -223,4 +223,43 @@ BOOST_AUTO_TEST_CASE(solve_with_certify_repairs_what_the_samples_allow) {
     }
 }
 
+BOOST_AUTO_TEST_CASE(solve_with_certify_repairs_an_undecided_family) {
+    // The same limit-riding joint certified with a shallow subdivision (max_depth 3): the hull of
+    // a piece that straddles the limit cannot be split further, so the family is undecided
+    // rather than violated. The repair adds that interval's midpoint, tightens the block by the
+    // possible excess and re-solves until the shallow certificate holds.
+    auto build = [](bool certify) {
+        Ipopt::SmartPtr<Optimizer> problem = new Optimizer();
+        auto traj = std::make_shared<Polynomial>(1.0, 8, 1, Chebyshev, 6);
+        problem->traj = traj;
+        const VecX one = VecX::Ones(1), zero = VecX::Zero(1);
+        problem->add_constraint(std::make_shared<VelocityLimits>(traj, -one, one));
+        problem->add_constraint(
+            std::make_shared<TrajectoryInitialConstraints>(traj, zero, zero, zero));
+        problem->add_cost(std::make_shared<TargetConfiguration>(traj, VecX::Constant(1, 5.0),
+                                                                std::vector<int>{7}));
+        RepairSettings repair;
+        repair.certify = certify;
+        repair.certification.max_depth = 3;
+        BOOST_REQUIRE(problem->solve(test::quiet(), repair) == Ipopt::Solve_Succeeded);
+        return std::make_pair(problem, repair);
+    };
+    auto [plain, shallow] = build(false);
+    const CertificationReport before = certify(*plain, plain->solution, shallow.certification);
+    BOOST_TEST_MESSAGE(before.summary());
+    auto [repaired, settings] = build(true);
+    BOOST_REQUIRE(repaired->certification);
+    BOOST_TEST_MESSAGE(repaired->certification->summary()
+                       << " after " << repaired->certify_rounds << " re-solves");
+    BOOST_TEST(before.families[0].verdict == Verdict::Undecided);
+    BOOST_TEST(before.families[0].reason.empty());
+    BOOST_TEST(before.families[0].worst.shortfall > 0.0);
+    BOOST_TEST(repaired->certification->families[0].verdict == Verdict::Certified);
+    BOOST_TEST(repaired->fine_grid.ok);
+    BOOST_TEST(repaired->constraints[0]->repair_margin >= settings.certify_undecided_margin);
+    // The end conditions (no interval method) stay undecided and cause no re-solve of their own.
+    BOOST_TEST(repaired->certification->families[1].verdict == Verdict::Undecided);
+    BOOST_TEST(repaired->certify_rounds == 1);
+}
+
 BOOST_AUTO_TEST_SUITE_END()

@@ -11,9 +11,11 @@
 #include "BSplineCurves.h"
 #include "BezierCurves.h"
 #include "FourierCurves.h"
+#include "Plain.h"
 #include "Polynomial.h"
 #include "TimeScaled.h"
 #include "TrajectoryChecks.h"
+#include "TrajectoryGroup.h"
 
 BOOST_AUTO_TEST_SUITE(test_CertifyLimits)
 
@@ -50,6 +52,15 @@ std::vector<Case> cases(unsigned seed) {
     auto path = std::make_shared<BSplineCurves>(1.0, 6, 2, Uniform, 5, 9);
     auto scaled = std::make_shared<TimeScaled>(path, 1.0);
     add(scaled, scaled->join(test::random_vector(path->varLength, seed + 7), 1.4));
+    // Enclosing pieces (a Taylor remainder on each): Fourier with w in z, a group.
+    auto fourier = std::make_shared<FourierCurves>(1.5, 5, 2, Uniform, 3);
+    VecX zf = test::random_vector(fourier->varLength, seed + 8);
+    zf(fourier->varLength - 1) = 2.0 * M_PI / 1.5;
+    add(fourier, zf);
+    auto group = std::make_shared<TrajectoryGroup>(std::vector<std::shared_ptr<Trajectories>>{
+        std::make_shared<FixedFrequencyFourierCurves>(0.8, 4, 2, Uniform, 2, 4.0),
+        std::make_shared<BezierCurves>(0.7, 4, 2, Uniform, 6)});
+    add(group, test::random_vector(group->varLength, seed + 9));
     return out;
 }
 
@@ -153,8 +164,14 @@ BOOST_AUTO_TEST_CASE(a_peak_between_samples_is_never_certified) {
                         BOOST_TEST(f.verdict != Verdict::Certified);
                         if (f.verdict == Verdict::Violated) {
                             BOOST_TEST(f.worst.value.lo > upper(j));
-                            BOOST_TEST(quantity_at(*c.traj, c.z, f.worst.time, quantity, j) >
-                                       upper(j) - 1e-12);
+                            // A group jumps where its members meet (nothing here makes it
+                            // continuous): there the violating value may be a one-sided limit.
+                            double value = -inf;
+                            for (double dt : {0.0, -1e-11, 1e-11}) {
+                                const double t = std::clamp(f.worst.time + dt, 0.0, c.T);
+                                value = std::max(value, quantity_at(*c.traj, c.z, t, quantity, j));
+                            }
+                            BOOST_TEST(value > upper(j) - 1e-9 * (1.0 + std::abs(upper(j))));
                             BOOST_TEST(f.worst.bound == upper(j));
                         }
                     }
@@ -204,12 +221,18 @@ BOOST_AUTO_TEST_CASE(violations_name_the_time_value_and_bound) {
 }
 
 BOOST_AUTO_TEST_CASE(unsupported_classes_and_bad_input) {
-    auto fourier = std::make_shared<FourierCurves>(1.0, 5, 2, Uniform, 3);
+    Plain plain(2);  // values at instants only: nothing between them to certify
     const FamilyCertificate f =
-        certify_limits(*fourier, VecX::Zero(fourier->varLength), LimitedQuantity::Velocity,
+        certify_limits(plain, VecX::Zero(plain.varLength), LimitedQuantity::Velocity,
                        -VecX::Ones(2), VecX::Ones(2));
     BOOST_TEST(f.verdict == Verdict::Undecided);
-    BOOST_TEST(f.describe().find("FourierCurves: no polynomial form") != std::string::npos);
+    BOOST_TEST(f.describe().find("Plain: no piecewise polynomial enclosure") != std::string::npos);
+    auto fourier = std::make_shared<FourierCurves>(1.0, 5, 2, Uniform, 3);
+    const FamilyCertificate zero_w =
+        certify_limits(*fourier, VecX::Zero(fourier->varLength), LimitedQuantity::Velocity,
+                       -VecX::Ones(2), VecX::Ones(2));
+    BOOST_TEST(zero_w.verdict == Verdict::Undecided);
+    BOOST_TEST(zero_w.describe().find("base frequency 0") != std::string::npos);
     auto poly = std::make_shared<Polynomial>(1.0, 5, 2, Uniform, 3);
     const VecX z = VecX::Zero(8);
     BOOST_CHECK_THROW(

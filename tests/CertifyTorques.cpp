@@ -1,12 +1,14 @@
 // Torque certification for every t: the interval RNEA encloses the library's RNEA at random
 // states in random boxes (Gen3; the mimic Panda), a payload mass range holds the payload's
-// gravity torque, and a torque peak between two of 1000 samples is never certified.
+// gravity torque, a torque peak between two of 1000 samples is never certified, and a Fourier
+// excitation trajectory's torques are certified for every t.
 #include "CertifyTorques.h"
 #include <boost/test/unit_test.hpp>
 
 #include <random>
 
 #include "DynamicsFixtures.h"
+#include "FourierCurves.h"
 #include "FrameKinematics.h"
 #include "Polynomial.h"
 #include "Rnea.h"
@@ -157,6 +159,36 @@ BOOST_AUTO_TEST_CASE(a_torque_peak_between_samples_is_never_certified) {
     }
     BOOST_TEST_MESSAGE(peaks << " torque maxima between samples");
     BOOST_TEST(peaks >= 2);
+}
+
+BOOST_AUTO_TEST_CASE(an_excitation_trajectory_is_certified_for_every_t) {
+    // An identification excitation (a fixed-frequency Fourier series: enclosing pieces with a
+    // Taylor remainder): limits 5 % above the dense-sampled |tau_j| are certified, and the
+    // certified margin holds at 2000 random times.
+    auto model = test::kinova();
+    const int nv = model->nv();
+    const double T = 2.0;
+    auto traj = std::make_shared<FixedFrequencyFourierCurves>(T, 9, nv, Uniform, 3, M_PI);
+    const VecX z = 0.3 * test::random_vector(traj->varLength, 17);
+    auto dynamics = std::make_shared<InverseDynamics>(model, traj);
+    VecX dense = VecX::Zero(nv), q, q_d, q_dd;
+    for (int k = 0; k <= 2000; k++) {
+        traj->compute(z, T * k / 2000, q, q_d, q_dd);
+        dense = dense.cwiseMax(RAPTOR::rnea(model, q, q_d, q_dd).cwiseAbs());
+    }
+    const VecX limit = 1.05 * dense + VecX::Constant(nv, 0.5);
+    TorqueLimits block(dynamics, limit);
+    const FamilyCertificate f = certify_torques(block, z);
+    BOOST_REQUIRE(f.verdict == Verdict::Certified);
+    BOOST_TEST(f.worst.margin <= (limit - dense).minCoeff());
+    BOOST_TEST(f.worst.margin > 0.0);
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> uniform(0.0, T);
+    for (int k = 0; k < 2000; k++) {
+        traj->compute(z, uniform(rng), q, q_d, q_dd);
+        const VecX tau = RAPTOR::rnea(model, q, q_d, q_dd);
+        BOOST_TEST((limit - tau.cwiseAbs()).minCoeff() >= f.worst.margin - 1e-9);
+    }
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -9,15 +9,22 @@
 #include "BSplineCurves.h"
 #include "BezierCurves.h"
 #include "FourierCurves.h"
+#include "Plain.h"
 #include "Polynomial.h"
 #include "TimeScaled.h"
+#include "TimeSubdivision.h"
 #include "TrajectoryChecks.h"
+#include "TrajectoryGroup.h"
 
 BOOST_AUTO_TEST_SUITE(test_PolynomialPieces)
 
 using namespace RAPTOR;
 
 namespace {
+
+Interval piece_hull(const BernsteinPiece& piece) {
+    return piece_values(piece, 2);
+}
 
 /// The trajectories certification has pieces for, with a random z each.
 std::vector<std::pair<std::shared_ptr<Trajectories>, VecX>> polynomial_classes(unsigned seed) {
@@ -45,6 +52,22 @@ std::vector<std::pair<std::shared_ptr<Trajectories>, VecX>> polynomial_classes(u
         add(scaled,
             scaled->join(test::random_vector(path->varLength, seed + 8), 0.7 + u(rng) * 0.3 + 0.5));
     }
+    // Fourier (enclosing pieces): the base frequency in z, then fixed; 4 and 3 harmonics.
+    auto fourier = std::make_shared<FourierCurves>(1.4, 5, 3, Uniform, 4);
+    VecX zf = test::random_vector(fourier->varLength, seed + 9);
+    zf(fourier->varLength - 1) = 2.0 * M_PI / 1.4 * (1.0 + 0.2 * u(rng));
+    add(fourier, zf);
+    auto fixed = std::make_shared<FixedFrequencyFourierCurves>(0.9, 5, 3, Uniform, 3, 5.0);
+    add(fixed, test::random_vector(fixed->varLength, seed + 10));
+    auto unit = std::make_shared<FixedFrequencyFourierCurves>(1.0, 5, 3, Uniform, 3, 5.0);
+    auto scaled_fourier = std::make_shared<TimeScaled>(unit, 1.0);
+    add(scaled_fourier, scaled_fourier->join(test::random_vector(unit->varLength, seed + 11), 1.3));
+    // A group: a Bezier curve, then a fixed-frequency Fourier series, then a B-spline.
+    auto group = std::make_shared<TrajectoryGroup>(std::vector<std::shared_ptr<Trajectories>>{
+        std::make_shared<BezierCurves>(0.6, 4, 3, Uniform, 5),
+        std::make_shared<FixedFrequencyFourierCurves>(0.5, 4, 3, Uniform, 2, 7.0),
+        std::make_shared<BSplineCurves>(0.7, 4, 3, Uniform, 4, 8)});
+    add(group, test::random_vector(group->varLength, seed + 12));
     return out;
 }
 
@@ -141,11 +164,54 @@ BOOST_AUTO_TEST_CASE(split_halves_are_the_same_polynomial) {
                1e-15);
 }
 
+BOOST_AUTO_TEST_CASE(fourier_pieces_enclose_with_their_remainder) {
+    // The remainder widening holds the class's values at 20,000 random times, and the pieces'
+    // halves (de Casteljau on widened coefficients) still hold them; no third derivative.
+    auto fourier = std::make_shared<FourierCurves>(2.0, 5, 2, Uniform, 5);
+    VecX z = test::random_vector(fourier->varLength, 21);
+    z(fourier->varLength - 1) = 3.0;
+    const PolynomialPieces pieces = polynomial_pieces(*fourier, z);
+    BOOST_REQUIRE(pieces.unsupported.empty());
+    // 5 harmonics of w = 3 over 2 s: 5 * 3 * 2 / 0.25 = 120 pieces.
+    BOOST_TEST(pieces.joints[0].size() == 120u);
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> uniform(0.0, 2.0);
+    VecX q, q_d, q_dd;
+    for (int sample = 0; sample < 20000; sample++) {
+        const double t = uniform(rng);
+        fourier->compute(z, t, q, q_d, q_dd);
+        for (int j = 0; j < 2; j++) {
+            const auto& p = pieces.joints[j];
+            size_t k = 0;
+            while (k + 1 < p.size() && t >= p[k + 1].start.hi) {
+                k++;
+            }
+            BernsteinPiece left, right;
+            p[k].split(left, right);
+            const double u = (t - p[k].start.mid()) / p[k].length.mid();
+            const Interval hull_q = piece_hull(u < 0.5 ? left : right);
+            const Interval hull_v = piece_hull((u < 0.5 ? left : right).derivative());
+            const Interval hull_a = piece_hull((u < 0.5 ? left : right).derivative().derivative());
+            BOOST_TEST(hull_q.lo - 1e-13 <= q(j));
+            BOOST_TEST(q(j) <= hull_q.hi + 1e-13);
+            BOOST_TEST(hull_v.lo - 1e-12 <= q_d(j));
+            BOOST_TEST(q_d(j) <= hull_v.hi + 1e-12);
+            BOOST_TEST(hull_a.lo - 1e-11 <= q_dd(j));
+            BOOST_TEST(q_dd(j) <= hull_a.hi + 1e-11);
+        }
+    }
+    BOOST_CHECK_THROW(pieces.joints[0][0].derivative().derivative().derivative(), RaptorError);
+    // w = 0 is no Fourier series: named, not divided by.
+    z(fourier->varLength - 1) = 0.0;
+    BOOST_TEST(polynomial_pieces(*fourier, z).unsupported.find("base frequency") !=
+               std::string::npos);
+}
+
 BOOST_AUTO_TEST_CASE(other_classes_are_named_unsupported) {
-    auto fourier = std::make_shared<FourierCurves>(1.0, 5, 2, Uniform, 3);
-    const PolynomialPieces f = polynomial_pieces(*fourier, VecX::Zero(fourier->varLength));
+    Plain plain(2);
+    const PolynomialPieces f = polynomial_pieces(plain, VecX::Zero(plain.varLength));
     BOOST_TEST(f.joints.empty());
-    BOOST_TEST(f.unsupported.find("FourierCurves") != std::string::npos);
+    BOOST_TEST(f.unsupported.find("Plain") != std::string::npos);
     // A user's subclass may compute something else than its base: not taken for it.
     struct Shifted : Polynomial {
         using Polynomial::Polynomial;
@@ -154,9 +220,11 @@ BOOST_AUTO_TEST_CASE(other_classes_are_named_unsupported) {
     Shifted shifted(1.0, 5, 1, Uniform, 3);
     BOOST_TEST(polynomial_pieces(shifted, VecX::Zero(4)).unsupported.find("Shifted") !=
                std::string::npos);
-    auto scaled = std::make_shared<TimeScaled>(fourier, 1.0);
-    BOOST_TEST(polynomial_pieces(*scaled, scaled->join(VecX::Zero(fourier->varLength), 1.0))
-                   .unsupported.find("TimeScaled(FourierCurves)") != std::string::npos);
+    auto group = std::make_shared<TrajectoryGroup>(std::vector<std::shared_ptr<Trajectories>>{
+        std::make_shared<Polynomial>(1.0, 3, 1, Uniform, 2),
+        std::make_shared<Shifted>(1.0, 3, 1, Uniform, 2)});
+    BOOST_TEST(polynomial_pieces(*group, VecX::Zero(group->varLength))
+                   .unsupported.find("TrajectoryGroup: member 1: Shifted") != std::string::npos);
     auto poly = std::make_shared<Polynomial>(1.0, 5, 2, Uniform, 3);
     BOOST_CHECK_THROW(polynomial_pieces(*poly, VecX::Zero(3)), RaptorError);
     VecX bad = VecX::Zero(8);
