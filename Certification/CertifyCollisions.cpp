@@ -155,7 +155,7 @@ FamilyCertificate certify_collisions(const CollisionAvoidance& block, const VecX
         }
     };
     certify_over_time(pieces, static_cast<int>(pairs.size()), clearances, settings,
-                      settings.clearance_tolerance, f);
+                      settings.clearance_tolerance, 0.0, f);
     if (!pairs.empty()) {
         auto sphere_name = [&](int s) {
             const CollisionSphere& sphere = block.spheres[s];

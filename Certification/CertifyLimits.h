@@ -31,10 +31,13 @@ struct CertifySettings {
     /// the quantity's units (rad, rad/s, rad/s^2; or m for lengths) or the budget is spent.
     double extremum_tolerance = 1e-9;
     /// m: the smallest clearance (certify_collisions) is refined until its enclosure is this
-    /// narrow, or the budget is spent.
-    double clearance_tolerance = 1e-4;
-    /// N m (or N): the same for the smallest torque margin (certify_torques).
+    /// narrow, or the budget is spent (0.5 mm: the certified clearance within 1 mm of the true).
+    double clearance_tolerance = 5e-4;
+    /// The smallest torque margin (certify_torques) is refined until its enclosure is
+    /// max(torque_tolerance, torque_relative_tolerance x the margin) wide (N m, or N), or the
+    /// budget is spent: a margin of 44 N m to 0.22 N m, one riding its limit to 0.01 N m.
     double torque_tolerance = 1e-2;
+    double torque_relative_tolerance = 5e-3;
 };
 
 /// One joint's quantity (position, velocity or acceleration) over [0, T].

@@ -47,7 +47,7 @@ FamilyCertificate certify_torques(const TorqueLimits& block, const VecX& z,
         }
     };
     certify_over_time(pieces, static_cast<int>(joints.size()), margins, settings,
-                      settings.torque_tolerance, f);
+                      settings.torque_tolerance, settings.torque_relative_tolerance, f);
     if (!joints.empty()) {
         f.worst.joint = joints[f.worst.joint];
         f.joint_name = model.joint_names()[f.worst.joint];

@@ -66,6 +66,14 @@ inline Interval operator*(const Interval& a, const Interval& b) {
     return {interval_detail::down(*std::min_element(p, p + 4)),
             interval_detail::up(*std::max_element(p, p + 4))};
 }
+/// An interval times an exact double: two products instead of four (the same enclosure).
+inline Interval operator*(const Interval& a, double d) {
+    return d >= 0.0 ? Interval(interval_detail::down(a.lo * d), interval_detail::up(a.hi * d))
+                    : Interval(interval_detail::down(a.hi * d), interval_detail::up(a.lo * d));
+}
+inline Interval operator*(double d, const Interval& a) {
+    return a * d;
+}
 /// a / b for b not containing 0; a b containing 0 gives [-inf, inf] (no information).
 inline Interval operator/(const Interval& a, const Interval& b) {
     if (b.lo <= 0.0 && b.hi >= 0.0) {

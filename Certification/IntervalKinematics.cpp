@@ -120,7 +120,7 @@ void IntervalKinematics::compute_bodies(const std::vector<Interval>& q) {
     }
     for (int b = 0; b < m.nb(); b++) {
         const Interval qb =
-            Interval(m.body_multipliers()(b)) * q[m.body_dofs()[b]] + Interval(m.body_offsets()(b));
+            m.body_multipliers()(b) * q[m.body_dofs()[b]] + Interval(m.body_offsets()(b));
         const Transform& P = m.joint_placements()[b];
         const Eigen::Vector3d& a = m.joint_axes()[b];
         // The joint's own motion: J (rotation), t (translation), in the body's frame.
@@ -130,7 +130,7 @@ void IntervalKinematics::compute_bodies(const std::vector<Interval>& q) {
                 for (int j = 0; j < 3; j++) {
                     J[i][j] = Interval(i == j ? 1.0 : 0.0);
                 }
-                t[i] = Interval(a(i)) * qb;
+                t[i] = a(i) * qb;
             }
         } else {
             // Rodrigues: cos I + sin [a]x + (1 - cos) a a^T.
@@ -138,7 +138,7 @@ void IntervalKinematics::compute_bodies(const std::vector<Interval>& q) {
             const double K[3][3] = {{0, -a(2), a(1)}, {a(2), 0, -a(0)}, {-a(1), a(0), 0}};
             for (int i = 0; i < 3; i++) {
                 for (int j = 0; j < 3; j++) {
-                    J[i][j] = (i == j ? c : Interval(0.0)) + s * Interval(K[i][j]) +
+                    J[i][j] = (i == j ? c : Interval(0.0)) + s * K[i][j] +
                               v * (Interval(a(i)) * Interval(a(j)));
                 }
                 t[i] = Interval(0.0);
@@ -150,13 +150,13 @@ void IntervalKinematics::compute_bodies(const std::vector<Interval>& q) {
             for (int j = 0; j < 3; j++) {
                 Interval sum(0.0);
                 for (int k = 0; k < 3; k++) {
-                    sum += Interval(P.R(i, k)) * J[k][j];
+                    sum += P.R(i, k) * J[k][j];
                 }
                 X.R[i][j] = sum;
             }
             Interval p = Interval(P.p(i));
             for (int k = 0; k < 3; k++) {
-                p += Interval(P.R(i, k)) * t[k];
+                p += P.R(i, k) * t[k];
             }
             X.p[i] = p;
         }

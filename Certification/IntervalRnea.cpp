@@ -29,7 +29,7 @@ V3 rotate(const IntervalTransform& X, const Eigen::Vector3d& x) {
     V3 out = zero();
     for (int i = 0; i < 3; i++) {
         for (int k = 0; k < 3; k++) {
-            out[i] += X.R[i][k] * Interval(x(k));
+            out[i] += X.R[i][k] * x(k);
         }
     }
     return out;
@@ -67,12 +67,13 @@ void IntervalRnea::compute(const std::vector<Interval>& q, const std::vector<Int
     kinematics_.compute_bodies(q);
     const std::vector<IntervalTransform>& X = kinematics_.bodies;
     const Interval factor(1.0 - uncertainty_.fraction, 1.0 + uncertainty_.fraction);
+    const bool uncertain = uncertainty_.fraction > 0.0;
     std::vector<V3> omega(nb), alpha(nb), accel(nb), f(nb), n(nb), p(nb), axis(nb);
     // Forward: angular velocity and acceleration, acceleration of each body's origin.
     for (int b = 0; b < nb; b++) {
         const int parent = m.parents()[b];
-        const Interval qd = Interval(m.body_multipliers()(b)) * v[m.body_dofs()[b]];
-        const Interval qdd = Interval(m.body_multipliers()(b)) * a[m.body_dofs()[b]];
+        const Interval qd = m.body_multipliers()(b) * v[m.body_dofs()[b]];
+        const Interval qdd = m.body_multipliers()(b) * a[m.body_dofs()[b]];
         p[b] = origin(X[b]);
         axis[b] = rotate(X[b], m.joint_axes()[b]);
         const V3 w_p = parent < 0 ? zero() : omega[parent];
@@ -96,32 +97,33 @@ void IntervalRnea::compute(const std::vector<Interval>& q, const std::vector<Int
     // Each body's force at its centre of mass and moment about it, then backward.
     for (int b = 0; b < nb; b++) {
         const RigidBodyInertia& I = m.inertias()[b];
-        Interval mass = Interval(I.mass) * factor;
-        V3 c = add(p[b], rotate(X[b], I.com));
-        // World inertia about the COM: R I_com R^T (scaled by the factor).
-        Interval Iw[3][3];
-        for (int i = 0; i < 3; i++) {
-            for (int j = 0; j < 3; j++) {
-                Interval sum(0.0);
-                for (int k = 0; k < 3; k++) {
-                    for (int l = 0; l < 3; l++) {
-                        sum += X[b].R[i][k] * Interval(I.inertia_com(k, l)) * X[b].R[j][l];
-                    }
-                }
-                Iw[i][j] = sum * factor;
-            }
-        }
-        const V3 rc = sub(c, p[b]);
+        const Interval mass = uncertain ? Interval(I.mass) * factor : Interval(I.mass);
+        const V3 rc = rotate(X[b], I.com);  // the COM from the body's origin
         const V3 acc_c =
             add(add(accel[b], cross(alpha[b], rc)), cross(omega[b], cross(omega[b], rc)));
         V3 force = scale(acc_c, mass);
-        V3 Iw_alpha = zero(), Iw_omega = zero();
-        for (int i = 0; i < 3; i++) {
-            for (int j = 0; j < 3; j++) {
-                Iw_alpha[i] += Iw[i][j] * alpha[b][j];
-                Iw_omega[i] += Iw[i][j] * omega[b][j];
+        // The world inertia about the COM applied to x: R (I_com (R^T x)), three products of a
+        // matrix and a vector (tighter and cheaper than forming R I_com R^T), then the factor.
+        auto world_inertia_times = [&](const V3& x) {
+            V3 body = zero(), out = zero();
+            for (int k = 0; k < 3; k++) {
+                for (int i = 0; i < 3; i++) {
+                    body[k] += X[b].R[i][k] * x[i];
+                }
             }
-        }
+            for (int i = 0; i < 3; i++) {
+                Interval sum(0.0);
+                for (int k = 0; k < 3; k++) {
+                    sum += I.inertia_com(i, k) * body[k];
+                }
+                for (int r = 0; r < 3; r++) {
+                    out[r] += X[b].R[r][i] * sum;
+                }
+            }
+            return uncertain ? scale(out, factor) : out;
+        };
+        const V3 Iw_alpha = world_inertia_times(alpha[b]);
+        const V3 Iw_omega = world_inertia_times(omega[b]);
         V3 moment = add(add(Iw_alpha, cross(omega[b], Iw_omega)), cross(rc, force));
         if (b == uncertainty_.payload_body && uncertainty_.payload_mass_hi > 0.0) {
             // A point mass: force m a_point, moment about the origin (point - origin) x force.
@@ -142,7 +144,7 @@ void IntervalRnea::compute(const std::vector<Interval>& q, const std::vector<Int
     for (int b = nb - 1; b >= 0; b--) {
         const Interval body_tau =
             m.joint_types()[b] == JointType::Prismatic ? dot(axis[b], f[b]) : dot(axis[b], n[b]);
-        tau[m.body_dofs()[b]] += Interval(m.body_multipliers()(b)) * body_tau;
+        tau[m.body_dofs()[b]] += m.body_multipliers()(b) * body_tau;
         const int parent = m.parents()[b];
         if (parent >= 0) {
             f[parent] = add(f[parent], f[b]);
@@ -154,8 +156,7 @@ void IntervalRnea::compute(const std::vector<Interval>& q, const std::vector<Int
                               : v[j].hi < 0.0                    ? Interval(-1.0)
                               : v[j].lo == 0.0 && v[j].hi == 0.0 ? Interval(0.0)
                                                                  : Interval(-1.0, 1.0);
-        tau[j] += Interval(m.damping()(j)) * v[j] + Interval(m.armature()(j)) * a[j] +
-                  Interval(m.friction()(j)) * sign;
+        tau[j] += m.damping()(j) * v[j] + m.armature()(j) * a[j] + m.friction()(j) * sign;
     }
 }
 

@@ -70,7 +70,8 @@ std::string time_subdivision_problem(const PolynomialPieces& pieces, int nv) {
 }
 
 void certify_over_time(const PolynomialPieces& pieces, int count, const MarginBounds& margins,
-                       const CertifySettings& settings, double tolerance, FamilyCertificate& f) {
+                       const CertifySettings& settings, double tolerance, double relative_tolerance,
+                       FamilyCertificate& f) {
     f.verdict = Verdict::Certified;
     if (count == 0) {
         return;
@@ -160,6 +161,15 @@ void certify_over_time(const PolynomialPieces& pieces, int count, const MarginBo
     std::priority_queue<TimeNode> queue;
     double attained = kNoMargin;
     int attained_item = 0;
+    auto attain = [&](const TimeNode& node, int where) {
+        evaluate(node, where, at_end);
+        for (size_t k = 0; k < node.items.size(); k++) {
+            if (at_end[k].hi < attained) {
+                attained = at_end[k].hi;
+                attained_item = node.items[k];
+            }
+        }
+    };
     for (size_t piece = 0; piece < piece_count; piece++) {
         TimeNode node = root(piece);
         evaluate(node, 2, value);
@@ -167,27 +177,23 @@ void certify_over_time(const PolynomialPieces& pieces, int count, const MarginBo
         for (const Interval& v : value) {
             node.key = std::min(node.key, v.lo);
         }
+        // Each node's ends are evaluated once: a root's here, a half's as its parent's midpoint.
+        attain(node, 0);
+        attain(node, 1);
         queue.push(std::move(node));
     }
     for (int budget = settings.max_subintervals; !queue.empty(); budget--) {
         const TimeNode& top = queue.top();
-        if (attained - top.key <= tolerance || top.depth >= settings.max_depth || budget <= 0) {
+        const double wide_enough = std::max(tolerance, relative_tolerance * attained);
+        if (attained - top.key <= wide_enough || top.depth >= settings.max_depth || budget <= 0) {
             break;
         }
         TimeNode node = top;
         queue.pop();
         f.subintervals++;
-        for (int where = 0; where < 2; where++) {
-            evaluate(node, where, at_end);
-            for (size_t k = 0; k < node.items.size(); k++) {
-                if (at_end[k].hi < attained) {
-                    attained = at_end[k].hi;
-                    attained_item = node.items[k];
-                }
-            }
-        }
         TimeNode halves[2];
         split(node, halves[0], halves[1]);
+        attain(halves[0], 1);  // the midpoint
         for (TimeNode& half : halves) {
             evaluate(half, 2, value);
             std::vector<int> kept;

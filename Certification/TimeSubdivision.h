@@ -30,11 +30,13 @@ std::string time_subdivision_problem(const PolynomialPieces& pieces, int nv);
 /// (pairs, joints): the verdict left to right (an item certified on a sub-interval is not looked
 /// at again in its halves; a margin certainly < 0 at a sub-interval's end is a violation; a
 /// sub-interval narrower than T / 2^max_depth that still fails is undecided), then, when
-/// certified, the smallest margin refined best first until its enclosure is `tolerance` wide.
+/// certified, the smallest margin refined best first until its enclosure is max(`tolerance`,
+/// `relative_tolerance` x the margin) wide.
 /// Fills f.verdict, f.subintervals and f.worst (joint = the item; margin, margin_attained; on a
 /// violation time, value = the margin there, bound 0; undecided: from, to).
 void certify_over_time(const PolynomialPieces& pieces, int count, const MarginBounds& margins,
-                       const CertifySettings& settings, double tolerance, FamilyCertificate& f);
+                       const CertifySettings& settings, double tolerance, double relative_tolerance,
+                       FamilyCertificate& f);
 
 }  // namespace RAPTOR
 

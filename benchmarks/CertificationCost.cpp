@@ -3,8 +3,10 @@
 // the 1000-sample fine-grid check of its solution (Optimizer::verify_on_fine_grid) and
 // certify(problem, solution), the last two repeated and their medians taken.
 //
-//   raptor_certification_cost [--repeats R] [--problems a,b]
+//   raptor_certification_cost [--repeats R] [--problems a,b] [--clearance-tolerance M]
+//                             [--torque-tolerance NM] [--families]
 //
+// --families prints each family's sub-intervals and verdict under its problem's row.
 // Problems: armour, polynomial (the main Kinova example), minimum_torque, panda_task,
 // kinova_task (the URDF planner's tasks). See benchmarks/README.md, "Certification".
 #include <algorithm>
@@ -37,6 +39,8 @@ double seconds(F&& f) {
 
 int main(int argc, char** argv) {
     int repeats = 5;
+    bool families = false;
+    CertifySettings certify_settings;
     std::vector<std::string> names = {"armour", "polynomial", "minimum_torque", "panda_task",
                                       "kinova_task"};
     for (int k = 1; k < argc; k++) {
@@ -49,8 +53,15 @@ int main(int argc, char** argv) {
             for (std::string name; std::getline(list, name, ',');) {
                 names.push_back(name);
             }
+        } else if (a == "--clearance-tolerance" && k + 1 < argc) {
+            certify_settings.clearance_tolerance = std::atof(argv[++k]);
+        } else if (a == "--torque-tolerance" && k + 1 < argc) {
+            certify_settings.torque_tolerance = std::atof(argv[++k]);
+        } else if (a == "--families") {
+            families = true;
         } else {
-            std::cerr << "usage: raptor_certification_cost [--repeats R] [--problems a,b]\n";
+            std::cerr << "usage: raptor_certification_cost [--repeats R] [--problems a,b] "
+                         "[--clearance-tolerance M] [--torque-tolerance NM] [--families]\n";
             return 2;
         }
     }
@@ -75,7 +86,7 @@ int main(int argc, char** argv) {
             CertificationReport report;
             for (int r = 0; r < repeats; r++) {
                 check.push_back(seconds([&] { problem->verify_on_fine_grid(z, repair); }));
-                cert.push_back(seconds([&] { report = certify(*problem, z); }));
+                cert.push_back(seconds([&] { report = certify(*problem, z, certify_settings); }));
             }
             std::string verdict = std::to_string(report.count(Verdict::Certified)) +
                                   " certified, " + std::to_string(report.count(Verdict::Violated)) +
@@ -88,6 +99,11 @@ int main(int argc, char** argv) {
                         1e3 * solve, 1e3 * median(check), 1e3 * median(cert),
                         median(cert) / median(check), median(cert) / solve, report.subintervals,
                         verdict.c_str());
+            if (families) {
+                for (const FamilyCertificate& f : report.families) {
+                    std::printf("    %8d  %s\n", f.subintervals, f.describe().c_str());
+                }
+            }
         }
     } catch (const RaptorError& e) {
         std::cerr << "error: " << e.what() << "\n";

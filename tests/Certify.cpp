@@ -124,12 +124,12 @@ BOOST_AUTO_TEST_CASE(the_main_kinova_example_is_certified_where_it_can_be) {
                 }
                 if (problem->constraints[b] == torques(*problem)) {
                     // Every torque within its limit for every t (interval RNEA): the rigorous
-                    // margin below the 1000 samples' and within 1 % of the smallest limit.
+                    // margin below the 1000 samples' and within 1 % of it.
                     BOOST_TEST(f.verdict == Verdict::Certified, f.describe());
                     const auto& block = static_cast<const TorqueLimits&>(*problem->constraints[b]);
                     const double sampled = sampled_torque_margin(block, z, report.duration);
                     BOOST_TEST(f.worst.margin <= sampled + 1e-9);
-                    BOOST_TEST(sampled - f.worst.margin < 0.01 * block.upper.minCoeff(),
+                    BOOST_TEST(sampled - f.worst.margin < 0.01 * sampled,
                                "rigorous " << f.worst.margin << ", sampled " << sampled);
                     certified++;
                     continue;

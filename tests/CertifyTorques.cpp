@@ -145,6 +145,7 @@ BOOST_AUTO_TEST_CASE(a_torque_peak_between_samples_is_never_certified) {
         TorqueLimits probe(dynamics, lower, upper);
         CertifySettings fine;
         fine.torque_tolerance = 1e-6;
+        fine.torque_relative_tolerance = 0.0;
         const FamilyCertificate p = certify_torques(probe, z, fine);
         BOOST_REQUIRE(p.verdict == Verdict::Certified);
         const double true_max_lo = far - p.worst.margin_attained;  // attained: a lower bound

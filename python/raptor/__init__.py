@@ -190,13 +190,16 @@ class Problem:
         """Every block evaluated at z on `samples` uniform instants (needs build)."""
         return self._problem.verify_on_fine_grid(z, samples)
 
-    def certify(self, z, max_depth=40, max_subintervals=100000, extremum_tolerance=1e-9):
+    def certify(self, z, max_depth=40, max_subintervals=100000, extremum_tolerance=1e-9,
+                clearance_tolerance=5e-4, torque_tolerance=1e-2, torque_relative_tolerance=5e-3):
         """Certifies z for every t in [0, T] (Certification/README.md): per block and family a
         verdict 'certified' (with a rigorous margin), 'violated' (time, value, bound) or
         'undecided' (the interval, or the reason: no interval method for that block yet).
+        The tolerances are CertifySettings' (how tightly the smallest margins are refined).
         Returns a namespace: certified, summary, duration, subintervals, seconds, families."""
         return self._problem.certify(np.asarray(z, dtype=float), max_depth, max_subintervals,
-                                     extremum_tolerance)
+                                     extremum_tolerance, clearance_tolerance, torque_tolerance,
+                                     torque_relative_tolerance)
 
 
 def _warn_unverified(result):

@@ -302,7 +302,8 @@ void bind_problem(py::module_& m) {
                  return verdict(without_gil([&] { return h.p->verify_on_fine_grid(z, r); }));
              })
         .def("certify", [](ProblemHandle& h, const VecX& z, int max_depth, int max_subintervals,
-                           double extremum_tolerance) {
+                           double extremum_tolerance, double clearance_tolerance,
+                           double torque_tolerance, double torque_relative_tolerance) {
             if (!h.p->traj) {
                 throw RaptorError("Problem.certify: no trajectory (set_trajectory first)");
             }
@@ -310,6 +311,9 @@ void bind_problem(py::module_& m) {
             settings.max_depth = max_depth;
             settings.max_subintervals = max_subintervals;
             settings.extremum_tolerance = extremum_tolerance;
+            settings.clearance_tolerance = clearance_tolerance;
+            settings.torque_tolerance = torque_tolerance;
+            settings.torque_relative_tolerance = torque_relative_tolerance;
             const CertificationReport report =
                 without_gil([&] { return certify(*h.p, z, settings); });
             return certification(report);
