@@ -25,13 +25,13 @@ inline std::vector<Eigen::Vector3d> point_centers(std::shared_ptr<const Model> m
     return out;
 }
 
-/// Smallest clearance over 1000 uniform samples of [0, T] of every pair of the block (library
-/// distances).
-inline double sampled_clearance(const CollisionAvoidance& block, const VecX& z, double T) {
+/// Smallest clearance of every pair of the block at the given times (library distances).
+inline double clearance_at(const CollisionAvoidance& block, const VecX& z,
+                           const std::vector<double>& times) {
     double least = std::numeric_limits<double>::infinity();
     VecX q, q_d, q_dd;
-    for (int k = 0; k < 1000; k++) {
-        block.traj->compute(z, T * k / 999, q, q_d, q_dd);
+    for (double t : times) {
+        block.traj->compute(z, t, q, q_d, q_dd);
         const auto c = point_centers(block.model, block.spheres, q);
         for (const CollisionAvoidance::Row& row : block.rows) {
             const CollisionSphere& a = block.spheres[row.a];
@@ -46,6 +46,15 @@ inline double sampled_clearance(const CollisionAvoidance& block, const VecX& z, 
         }
     }
     return least;
+}
+
+/// Smallest clearance over 1000 uniform samples of [0, T] of every pair of the block.
+inline double sampled_clearance(const CollisionAvoidance& block, const VecX& z, double T) {
+    std::vector<double> times(1000);
+    for (int k = 0; k < 1000; k++) {
+        times[k] = T * k / 999;
+    }
+    return clearance_at(block, z, times);
 }
 
 }  // namespace test

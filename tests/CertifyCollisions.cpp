@@ -7,8 +7,10 @@
 
 #include <random>
 
+#include "BSplineCurves.h"
 #include "CertificationChecks.h"
 #include "DynamicsFixtures.h"
+#include "FourierCurves.h"
 #include "FrameKinematics.h"
 #include "KinovaCollisionSpheres.h"
 #include "Polynomial.h"
@@ -61,6 +63,43 @@ BOOST_AUTO_TEST_CASE(interval_sin_cos_and_kinematics_enclose_the_points) {
         }
     }
     BOOST_CHECK_THROW(kinematics.compute(std::vector<Interval>(3)), RaptorError);
+    // Random chains (revolute, continuous and prismatic joints in any direction, fixed joints
+    // between): a sphere at a random point of every link's frame.
+    for (unsigned seed : {41u, 42u}) {
+        auto chain = test::load(test::write_urdf("interval_fk_chain_" + std::to_string(seed),
+                                                 test::random_chain_urdf(seed, 7)));
+        std::vector<CollisionSphere> chain_spheres;
+        for (const auto& frame : chain->frames()) {
+            CollisionSphere s;
+            s.frame = frame.name;
+            s.center = test::random_vector(3, seed + chain_spheres.size(), -0.3, 0.3);
+            chain_spheres.push_back(s);
+        }
+        IntervalKinematics chain_kinematics(chain, chain_spheres);
+        const int nv = chain->nv();
+        for (int trial = 0; trial < 10; trial++) {
+            const VecX q0 = test::random_vector(nv, seed * 100 + trial, -2.0, 2.0);
+            const double width = trial < 5 ? 1e-3 : 0.2;
+            std::vector<Interval> q(nv);
+            for (int j = 0; j < nv; j++) {
+                q[j] = Interval(q0(j), q0(j) + width);
+            }
+            chain_kinematics.compute(q);
+            for (int sample = 0; sample < 20; sample++) {
+                VecX point = q0;
+                for (int j = 0; j < nv; j++) {
+                    point(j) += f(rng) * width;
+                }
+                const auto c = test::point_centers(chain, chain_spheres, point);
+                for (size_t s = 0; s < chain_spheres.size(); s++) {
+                    for (int i = 0; i < 3; i++) {
+                        BOOST_REQUIRE(chain_kinematics.centers[s][i].lo <= c[s](i) + 1e-12);
+                        BOOST_REQUIRE(c[s](i) - 1e-12 <= chain_kinematics.centers[s][i].hi);
+                    }
+                }
+            }
+        }
+    }
 }
 
 BOOST_AUTO_TEST_CASE(clearance_bounds_enclose_the_signed_distances) {
@@ -148,6 +187,99 @@ BOOST_AUTO_TEST_CASE(a_contact_between_samples_is_never_certified) {
     const FamilyCertificate g = certify_collisions(*clear, z);
     BOOST_TEST(g.verdict == Verdict::Certified, g.describe());
     BOOST_TEST(g.worst.margin <= 2e-7 + 1e-9);
+}
+
+BOOST_AUTO_TEST_CASE(a_certified_clearance_holds_at_random_times) {
+    // The Gen3's last sphere sweeping past a box, a sphere and a cylinder placed 1-3 cm from its
+    // path at three times (a B-spline and a Fourier series): certified, and the rigorous margin
+    // lies below the clearance at 50,000 random times each (and within 1 mm of their least).
+    auto model = test::kinova();
+    const int nv = model->nv();
+    const auto all = Kinova::collision_spheres();
+    const std::vector<CollisionSphere> spheres = {all.back()};
+    auto spline = std::make_shared<BSplineCurves>(1.0, 16, nv, Chebyshev, 5, 8);
+    VecX z_spline = 0.4 * test::random_vector(spline->varLength, 5);
+    auto fourier = std::make_shared<FixedFrequencyFourierCurves>(1.0, 16, nv, Chebyshev, 2, M_PI);
+    VecX z_fourier = 0.2 * test::random_vector(fourier->varLength, 6);
+    std::mt19937 rng(13);
+    std::uniform_real_distribution<double> uniform(0.0, 1.0);
+    int checked = 0;
+    for (auto [traj, z] : {std::make_pair(std::shared_ptr<Trajectories>(spline), z_spline),
+                           std::make_pair(std::shared_ptr<Trajectories>(fourier), z_fourier)}) {
+        // The obstacles beside the sphere's path at three times, offset sideways from its
+        // motion, then moved along that side until the least clearance over 2001 samples is the
+        // gap (distances are 1-Lipschitz in the offset: a few steps converge).
+        VecX q, q_d, q_dd;
+        std::vector<Eigen::Vector3d> path;
+        for (int k = 0; k <= 2000; k++) {
+            traj->compute(z, k / 2000.0, q, q_d, q_dd);
+            path.push_back(test::point_centers(model, spheres, q)[0]);
+        }
+        const double radius = spheres[0].radius;
+        Obstacles obstacles;
+        const double times[3] = {0.25, 0.5, 0.8}, gaps[3] = {0.01, 0.02, 0.03};
+        for (int k = 0; k < 3; k++) {
+            const int at = static_cast<int>(times[k] * 2000);
+            const Eigen::Vector3d c = path[at], ahead = path[at + 1] - path[at];
+            const Eigen::Vector3d side = ahead.cross(Eigen::Vector3d(0.3, 0.4, 0.9)).normalized();
+            Obstacles one;
+            if (k == 0) {
+                BoxObstacle box;
+                box.half_sizes = Eigen::Vector3d(0.04, 0.04, 0.04);
+                box.center = c + (radius + 0.1) * side;
+                one.boxes.push_back(box);
+            } else if (k == 1) {
+                one.spheres.push_back({c + (radius + 0.1) * side, 0.05, "ball"});
+            } else {
+                CylinderObstacle cylinder;
+                cylinder.radius = 0.03;
+                cylinder.half_length = 0.1;
+                cylinder.rotation = Eigen::Quaterniond::FromTwoVectors(
+                                        Eigen::Vector3d::UnitZ(), side.cross(ahead).normalized())
+                                        .toRotationMatrix();
+                cylinder.center = c + (radius + 0.1) * side;
+                one.cylinders.push_back(cylinder);
+            }
+            for (int step = 0; step < 8; step++) {
+                double least = 1e9;
+                for (const Eigen::Vector3d& p : path) {
+                    least = std::min(least, one.signed_distance(0, p) - radius);
+                }
+                const Eigen::Vector3d shift = (gaps[k] - least) * side;
+                for (auto& o : one.boxes)
+                    o.center += shift;
+                for (auto& o : one.spheres)
+                    o.center += shift;
+                for (auto& o : one.cylinders)
+                    o.center += shift;
+            }
+            obstacles.boxes.insert(obstacles.boxes.end(), one.boxes.begin(), one.boxes.end());
+            obstacles.spheres.insert(obstacles.spheres.end(), one.spheres.begin(),
+                                     one.spheres.end());
+            obstacles.cylinders.insert(obstacles.cylinders.end(), one.cylinders.begin(),
+                                       one.cylinders.end());
+        }
+        auto block = std::make_shared<CollisionAvoidance>(model, traj, spheres, obstacles,
+                                                          CollisionSettings());
+        const FamilyCertificate f = certify_collisions(*block, z);
+        BOOST_TEST_MESSAGE(traj->name() << ": " << f.describe());
+        const double sampled = test::sampled_clearance(*block, z, 1.0);
+        if (sampled <= 0.0) {
+            BOOST_TEST(f.verdict != Verdict::Certified);
+            continue;
+        }
+        BOOST_REQUIRE(f.verdict == Verdict::Certified);
+        checked++;
+        std::vector<double> random_times(50000);
+        for (double& t : random_times) {
+            t = uniform(rng);
+        }
+        const double least = test::clearance_at(*block, z, random_times);
+        BOOST_TEST(f.worst.margin <= least);
+        BOOST_TEST(f.worst.margin <= sampled);
+        BOOST_TEST(std::min(least, sampled) - f.worst.margin < 1e-3);
+    }
+    BOOST_TEST(checked == 2);
 }
 
 BOOST_AUTO_TEST_SUITE_END()

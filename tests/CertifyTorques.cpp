@@ -33,10 +33,19 @@ std::vector<Interval> box(const VecX& x, double width) {
 BOOST_AUTO_TEST_CASE(interval_rnea_encloses_the_point_rnea) {
     std::mt19937 rng(3);
     std::uniform_real_distribution<double> f(0.0, 1.0);
-    for (auto model : {test::kinova(), test::load(std::string(RAPTOR_ROBOTS_DIR) +
-                                                  "/franka-panda/panda_mimic.urdf")}) {
+    int model_index = 0;
+    // The Gen3, the mimic Panda and random chains (revolute, continuous and prismatic joints in
+    // any direction, fixed joints between, random inertias, damping, armature and friction).
+    for (auto model :
+         {test::kinova(),
+          test::load(std::string(RAPTOR_ROBOTS_DIR) + "/franka-panda/panda_mimic.urdf"),
+          test::load(
+              test::write_urdf("interval_rnea_chain_31", test::random_chain_urdf(31, 6, true))),
+          test::load(
+              test::write_urdf("interval_rnea_chain_32", test::random_chain_urdf(32, 8, true)))}) {
         IntervalRnea rnea(model);
         const int nv = model->nv();
+        const bool real_arm = model_index++ < 2;  // random chains: heavy links, friction
         for (int trial = 0; trial < 20; trial++) {
             const double width = trial < 10 ? 1e-4 : 0.05;
             const VecX q0 = test::random_vector(nv, trial, -2, 2),
@@ -56,7 +65,8 @@ BOOST_AUTO_TEST_CASE(interval_rnea_encloses_the_point_rnea) {
                     BOOST_REQUIRE(tau(j) - 1e-9 <= rnea.tau[j].hi);
                 }
             }
-            if (trial < 10) {  // narrow boxes, narrow enclosures (the naive products overestimate)
+            if (trial < 10 && real_arm) {  // narrow boxes, narrow enclosures (the naive products
+                                           // overestimate)
                 for (int j = 0; j < nv; j++) {
                     BOOST_TEST(rnea.tau[j].width() < 0.5);
                 }
@@ -165,7 +175,7 @@ BOOST_AUTO_TEST_CASE(a_torque_peak_between_samples_is_never_certified) {
 BOOST_AUTO_TEST_CASE(an_excitation_trajectory_is_certified_for_every_t) {
     // An identification excitation (a fixed-frequency Fourier series: enclosing pieces with a
     // Taylor remainder): limits 5 % above the dense-sampled |tau_j| are certified, and the
-    // certified margin holds at 2000 random times.
+    // certified margin holds at 100,000 random times.
     auto model = test::kinova();
     const int nv = model->nv();
     const double T = 2.0;
@@ -185,7 +195,7 @@ BOOST_AUTO_TEST_CASE(an_excitation_trajectory_is_certified_for_every_t) {
     BOOST_TEST(f.worst.margin > 0.0);
     std::mt19937 rng(3);
     std::uniform_real_distribution<double> uniform(0.0, T);
-    for (int k = 0; k < 2000; k++) {
+    for (int k = 0; k < 100000; k++) {
         traj->compute(z, uniform(rng), q, q_d, q_dd);
         const VecX tau = RAPTOR::rnea(model, q, q_d, q_dd);
         BOOST_TEST((limit - tau.cwiseAbs()).minCoeff() >= f.worst.margin - 1e-9);
