@@ -413,16 +413,69 @@ MotionPlan MotionPlanner::plan(const PlanningScene& scene, const MotionPlanReque
     if (!query.pose_goal && query.q_goal.size() == 0) {
         throw RaptorError(request.file + ": the request has no goal");
     }
+    VecX q_goal = query.q_goal;
+    std::string ik_note;
     if (query.pose_goal) {
-        throw RaptorError(request.file + ": a pose goal (link '" + query.pose_goal->link +
-                          "'): MotionPlanner plans to joint-space goals only so far");
+        // The joint-space goal from the pose: nearest the start first, clear of the scene.
+        SphereCollisionChecker checker = checker_for(scene.obstacles, scene.allowed, true);
+        const PoseIkResult ik = solve_pose_goal(
+            model, *query.pose_goal, query.q_start,
+            [&](const VecX& q) { return checker.closest(q).distance > 0.0; },
+            settings.inverse_kinematics);
+        if (!ik.success) {
+            MotionPlan failed;
+            failed.q_start = query.q_start;
+            failed.joint_order = query.joint_order;
+            failed.dofs = query.dofs;
+            failed.failure = "goal: " + ik.failure;
+            failed.warnings = query.warnings;
+            failed.plan_time = seconds_since(started);
+            return failed;
+        }
+        q_goal = ik.q;
+        std::ostringstream note;
+        note << "goal from the pose of '" << query.pose_goal->link << "' by inverse kinematics ("
+             << ik.attempts << " starts): " << ik.position_error * 1e3 << " mm";
+        if (query.pose_goal->rotation) {
+            note << ", " << ik.rotation_error << " rad";
+        }
+        note << " from it";
+        ik_note = note.str();
     }
-    MotionPlan result = plan(scene.obstacles, scene.allowed, query.q_start, query.q_goal);
-    result.joint_order = query.joint_order;
-    result.dofs = query.dofs;
+    MotionPlan result = plan(scene.obstacles, scene.allowed, query.q_start, q_goal);
+    if (!ik_note.empty()) {
+        result.warnings.insert(result.warnings.begin(), ik_note);
+    }
+    if (!query.joint_order.empty()) {  // a pose goal names no joints: the model's order stays
+        result.joint_order = query.joint_order;
+        result.dofs = query.dofs;
+    }
     result.warnings.insert(result.warnings.begin(), query.warnings.begin(), query.warnings.end());
     result.plan_time = seconds_since(started);
     return result;
+}
+
+CollisionSettings MotionPlanner::collision_settings(const AllowedCollisions& scene_allowed) const {
+    CollisionSettings check_settings;
+    check_settings.self_collision = settings.self_collision;
+    check_settings.skip_adjacent_bodies = settings.skip_adjacent_bodies;
+    check_settings.allowed = robot_allowed;
+    check_settings.allowed.merge(scene_allowed);
+    return check_settings;
+}
+
+SphereCollisionChecker MotionPlanner::checker_for(const Obstacles& obstacles,
+                                                  const AllowedCollisions& scene_allowed,
+                                                  bool with_meshes) const {
+    SphereCollisionChecker checker(model, spheres, obstacles, collision_settings(scene_allowed));
+    if (with_meshes && meshes) {
+        std::lock_guard<std::mutex> lock(mesh_mutex_);
+        if (!prepared_meshes_ || prepared_meshes_->samples != meshes) {
+            prepared_meshes_ = SphereCollisionChecker::prepare_meshes(*model, spheres, meshes);
+        }
+        checker.use_meshes(prepared_meshes_, settings.mesh_self_pairs);
+    }
+    return checker;
 }
 
 MotionPlan MotionPlanner::plan(const Obstacles& obstacles, const AllowedCollisions& scene_allowed,
@@ -456,23 +509,12 @@ MotionPlan MotionPlanner::plan(const Obstacles& obstacles, const AllowedCollisio
             }
         }
     }
-    CollisionSettings check_settings;
-    check_settings.self_collision = settings.self_collision;
-    check_settings.skip_adjacent_bodies = settings.skip_adjacent_bodies;
-    check_settings.allowed = robot_allowed;
-    check_settings.allowed.merge(scene_allowed);
-    SphereCollisionChecker checker(model, spheres, obstacles, check_settings);
     // The rows are on the spheres, so the ends must be clear on them; with meshes, on the
     // meshes as well (the check every trajectory passes).
-    SphereCollisionChecker probe = checker;
+    const CollisionSettings check_settings = collision_settings(scene_allowed);
+    SphereCollisionChecker probe = checker_for(obstacles, scene_allowed, false);
     const SphereContact at_start = probe.closest(q_start), at_goal = probe.closest(q_goal);
-    if (meshes) {
-        std::lock_guard<std::mutex> lock(mesh_mutex_);
-        if (!prepared_meshes_ || prepared_meshes_->samples != meshes) {
-            prepared_meshes_ = SphereCollisionChecker::prepare_meshes(*model, spheres, meshes);
-        }
-        checker.use_meshes(prepared_meshes_, settings.mesh_self_pairs);
-    }
+    SphereCollisionChecker checker = checker_for(obstacles, scene_allowed, true);
     SphereCollisionChecker mesh_probe = checker;
     const SphereContact mesh_start = mesh_probe.closest(q_start);
     const SphereContact mesh_goal = mesh_probe.closest(q_goal);

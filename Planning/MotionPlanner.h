@@ -20,6 +20,7 @@
 #include "MotionPlanRequest.h"
 #include "Optimizer.h"
 #include "PlanningScene.h"
+#include "PoseInverseKinematics.h"
 #include "SphereCollisionChecker.h"
 
 namespace RAPTOR {
@@ -31,6 +32,9 @@ struct MotionLimits {
 };
 
 struct MotionPlannerSettings {
+    /// A request's pose goal (PoseGoal) becomes a joint-space goal by solve_pose_goal from the
+    /// start, accepting only configurations clear of the scene (spheres, and meshes when set).
+    PoseIkSettings inverse_kinematics;
     /// The trajectory: a clamped uniform B-spline (BSplineCurves) of this degree and number of
     /// control points per joint; three equal control points at each end make it rest to rest.
     int degree = 5;
@@ -140,7 +144,9 @@ class MotionPlanner {
 
     /// A scene's obstacles and allowed collisions, a request's start and joint goal (resolved
     /// with resolve_request; the scene's robot_state supplies joints the start leaves out).
-    /// A pose goal is refused with a RaptorError (no inverse kinematics here yet).
+    /// A pose goal becomes the joint-space goal by solve_pose_goal (settings.inverse_kinematics:
+    /// from the start, clear of the scene; the plan's first warning says how far from the pose);
+    /// when none is found the plan fails with the reason.
     MotionPlan plan(const PlanningScene& scene, const MotionPlanRequest& request) const;
     /// The same from configurations (dim nv).
     MotionPlan plan(const Obstacles& obstacles, const AllowedCollisions& scene_allowed,
@@ -177,6 +183,14 @@ class MotionPlanner {
     std::shared_ptr<const MeshSamples> meshes;
 
   private:
+    /// The planner's self-collision settings with robot_allowed and the scene's matrix merged.
+    CollisionSettings collision_settings(const AllowedCollisions& scene_allowed) const;
+    /// The checker every plan uses: the planner's self-collision settings, robot_allowed and
+    /// the scene's matrix; on the meshes too when `meshes` are set.
+    SphereCollisionChecker checker_for(const Obstacles& obstacles,
+                                       const AllowedCollisions& scene_allowed,
+                                       bool with_meshes) const;
+
     std::vector<int> dynamics_dofs_;  // the dynamics model's DOF of each model DOF
     /// `meshes` in the checker's form, made on the first plan() that uses them (they are the
     /// same for every scene); remade when `meshes` is replaced.

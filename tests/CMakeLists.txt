@@ -144,7 +144,7 @@ if(NOT EXISTS ${RAPTOR_MBM_PROBLEMS}/box_panda/scene0001.yaml)
   file(ARCHIVE_EXTRACT INPUT ${RAPTOR_MBM_DIR}/panda/problems.tar.bz2
     DESTINATION ${PROJECT_BINARY_DIR}/motionbenchmaker)
 endif()
-foreach(moveit_test PlanningScene MotionPlanRequest Srdf MotionPlanner)
+foreach(moveit_test PlanningScene MotionPlanRequest Srdf MotionPlanner PoseInverseKinematics)
   raptor_add_test(${moveit_test})
 endforeach()
 raptor_add_test(Costs)
