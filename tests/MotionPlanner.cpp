@@ -560,15 +560,15 @@ BOOST_AUTO_TEST_CASE(failures_say_why) {
                 unreachable.failure.find("no seed passed of 3 seeds") == 0 ||
                 unreachable.failure.find("in collision") != std::string::npos),
                unreachable.failure);
-    // A pose goal is refused, naming the request.
+    // A pose goal on a link the model does not have (pose goals themselves:
+    // tests/PoseInverseKinematics.cpp).
     MotionPlanRequest pose = request;
     pose.joint_goals.clear();
     PoseGoal goal;
-    goal.link = "panda_hand";
+    goal.link = "panda_link42";
     goal.position = Eigen::Vector3d(0.4, 0, 0.4);
     pose.pose_goal = goal;
-    check_message([&] { planner.plan(scene, pose); },
-                  {"request0001.yaml", "pose goal", "panda_hand"});
+    check_message([&] { planner.plan(scene, pose); }, {"panda_link42"});
     // Limits of the wrong size.
     MotionLimits bad = planner.limits;
     bad.velocity.resize(6);

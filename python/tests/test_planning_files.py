@@ -130,3 +130,24 @@ def test_motion_planner_on_dicts_and_failures(motion_planner):
     with pytest.raises(TypeError):
         raptor.make_motion_planner(os.path.join(MBM, "panda_spherized.urdf"),
                                    os.path.join(MBM, "panda.srdf"), no_such_setting=1)
+
+
+def test_motion_planner_reaches_a_pose_goal_from_a_dict(motion_planner):
+    # A position constraint on panda_hand (a 5 mm sphere around a point in front of the robot):
+    # the goal configuration comes from the library's inverse kinematics.
+    names = [f"panda_joint{k}" for k in range(1, 8)]
+    start = [0, -0.785, 0, -2.356, 0, 1.571, 0.785]
+    request = {"group_name": "panda_arm",
+               "start_state": {"joint_state": {"name": names, "position": start}},
+               "goal_constraints": [{"position_constraints": [{
+                   "link_name": "panda_hand",
+                   "target_point_offset": {"x": 0, "y": 0, "z": 0},
+                   "constraint_region": {
+                       "primitives": [{"type": "sphere", "dimensions": [0.005]}],
+                       "primitive_poses": [{"position": {"x": 0.4, "y": 0.15, "z": 0.45},
+                                            "orientation": {"x": 0, "y": 0, "z": 0,
+                                                            "w": 1}}]}}]}]}
+    plan = motion_planner.plan({"world": {"collision_objects": []}}, request, samples=100)
+    assert plan.success, plan.failure
+    assert any("by inverse kinematics" in w for w in plan.warnings), plan.warnings
+    assert plan.joint_order[:7] == names
