@@ -267,6 +267,16 @@ if(TARGET raptor_certification_cost)
   set_tests_properties(benchmark_smoke_certification_cost PROPERTIES
     PASS_REGULAR_EXPRESSION "armour .* 4 certified, 0 violated, 0 undecided")
 endif()
+# Any arm, not the Panda alone: the benchmark program on the Kinova Gen3's planning files
+# (benchmarks/gen3_planning_files.py): its spheres, its SRDF, four MoveIt problems.
+add_test(NAME motion_benchmark_gen3 COMMAND raptor_motion_benchmark
+  --robot ${RAPTOR_ROBOTS_DIR}/kinova-gen3/gen3_spherized.urdf
+  --srdf ${RAPTOR_ROBOTS_DIR}/kinova-gen3/gen3.srdf
+  --dynamics ${RAPTOR_ROBOTS_DIR}/kinova-gen3/gen3.urdf
+  --problems ${PROJECT_SOURCE_DIR}/benchmarks/data/gen3
+  --output ${PROJECT_BINARY_DIR}/motion_benchmark_gen3 --threads 2 --time-limit 60)
+set_tests_properties(motion_benchmark_gen3 PROPERTIES
+  PASS_REGULAR_EXPRESSION "solved 4 of 4 \\(100.0 %\\)")
 if(TARGET raptor_solver_comparison)
   add_test(NAME benchmark_smoke_solver_comparison COMMAND raptor_solver_comparison --repeats 1
     --problems reference_scene,minimum_torque)
