@@ -188,25 +188,33 @@ BOOST_AUTO_TEST_CASE(user_blocks_and_bad_input) {
                std::string::npos);
 }
 
+namespace {
+
+/// One joint pulled as far as it can go in 1 s at |q_d| <= 1 from rest, solved with `repair`.
+Ipopt::SmartPtr<Optimizer> riding_its_velocity_limit(const RepairSettings& repair) {
+    Ipopt::SmartPtr<Optimizer> problem = new Optimizer();
+    auto traj = std::make_shared<Polynomial>(1.0, 8, 1, Chebyshev, 6);
+    problem->traj = traj;
+    const VecX one = VecX::Ones(1), zero = VecX::Zero(1);
+    problem->add_constraint(std::make_shared<VelocityLimits>(traj, -one, one));
+    problem->add_constraint(std::make_shared<TrajectoryInitialConstraints>(traj, zero, zero, zero));
+    problem->add_cost(
+        std::make_shared<TargetConfiguration>(traj, VecX::Constant(1, 5.0), std::vector<int>{7}));
+    BOOST_REQUIRE(problem->solve(test::quiet(), repair) == Ipopt::Solve_Succeeded);
+    return problem;
+}
+
+}  // namespace
+
 BOOST_AUTO_TEST_CASE(solve_with_certify_repairs_what_the_samples_allow) {
     // One joint pulled as far as it can go in 1 s at |q_d| <= 1 from rest: the optimum rides
     // the velocity limit, and Ipopt's tolerance leaves it a little over between (and at) the
     // instances, within the fine grid's 1e-6 allowance. RepairSettings::certify re-solves with
     // the times added and the margin tightened: certified.
     auto build = [](bool certify) {
-        Ipopt::SmartPtr<Optimizer> problem = new Optimizer();
-        auto traj = std::make_shared<Polynomial>(1.0, 8, 1, Chebyshev, 6);
-        problem->traj = traj;
-        const VecX one = VecX::Ones(1), zero = VecX::Zero(1);
-        problem->add_constraint(std::make_shared<VelocityLimits>(traj, -one, one));
-        problem->add_constraint(
-            std::make_shared<TrajectoryInitialConstraints>(traj, zero, zero, zero));
-        problem->add_cost(std::make_shared<TargetConfiguration>(traj, VecX::Constant(1, 5.0),
-                                                                std::vector<int>{7}));
         RepairSettings repair;
         repair.certify = certify;
-        BOOST_REQUIRE(problem->solve(test::quiet(), repair) == Ipopt::Solve_Succeeded);
-        return problem;
+        return riding_its_velocity_limit(repair);
     };
     Ipopt::SmartPtr<Optimizer> plain = build(false);
     BOOST_TEST(!plain->certification);
@@ -229,20 +237,10 @@ BOOST_AUTO_TEST_CASE(solve_with_certify_repairs_an_undecided_family) {
     // rather than violated. The repair adds that interval's midpoint, tightens the block by the
     // possible excess and re-solves until the shallow certificate holds.
     auto build = [](bool certify) {
-        Ipopt::SmartPtr<Optimizer> problem = new Optimizer();
-        auto traj = std::make_shared<Polynomial>(1.0, 8, 1, Chebyshev, 6);
-        problem->traj = traj;
-        const VecX one = VecX::Ones(1), zero = VecX::Zero(1);
-        problem->add_constraint(std::make_shared<VelocityLimits>(traj, -one, one));
-        problem->add_constraint(
-            std::make_shared<TrajectoryInitialConstraints>(traj, zero, zero, zero));
-        problem->add_cost(std::make_shared<TargetConfiguration>(traj, VecX::Constant(1, 5.0),
-                                                                std::vector<int>{7}));
         RepairSettings repair;
         repair.certify = certify;
         repair.certification.max_depth = 3;
-        BOOST_REQUIRE(problem->solve(test::quiet(), repair) == Ipopt::Solve_Succeeded);
-        return std::make_pair(problem, repair);
+        return std::make_pair(riding_its_velocity_limit(repair), repair);
     };
     auto [plain, shallow] = build(false);
     const CertificationReport before = certify(*plain, plain->solution, shallow.certification);

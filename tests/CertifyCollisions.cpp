@@ -19,6 +19,36 @@ BOOST_AUTO_TEST_SUITE(test_CertifyCollisions)
 
 using namespace RAPTOR;
 
+namespace {
+
+/// IntervalKinematics on the box [q0, q0 + width] holds FrameKinematics' centres at 20 random
+/// points of it.
+void require_centre_enclosures(IntervalKinematics& kinematics, std::shared_ptr<const Model> model,
+                               const std::vector<CollisionSphere>& spheres, const VecX& q0,
+                               double width, std::mt19937& rng) {
+    std::uniform_real_distribution<double> f(0.0, 1.0);
+    std::vector<Interval> q(model->nv());
+    for (int j = 0; j < model->nv(); j++) {
+        q[j] = Interval(q0(j), q0(j) + width);
+    }
+    kinematics.compute(q);
+    for (int sample = 0; sample < 20; sample++) {
+        VecX point = q0;
+        for (int j = 0; j < model->nv(); j++) {
+            point(j) += f(rng) * width;
+        }
+        const auto c = test::point_centers(model, spheres, point);
+        for (size_t s = 0; s < spheres.size(); s++) {
+            for (int i = 0; i < 3; i++) {
+                BOOST_REQUIRE(kinematics.centers[s][i].lo <= c[s](i) + 1e-12);
+                BOOST_REQUIRE(c[s](i) - 1e-12 <= kinematics.centers[s][i].hi);
+            }
+        }
+    }
+}
+
+}  // namespace
+
 BOOST_AUTO_TEST_CASE(interval_sin_cos_and_kinematics_enclose_the_points) {
     std::mt19937 rng(5);
     std::uniform_real_distribution<double> u(-10.0, 10.0), w(0.0, 2.0), f(0.0, 1.0);
@@ -38,24 +68,7 @@ BOOST_AUTO_TEST_CASE(interval_sin_cos_and_kinematics_enclose_the_points) {
     for (int trial = 0; trial < 20; trial++) {
         const VecX q0 = test::random_vector(model->nv(), trial, -3.0, 3.0);
         const double width = trial < 10 ? 1e-3 : 0.2;
-        std::vector<Interval> q(model->nv());
-        for (int j = 0; j < model->nv(); j++) {
-            q[j] = Interval(q0(j), q0(j) + width);
-        }
-        kinematics.compute(q);
-        for (int sample = 0; sample < 20; sample++) {
-            VecX point = q0;
-            for (int j = 0; j < model->nv(); j++) {
-                point(j) += f(rng) * width;
-            }
-            const auto c = test::point_centers(model, spheres, point);
-            for (size_t s = 0; s < spheres.size(); s++) {
-                for (int i = 0; i < 3; i++) {
-                    BOOST_REQUIRE(kinematics.centers[s][i].lo <= c[s](i) + 1e-12);
-                    BOOST_REQUIRE(c[s](i) - 1e-12 <= kinematics.centers[s][i].hi);
-                }
-            }
-        }
+        require_centre_enclosures(kinematics, model, spheres, q0, width, rng);
         if (trial < 10) {  // narrow boxes give narrow enclosures (lever arms about 1 m)
             for (size_t s = 0; s < spheres.size(); s++) {
                 BOOST_TEST(kinematics.centers[s][0].width() < 0.02);
@@ -76,28 +89,10 @@ BOOST_AUTO_TEST_CASE(interval_sin_cos_and_kinematics_enclose_the_points) {
             chain_spheres.push_back(s);
         }
         IntervalKinematics chain_kinematics(chain, chain_spheres);
-        const int nv = chain->nv();
         for (int trial = 0; trial < 10; trial++) {
-            const VecX q0 = test::random_vector(nv, seed * 100 + trial, -2.0, 2.0);
+            const VecX q0 = test::random_vector(chain->nv(), seed * 100 + trial, -2.0, 2.0);
             const double width = trial < 5 ? 1e-3 : 0.2;
-            std::vector<Interval> q(nv);
-            for (int j = 0; j < nv; j++) {
-                q[j] = Interval(q0(j), q0(j) + width);
-            }
-            chain_kinematics.compute(q);
-            for (int sample = 0; sample < 20; sample++) {
-                VecX point = q0;
-                for (int j = 0; j < nv; j++) {
-                    point(j) += f(rng) * width;
-                }
-                const auto c = test::point_centers(chain, chain_spheres, point);
-                for (size_t s = 0; s < chain_spheres.size(); s++) {
-                    for (int i = 0; i < 3; i++) {
-                        BOOST_REQUIRE(chain_kinematics.centers[s][i].lo <= c[s](i) + 1e-12);
-                        BOOST_REQUIRE(c[s](i) - 1e-12 <= chain_kinematics.centers[s][i].hi);
-                    }
-                }
-            }
+            require_centre_enclosures(chain_kinematics, chain, chain_spheres, q0, width, rng);
         }
     }
 }
