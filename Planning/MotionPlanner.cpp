@@ -15,12 +15,14 @@
 #include <thread>
 #include <tuple>
 
+#include "CertifyLimits.h"
 #include "CollisionGeometry.h"
 #include "ControlPointLimits.h"
 #include "MinimizeDuration.h"
 #include "MinimizeJerk.h"
 #include "MinimizePathLength.h"
 #include "PlannerTask.h"
+#include "PolynomialPieces.h"
 #include "Rnea.h"
 #include "SphereCollisionChecker.h"
 #include "Srdf.h"
@@ -575,6 +577,36 @@ MotionPlan MotionPlanner::plan(const Obstacles& obstacles, const AllowedCollisio
         }
         return T;
     };
+    // The exact rule for a path: its velocity and acceleration extremes over s in [0, 1] (upper
+    // bounds by Bernstein refinement of the B-spline's pieces, Certification/CertifyLimits.h,
+    // within 1e-9) give the smallest uniform time scale that keeps both within the limits for
+    // every t; the control points' hull overestimates them. peaks(z): dim 2 x n, |p'| and |p''|.
+    auto peaks = [&](const VecX& z) {
+        const PolynomialPieces pieces =
+            polynomial_pieces(BSplineCurves(1.0, 2, n, Uniform, p, C), z);
+        const double inf = std::numeric_limits<double>::infinity();
+        MatX out(2, n);
+        for (int order = 1; order <= 2; order++) {
+            const PolynomialPieces d = pieces.derivative(order);
+            for (int j = 0; j < n; j++) {
+                const JointCertificate c =
+                    certify_bounds(d.joints[j], -inf, inf, CertifySettings());
+                out(order - 1, j) = std::max(c.maximum.hi, -c.minimum.lo);
+            }
+        }
+        return out;
+    };
+    auto exact_duration = [&](const VecX& z) {
+        const MatX peak = peaks(z);
+        double T = 1e-3;
+        for (int j = 0; j < n; j++) {
+            T = std::max(T, peak(0, j) / limits.velocity(j));
+            if (std::isfinite(limits.acceleration(j))) {
+                T = std::max(T, std::sqrt(peak(1, j) / limits.acceleration(j)));
+            }
+        }
+        return T * (1.0 + 1e-12);  // the divisions' rounding
+    };
     // No path is faster than each joint's own rest-to-rest move at its velocity and
     // acceleration limits: a lower bound for the minimum-time stage.
     double duration_floor = 1e-3;
@@ -818,10 +850,7 @@ MotionPlan MotionPlanner::plan(const Obstacles& obstacles, const AllowedCollisio
                 const PathCheck check = check_path(mine, BSplineCurves(time_grid, n, p, C), z_fast,
                                                    settings.check_samples);
                 if (check.failing.empty()) {
-                    z = z_fast;
-                    // Ipopt holds the hull rows to within its tolerance: the exact hull rule
-                    // on the new path makes the limits hold exactly.
-                    T = std::max(T_fast, hull_duration(BSplineCurves(1.0, 2, n, Uniform, p, C), z));
+                    z = z_fast;  // its duration: the exact rule below
                     out.closest = check.closest;
                     break;
                 }
@@ -836,9 +865,10 @@ MotionPlan MotionPlanner::plan(const Obstacles& obstacles, const AllowedCollisio
                 guess = problem->solution;
             }
         }
-        // The hull bound holds at T; the torques are checked at the samples and T raised until
-        // they are within torque_fraction of the limits.
-        T *= 1.0 + 1e-9;
+        // The path's exact extremes set T (at most the hull's, which the minimum-time rows used:
+        // the same path, scaled a little faster); the torques are checked at the samples and T
+        // raised until they are within torque_fraction of the limits.
+        T = exact_duration(z) * (1.0 + 1e-9);
         for (int raise = 0; raise < 60; raise++) {
             BSplineCurves timed(T, settings.check_samples, n, Uniform, p, C);
             const std::vector<VecX> tau = torques(timed, z);
@@ -860,18 +890,14 @@ MotionPlan MotionPlanner::plan(const Obstacles& obstacles, const AllowedCollisio
             T *= 1.05;
         }
         out.duration = T;
-        const BSplineCurves unit(1.0, 2, n, Uniform, p, C);
-        const MatX D1 = unit.derivative_control_points(z, 1);
-        const MatX D2 = unit.derivative_control_points(z, 2);
+        const MatX peak = peaks(z);  // rigorous: the ratios hold for every t
         out.velocity_ratio = 0.0;
         out.acceleration_ratio = 0.0;
         for (int j = 0; j < n; j++) {
-            out.velocity_ratio = std::max(out.velocity_ratio,
-                                          D1.row(j).cwiseAbs().maxCoeff() / T / limits.velocity(j));
+            out.velocity_ratio = std::max(out.velocity_ratio, peak(0, j) / T / limits.velocity(j));
             if (std::isfinite(limits.acceleration(j))) {
                 out.acceleration_ratio =
-                    std::max(out.acceleration_ratio,
-                             D2.row(j).cwiseAbs().maxCoeff() / (T * T) / limits.acceleration(j));
+                    std::max(out.acceleration_ratio, peak(1, j) / (T * T) / limits.acceleration(j));
             }
         }
         out.z = z;
