@@ -368,7 +368,7 @@ int main(int argc, char** argv) {
         header << setup.description << "; " << settings.threads << " thread(s), time limit "
                << settings.time_limit << " s per problem; B-spline degree " << settings.degree
                << ", " << settings.control_points << " control points"
-               << (settings.minimize_duration ? ", minimum time" : ", duration by the hull rule")
+               << (settings.minimize_duration ? ", minimum time" : ", no minimum-time stage")
                << ".";
         std::cout << header.str() << "\n" << problems.size() << " problems\n";
         fs::create_directories(output_dir);
