@@ -74,8 +74,10 @@ struct MotionPlannerSettings {
     /// collision rows and the hull rows (ControlPointLimits) for velocity and acceleration,
     /// from that feasible start; its result replaces the first only when every pair passes the
     /// check at check_samples samples (failing instants join its grid, at most duration_rounds
-    /// solves). Last, T is raised (x 1.05) until the torques at the check samples are within
-    /// torque_fraction of the limits.
+    /// solves). Then the exact rule times the path that stands: the smallest T at which its
+    /// true velocity and acceleration extremes (Bernstein refinement, certify_bounds) are within
+    /// the limits, at most the hull's. Last, T is raised (x 1.05) until the torques at the check
+    /// samples are within torque_fraction of the limits.
     /// With MotionPlanner::meshes: check self pairs on the meshes too (SphereCollisionChecker::
     /// use_meshes(..., true)); off by default: correct but, as written, minutes per plan on the
     /// Panda (its narrow phase compares thousands of samples per pair).
