@@ -60,12 +60,23 @@ Interval maximum_of(const std::vector<BernsteinPiece>& pieces, const CertifySett
     return {attained, attained};
 }
 
+/// -x, its rate (a Fourier piece's derivative enclosure) negated with it.
+BernsteinPiece negated(const BernsteinPiece& piece) {
+    BernsteinPiece out = piece;
+    for (Interval& c : out.coefficients) {
+        c = -c;  // exact
+    }
+    if (piece.rate) {
+        out.rate = std::make_shared<BernsteinPiece>(negated(*piece.rate));
+    }
+    return out;
+}
+
 std::vector<BernsteinPiece> negated(const std::vector<BernsteinPiece>& pieces) {
-    std::vector<BernsteinPiece> out = pieces;
-    for (BernsteinPiece& piece : out) {
-        for (Interval& c : piece.coefficients) {
-            c = -c;
-        }
+    std::vector<BernsteinPiece> out;
+    out.reserve(pieces.size());
+    for (const BernsteinPiece& piece : pieces) {
+        out.push_back(negated(piece));
     }
     return out;
 }

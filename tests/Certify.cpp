@@ -63,28 +63,6 @@ double sampled_torque_margin(const TorqueLimits& block, const VecX& z, double T)
     return margin;
 }
 
-/// A block a user wrote: one row, z_0 <= 1.
-class UserRow : public Constraints {
-  public:
-    explicit UserRow(int varLength) : Constraints("UserRow", 1, varLength) {
-        declare_row(0, {0});
-        finish_pattern();
-    }
-
-  protected:
-    void evaluate(const VecX& z, bool compute_derivatives, bool) override {
-        g(0) = z(0);
-        if (compute_derivatives) {
-            pg_pz.setZero();
-            pg_pz(0, 0) = 1.0;
-        }
-    }
-    void fill_bounds() override {
-        g_lb(0) = -1e19;
-        g_ub(0) = 1.0;
-    }
-};
-
 /// A user's subclass of a library limit block: its rows may be computed otherwise.
 class MyVelocityLimits : public VelocityLimits {
   public:
@@ -165,7 +143,8 @@ BOOST_AUTO_TEST_CASE(user_blocks_and_bad_input) {
     auto traj = std::make_shared<Polynomial>(1.0, 5, 2, Uniform, 5);
     problem.traj = traj;
     const VecX limit = VecX::Constant(2, 2.0);
-    problem.add_constraint(std::make_shared<UserRow>(traj->varLength));
+    problem.add_constraint(
+        std::make_shared<test::FirstCoefficientRow>("UserRow", traj->varLength, -1e19, 1.0));
     problem.add_constraint(std::make_shared<MyVelocityLimits>(traj, -limit, limit));
     problem.add_constraint(std::make_shared<VelocityLimits>(traj, -limit, limit));
     VecX z = VecX::Zero(traj->varLength);

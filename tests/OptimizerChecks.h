@@ -20,6 +20,32 @@ inline SolverSettings quiet() {
     return settings;
 }
 
+/// A block a user writes, without on_grid: one row g = z(0) within [lower, upper], named `name`
+/// (what the repair and certification tests see of users' blocks).
+class FirstCoefficientRow : public Constraints {
+  public:
+    FirstCoefficientRow(const std::string& name, int varLength, double lower, double upper)
+        : Constraints(name, 1, varLength), lower_(lower), upper_(upper) {
+        declare_row(0, {0});
+        finish_pattern();
+    }
+
+  protected:
+    void evaluate(const VecX& z, bool compute_derivatives, bool) override {
+        g(0) = z(0);
+        if (compute_derivatives) {
+            pg_pz(0, 0) = 1.0;
+        }
+    }
+    void fill_bounds() override {
+        g_lb(0) = lower_;
+        g_ub(0) = upper_;
+    }
+
+  private:
+    double lower_, upper_;
+};
+
 using Index = Ipopt::Index;
 
 /// Dense Jacobian and Lagrangian Hessian assembled through the TNLP interface, against central

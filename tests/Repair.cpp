@@ -77,31 +77,6 @@ class LibraryRebuild : public Kinova::TrajectoryOptimizer {
     bool build_on_grid(const VecX& tspan) override { return Optimizer::build_on_grid(tspan); }
 };
 
-/// A user block without on_grid: lower <= z(0) (a bound on the first coefficient).
-class FirstCoefficientAbove : public Constraints {
-  public:
-    FirstCoefficientAbove(int varLength, double lower)
-        : Constraints("FirstCoefficientAbove", 1, varLength), lower_(lower) {
-        declare_row(0, {0});
-        finish_pattern();
-    }
-
-  protected:
-    void evaluate(const VecX& z, bool compute_derivatives, bool) override {
-        g(0) = z(0);
-        if (compute_derivatives) {
-            pg_pz(0, 0) = 1.0;
-        }
-    }
-    void fill_bounds() override {
-        g_lb = VecX::Constant(1, lower_);
-        g_ub = VecX::Constant(1, std::numeric_limits<double>::infinity());
-    }
-
-  private:
-    double lower_;
-};
-
 /// Takes its own first grid and the fine check's, and on every refined grid builds a problem
 /// with two contradicting rows (z(0) = 10 and z(0) <= -9): every re-solve fails, so solve()
 /// must return the first round's solution.
@@ -250,7 +225,9 @@ BOOST_AUTO_TEST_CASE(a_user_block_without_on_grid_is_named_and_the_rest_is_verif
     // repaired, the user block is kept as it is (the same object) and named.
     Ipopt::SmartPtr<LibraryRebuild> problem = new LibraryRebuild();
     problem->set_parameters(test::kinova(), polynomial_task(8));
-    auto user = std::make_shared<FirstCoefficientAbove>(problem->traj->varLength, -10.0);
+    auto user = std::make_shared<test::FirstCoefficientRow>(
+        "FirstCoefficientAbove", problem->traj->varLength, -10.0,
+        std::numeric_limits<double>::infinity());
     problem->add_constraint(user);
     BOOST_TEST(problem->solve(test::quiet()) == Ipopt::Solve_Succeeded);
     BOOST_TEST(problem->fine_grid.checked);
