@@ -419,10 +419,15 @@ MotionPlan MotionPlanner::plan(const PlanningScene& scene, const MotionPlanReque
     std::string ik_note;
     if (query.pose_goal) {
         // The joint-space goal from the pose: nearest the start first, clear of the scene.
-        SphereCollisionChecker checker = checker_for(scene.obstacles, scene.allowed, true);
+        // Clear as plan() requires the goal: on the spheres (the rows) and, with meshes, on them.
+        SphereCollisionChecker on_spheres = checker_for(scene.obstacles, scene.allowed, false);
+        SphereCollisionChecker on_meshes = checker_for(scene.obstacles, scene.allowed, true);
         const PoseIkResult ik = solve_pose_goal(
             model, *query.pose_goal, query.q_start,
-            [&](const VecX& q) { return checker.closest(q).distance > 0.0; },
+            [&](const VecX& q) {
+                return on_spheres.closest(q).distance > 0.0 &&
+                       (!meshes || on_meshes.closest(q).distance > 0.0);
+            },
             settings.inverse_kinematics);
         if (!ik.success) {
             MotionPlan failed;
