@@ -76,29 +76,28 @@ std::vector<VecX> curve_samples(const BSplineCurves& curve, const VecX& z, int c
 }
 
 /// Every checked pair at `count` uniform parameters of a path: the closest contact and the
-/// failing samples as (parameter in [0, 1], clearance).
+/// failing samples as (parameter in [0, 1], clearance) (SphereCollisionChecker::check_samples).
 struct PathCheck {
     std::vector<VecX> qs;
     SphereContact closest;
     std::vector<std::pair<double, double>> failing;
     std::vector<SphereContact> mesh_contacts;  // the failing samples' contacts on a mesh
+    int measured = 0;                          // samples whose pairs were measured
 };
 
 PathCheck check_path(SphereCollisionChecker& checker, const BSplineCurves& curve, const VecX& z,
                      int count) {
     PathCheck out;
     out.qs = curve_samples(curve, z, count);
-    out.closest.distance = std::numeric_limits<double>::infinity();
-    for (size_t i = 0; i < out.qs.size(); i++) {
-        const SphereContact c = checker.closest(out.qs[i]);
-        if (c.sphere >= 0 && c.distance < out.closest.distance) {
-            out.closest = c;
-        }
-        if (c.sphere >= 0 && c.distance < 0.0) {
-            out.failing.emplace_back(static_cast<double>(i) / (out.qs.size() - 1), c.distance);
-            if (c.on_mesh) {
-                out.mesh_contacts.push_back(c);
-            }
+    const SampleCheck check = checker.check_samples(out.qs);
+    out.closest = check.closest;
+    out.measured = check.measured;
+    const int samples = static_cast<int>(out.qs.size());
+    for (size_t k = 0; k < check.failing.size(); k++) {
+        const SphereContact& c = check.failing_contacts[k];
+        out.failing.emplace_back(static_cast<double>(check.failing[k]) / (samples - 1), c.distance);
+        if (c.on_mesh) {
+            out.mesh_contacts.push_back(c);
         }
     }
     return out;
@@ -535,6 +534,9 @@ MotionPlan MotionPlanner::plan(const Obstacles& obstacles, const AllowedCollisio
             return result;
         }
     }
+    if (settings.verbose) {
+        std::cerr << "start and goal checked after " << seconds_since(started) << " s\n";
+    }
     const double end_clearance = std::min(at_start.distance, at_goal.distance);
     const double margin = std::max(0.0, std::min(settings.safety_margin, end_clearance - 1e-6));
     const double seed_margin =
@@ -674,6 +676,7 @@ MotionPlan MotionPlanner::plan(const Obstacles& obstacles, const AllowedCollisio
             }
             CollisionSettings optimized = rows;
             optimized.allowed_spheres = far;
+            const auto t_build = Clock::now();
             path_curve = std::make_shared<BSplineCurves>(grid, n, p, C);
             Ipopt::SmartPtr<Optimizer> problem = new Optimizer();
             problem->traj = path_curve;
@@ -692,6 +695,10 @@ MotionPlan MotionPlanner::plan(const Obstacles& obstacles, const AllowedCollisio
             solver.max_cpu_time = std::max(
                 0.01, std::min(solver.max_cpu_time, settings.time_limit - seconds_since(started)));
             const auto t_solve = Clock::now();
+            if (settings.verbose) {
+                std::cerr << "seed " << k << " round " << round << ": built in "
+                          << seconds_since(t_build) << " s\n";
+            }
             problem->solve(solver, no_repair);
             out.optimization_time += problem->solve_time;
             if (settings.verbose) {
@@ -708,7 +715,13 @@ MotionPlan MotionPlanner::plan(const Obstacles& obstacles, const AllowedCollisio
             }
             z = problem->solution;
             // Every pair, at the check samples.
+            const auto t_check = Clock::now();
             const PathCheck check = check_path(mine, *path_curve, z, settings.check_samples);
+            if (settings.verbose) {
+                std::cerr << "seed " << k << " round " << round
+                          << " check: " << check.failing.size() << " failing, " << check.measured
+                          << " samples measured, " << seconds_since(t_check) << " s\n";
+            }
             out.closest = check.closest;
             if (check.failing.empty()) {
                 break;
@@ -852,8 +865,15 @@ MotionPlan MotionPlanner::plan(const Obstacles& obstacles, const AllowedCollisio
                 if (!(T_fast < T)) {
                     break;
                 }
+                const auto t_check = Clock::now();
                 const PathCheck check = check_path(mine, BSplineCurves(time_grid, n, p, C), z_fast,
                                                    settings.check_samples);
+                if (settings.verbose) {
+                    std::cerr << "seed " << k << " duration round " << round
+                              << " check: " << check.failing.size() << " failing, "
+                              << check.measured << " samples measured, " << seconds_since(t_check)
+                              << " s\n";
+                }
                 if (check.failing.empty()) {
                     z = z_fast;  // its duration: the exact rule below
                     out.closest = check.closest;
@@ -873,6 +893,7 @@ MotionPlan MotionPlanner::plan(const Obstacles& obstacles, const AllowedCollisio
         // The path's exact extremes set T (at most the hull's, which the minimum-time rows used:
         // the same path, scaled a little faster); the torques are checked at the samples and T
         // raised until they are within torque_fraction of the limits.
+        const auto t_timing = Clock::now();
         T = exact_duration(z) * (1.0 + 1e-9);
         for (int raise = 0; raise < 60; raise++) {
             BSplineCurves timed(T, settings.check_samples, n, Uniform, p, C);
@@ -907,6 +928,10 @@ MotionPlan MotionPlanner::plan(const Obstacles& obstacles, const AllowedCollisio
         }
         out.z = z;
         out.passed = true;
+        if (settings.verbose) {
+            std::cerr << "seed " << k << ": timed (exact rule, torques) in "
+                      << seconds_since(t_timing) << " s\n";
+        }
         return out;
     };
 
@@ -985,6 +1010,9 @@ MotionPlan MotionPlanner::plan(const Obstacles& obstacles, const AllowedCollisio
         result.max_jerk = std::max(result.max_jerk, velocity.q_dd(i).cwiseAbs().maxCoeff());
     }
     result.plan_time = seconds_since(started);
+    if (settings.verbose) {
+        std::cerr << "planned in " << result.plan_time << " s\n";
+    }
     return result;
 }
 

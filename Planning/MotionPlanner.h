@@ -124,7 +124,9 @@ struct MotionPlan {
     double optimization_time = 0.0;  // s: Ipopt's, summed over the winning seed's solves
 
     // The final check (check_samples samples).
-    double min_clearance = 0.0;  // m, the closest checked pair
+    /// m, the closest pair the check measured: a lower bound of the clearance at every sample
+    /// (SphereCollisionChecker::check_samples skips samples proven clear by more).
+    double min_clearance = 0.0;
     std::string closest_pair;
     double velocity_ratio = 0.0, acceleration_ratio = 0.0, torque_ratio = 0.0;  // max |x| / limit
     double path_length = 0.0;  // rad: sum over the samples of |q(t_k+1) - q(t_k)|

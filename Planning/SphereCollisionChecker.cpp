@@ -34,6 +34,90 @@ SphereCollisionChecker::SphereCollisionChecker(std::shared_ptr<const Model> mode
         self_pairs = CollisionAvoidance::self_pairs(*model, spheres, settings);
     }
     centers_.resize(spheres.size());
+    // The levers: walking up from the sphere's body, the distance from each joint's origin (on
+    // its axis) to the centre is at most the offsets below it added up; a prismatic joint on
+    // the way adds its longest travel.
+    const VecX& lower = model->position_lower();
+    const VecX& upper = model->position_upper();
+    for (size_t k = 0; k < spheres.size(); k++) {
+        std::vector<std::pair<int, double>> levers;
+        double reach = sphere_local_[k].norm();
+        for (int b = sphere_body_[k]; b >= 0; b = model->parents()[b]) {
+            const bool prismatic = model->joint_types()[b] == JointType::Prismatic;
+            levers.emplace_back(b, prismatic ? -1.0 : reach);
+            reach += model->joint_placements()[b].p.norm();
+            if (prismatic) {
+                const int dof = model->body_dofs()[b];
+                const double k_b = model->body_multipliers()(b), c_b = model->body_offsets()(b);
+                reach +=
+                    std::max(std::abs(k_b * lower(dof) + c_b), std::abs(k_b * upper(dof) + c_b));
+            }
+        }
+        sphere_levers_.push_back(std::move(levers));
+    }
+    sphere_motion_.resize(spheres.size());
+    for (const auto& [a, b] : self_pairs) {
+        std::vector<SelfLever> levers;
+        for (const auto& [one, other] : {std::pair<int, int>{a, b}, {b, a}}) {
+            for (const auto& [body, lever] : sphere_levers_[one]) {
+                bool shared = false;
+                for (const auto& above_other : sphere_levers_[other]) {
+                    shared = shared || above_other.first == body;
+                }
+                if (!shared) {
+                    levers.push_back({body, one, lever});
+                }
+            }
+        }
+        self_levers_.push_back(std::move(levers));
+    }
+}
+
+void SphereCollisionChecker::change_bounds(const VecX& qa, const VecX& qb, double& obstacle,
+                                           double& self) {
+    if (qa.size() != model->nv() || qb.size() != model->nv()) {
+        throw RaptorError(
+            "SphereCollisionChecker::clearance_change_bound: configurations of dims " +
+            std::to_string(qa.size()) + " and " + std::to_string(qb.size()) +
+            ", the model has nv = " + std::to_string(model->nv()));
+    }
+    body_rates(*model, qb - qa, body_step_);
+    // A point of a share lies within radius[k] of the centre: its lever is that much longer.
+    auto extra = [&](int k, bool on_shares) {
+        return on_shares && shares_ ? std::max(0.0, shares_->samples->radius[k]) : 0.0;
+    };
+    obstacle = 0.0;
+    for (size_t k = 0; k < spheres.size(); k++) {
+        double motion = 0.0;
+        for (const auto& [b, lever] : sphere_levers_[k]) {
+            motion += (lever < 0.0 ? 1.0 : lever + extra(k, true)) * std::abs(body_step_(b));
+        }
+        sphere_motion_[k] = motion;
+    }
+    for (const auto& [s, o] : shares_ ? mesh_pairs_ : obstacle_pairs) {
+        obstacle = std::max(obstacle, sphere_motion_[s]);
+    }
+    self = 0.0;
+    for (const auto& levers : self_levers_) {
+        double motion = 0.0;
+        for (const SelfLever& l : levers) {
+            motion += (l.lever < 0.0 ? 1.0 : l.lever + extra(l.sphere, mesh_self_pairs_)) *
+                      std::abs(body_step_(l.body));
+        }
+        self = std::max(self, motion);
+    }
+    if (!std::isfinite(obstacle)) {
+        obstacle = std::numeric_limits<double>::infinity();
+    }
+    if (!std::isfinite(self)) {
+        self = std::numeric_limits<double>::infinity();
+    }
+}
+
+double SphereCollisionChecker::clearance_change_bound(const VecX& qa, const VecX& qb) {
+    double obstacle = 0.0, self = 0.0;
+    change_bounds(qa, qb, obstacle, self);
+    return std::max(obstacle, self);
 }
 
 void SphereCollisionChecker::compute_centers(const VecX& q) {
@@ -145,6 +229,75 @@ void SphereCollisionChecker::use_meshes(std::shared_ptr<const MeshShares> prepar
                                                       settings.allowed, settings.allowed_spheres);
 }
 
+SampleCheck SphereCollisionChecker::check_samples(const std::vector<VecX>& qs, bool first_failure) {
+    SampleCheck out;
+    out.closest.distance = std::numeric_limits<double>::infinity();
+    const int count = static_cast<int>(qs.size());
+    std::vector<double> lower(count, std::numeric_limits<double>::infinity());
+    std::vector<char> failed(count, 0);
+    std::vector<SphereContact> contacts(count);
+    auto measure = [&](int i) {
+        const SphereContact c = closest(qs[i]);
+        out.measured++;
+        if (c.sphere >= 0 && c.distance < out.closest.distance) {
+            out.closest = c;
+        }
+        if (c.sphere >= 0 && c.distance < 0.0) {
+            failed[i] = 1;
+            contacts[i] = c;
+        }
+        return c;
+    };
+    auto collect = [&]() {
+        for (int i = 0; i < count; i++) {
+            if (failed[i]) {
+                out.failing.push_back(i);
+                out.failing_contacts.push_back(contacts[i]);
+            }
+        }
+        return out;
+    };
+    if (first_failure) {
+        // A coarse pass first: a colliding path usually fails at many samples.
+        for (int i = 0; i < count; i += 25) {
+            measure(i);
+            if (failed[i]) {
+                return collect();
+            }
+        }
+    }
+    for (int i = 0; i < count;) {
+        const SphereContact c = measure(i);
+        if (first_failure && failed[i]) {
+            return collect();
+        }
+        if (c.sphere < 0) {
+            return collect();  // no pair is checked
+        }
+        // The obstacle pairs and the self pairs apart: a self pair moves only with the joints
+        // between its spheres.
+        const double obstacle_clearance = least_obstacle_, self_clearance = least_self_;
+        int j = i + 1;
+        for (; j < count && c.distance > 0.0; j++) {
+            double obstacle = 0.0, self = 0.0;
+            change_bounds(qs[i], qs[j], obstacle, self);
+            if (!(obstacle < obstacle_clearance) || !(self < self_clearance)) {
+                break;
+            }
+            lower[j] = std::min(obstacle_clearance - obstacle, self_clearance - self);
+        }
+        i = j;
+    }
+    // The skipped configurations that might hold the closest pair (none of them fails: each is
+    // clear by its lower bound > 0).
+    for (int i = 0; i < count; i++) {
+        if (std::isfinite(lower[i]) && lower[i] < out.closest.distance) {
+            measure(i);
+        }
+    }
+    return collect();
+}
+
 double SphereCollisionChecker::self_pair_clearance(const VecX& q, int a, int b) {
     compute_centers(q);
     return (centers_[a] - centers_[b]).norm() - spheres[a].self_collision_radius() -
@@ -215,6 +368,8 @@ SphereContact SphereCollisionChecker::closest(const VecX& q) {
             }
         }
     }
+    least_obstacle_ = best.distance;
+    least_self_ = std::numeric_limits<double>::infinity();
     for (const auto& [a, b] : self_pairs) {
         if (shares_ && mesh_self_pairs_ && !shares_->points[a].empty() &&
             !shares_->points[b].empty()) {
@@ -223,6 +378,7 @@ SphereContact SphereCollisionChecker::closest(const VecX& q) {
                                  shares_->samples->radius[b];
             const bool narrow = broad < 0.0;
             const double d = narrow ? mesh_self_clearance(a, b, best.distance) : broad;
+            least_self_ = std::min(least_self_, d);
             if (d < best.distance) {
                 best = {a, -1, b, d, narrow};
             }
@@ -230,6 +386,7 @@ SphereContact SphereCollisionChecker::closest(const VecX& q) {
         }
         const double d = (centers_[a] - centers_[b]).norm() - spheres[a].self_collision_radius() -
                          spheres[b].self_collision_radius();
+        least_self_ = std::min(least_self_, d);
         if (d < best.distance) {
             best = {a, -1, b, d, false};
         }

@@ -23,6 +23,16 @@ struct SphereContact {
     bool on_mesh = false;
 };
 
+/// What SphereCollisionChecker::check_samples found along a sequence of configurations.
+struct SampleCheck {
+    /// A lower bound of the clearance at every configuration, attained (measured) at one of
+    /// them (sphere = -1 when no pair is checked; with first_failure, the first failing one).
+    SphereContact closest;
+    std::vector<int> failing;                     // the failing configurations, ascending
+    std::vector<SphereContact> failing_contacts;  // closest() at each of them
+    int measured = 0;                             // configurations closest() was called on
+};
+
 /// Collision queries of a sphere-covered arm at single configurations: the state validity
 /// check of sampling-based planners and the final check of a returned trajectory. It checks
 /// exactly the pairs CollisionAvoidance would give rows at margin 0 (reachable_pairs against the
@@ -39,6 +49,25 @@ class SphereCollisionChecker {
     bool is_clear(const VecX& q, double margin = 0.0);
     /// The pair with the smallest clearance at q (sphere = -1 when no pair is checked).
     SphereContact closest(const VecX& q);
+    /// closest() along configurations qs (a path's samples, in order): the same failing ones
+    /// and a closest pair no farther than at any of them, as if closest() were called on each,
+    /// but skipping those that cannot fail. After clearance d > 0 at one, the following ones
+    /// whose clearance_change_bound from it is below d are clear (each pair's measure there is
+    /// its grown sphere's distance, >= 0 where it is used, or the clearance of its share or
+    /// sphere, at least d minus how far their points moved); at the end the skipped ones whose
+    /// lower bound d - bound is below the closest found are measured too. first_failure: a
+    /// pass/fail answer (every 25th configuration first), returning at the first failing one.
+    SampleCheck check_samples(const std::vector<VecX>& qs, bool first_failure = false);
+    /// How far any point of a checked sphere, or of its mesh share, can move between
+    /// configurations qa and qb (dim nv each, within the position limits); for a self pair, how
+    /// far one sphere can move relative to the other (the joints above only one of them). Along the
+    /// joint-space segment between them a point moves at most the sum, over the joints above it, of
+    /// |dq| times the longest lever the chain can give it: the joint offsets below that joint and
+    /// the point's offset added up (whatever the configuration); 1 for a prismatic joint. A pair's
+    /// clearance (signed distances, the share's least one) changes by no more than its points move.
+    /// +inf when a prismatic joint above a checked sphere is unbounded. A path check uses it to
+    /// skip samples that cannot fail (check_samples).
+    double clearance_change_bound(const VecX& qa, const VecX& qb);
     /// The smallest clearance of sphere k (its own radius) to the obstacles it is checked
     /// against at q (+inf when none).
     double sphere_clearance(const VecX& q, int k);
@@ -104,6 +133,22 @@ class SphereCollisionChecker {
     std::vector<std::pair<double, int>> block_pairs_;  // scratch of mesh_self_clearance
     bool mesh_self_pairs_ = false;
     std::vector<int> sphere_body_;
+    /// Per sphere, the bodies above it (its own first) with the lever of each one's joint: the
+    /// longest distance from the joint's axis to the sphere's centre (-1: prismatic, lever 1).
+    std::vector<std::vector<std::pair<int, double>>> sphere_levers_;
+    /// Per self pair, the bodies above one sphere and not the other (a joint above both moves
+    /// them together), with that sphere's lever and index.
+    struct SelfLever {
+        int body = 0, sphere = 0;
+        double lever = 0.0;
+    };
+    std::vector<std::vector<SelfLever>> self_levers_;
+    /// The bounds of clearance_change_bound for the obstacle pairs and for the self pairs.
+    void change_bounds(const VecX& qa, const VecX& qb, double& obstacle, double& self);
+    VecX body_step_;  // scratch of change_bounds
+    std::vector<double> sphere_motion_;
+    /// The last closest(): the least of the obstacle pairs and of the self pairs (+inf: none).
+    double least_obstacle_ = 0.0, least_self_ = 0.0;
     std::vector<Eigen::Vector3d> sphere_local_;  // centre in its body's frame
     std::vector<Transform> body_poses_;
     std::vector<Eigen::Vector3d> centers_;

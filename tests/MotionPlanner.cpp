@@ -10,6 +10,7 @@
 #include <set>
 
 #include "CollisionGeometry.h"
+#include "DynamicsFixtures.h"
 #include "JointTransforms.h"
 #include "MeshCover.h"
 #include "MeshFiles.h"
@@ -18,6 +19,7 @@
 #include "RaptorError.h"
 #include "SphereCollisionChecker.h"
 #include "Srdf.h"
+#include "TrajectoryChecks.h"
 
 // One suite per file: the files are compiled together into raptor_tests (tests/CMakeLists.txt),
 // and ctest runs each suite as the test of that name.
@@ -291,6 +293,191 @@ BOOST_AUTO_TEST_CASE(mesh_self_checks_bound_the_meshes_distance) {
         }
     }
     BOOST_TEST(on_mesh > 0);
+}
+
+BOOST_AUTO_TEST_CASE(clearance_change_bounds_hold_along_joint_space_segments) {
+    // Every sphere centre (and every point of a mesh share) moves at most the bound along the
+    // segment from qa to qb, and a self pair's offset changes at most by it: on the spherized
+    // Panda with its meshes, on random chains (revolute, continuous, prismatic, fixed joints)
+    // and on a mimic tree; small and large steps.
+    std::mt19937 rng(17);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    BoxObstacle box;
+    box.center = Eigen::Vector3d(0.4, 0.0, 0.3);
+    box.half_sizes = Eigen::Vector3d(2.0, 2.0, 2.0);  // every sphere reaches it
+    struct Case {
+        std::shared_ptr<const Model> model;
+        std::vector<CollisionSphere> spheres;
+        std::shared_ptr<const MeshSamples> meshes;
+    };
+    std::vector<Case> cases;
+    {
+        auto panda = spherized_panda();
+        const std::vector<CollisionSphere> spheres = panda_spheres(*panda);
+        cases.push_back({panda, spheres,
+                         std::make_shared<const MeshSamples>(
+                             mesh_samples(spheres, benchmark_panda("panda.urdf")))});
+    }
+    for (unsigned seed : {41u, 42u, 0u}) {
+        auto chain = seed == 0 ? test::mimic_tree(3)
+                               : test::load(test::write_urdf("bound_chain_" + std::to_string(seed),
+                                                             test::random_chain_urdf(seed, 7)));
+        std::vector<CollisionSphere> chain_spheres;
+        for (const auto& frame : chain->frames()) {
+            CollisionSphere sphere;
+            sphere.frame = frame.name;
+            sphere.name = frame.name + "_ball";
+            sphere.center = test::random_vector(3, seed + chain_spheres.size(), -0.3, 0.3);
+            sphere.radius = 0.02;
+            chain_spheres.push_back(sphere);
+        }
+        cases.push_back({chain, chain_spheres, nullptr});
+    }
+    int steps = 0;
+    double worst_ratio = 0.0;
+    for (const Case& c : cases) {
+        const Model& model = *c.model;
+        CollisionSettings settings;
+        settings.self_collision = true;
+        settings.skip_adjacent_bodies = false;
+        SphereCollisionChecker checker(c.model, c.spheres, Obstacles({box}), settings);
+        if (c.meshes) {
+            checker.use_meshes(c.meshes);
+        }
+        BOOST_REQUIRE(!checker.obstacle_pairs.empty());
+        std::vector<int> body;
+        std::vector<Eigen::Vector3d> local;
+        for (const CollisionSphere& sphere : c.spheres) {
+            const Frame& frame = model.frames()[model.frame_id(sphere.frame)];
+            body.push_back(frame.body);
+            local.push_back(frame.placement.act(sphere.center));
+        }
+        auto random_q = [&]() {
+            VecX q(model.nv());
+            for (int j = 0; j < model.nv(); j++) {
+                const double lo = std::max(model.position_lower()(j), -3.0);
+                const double hi = std::min(model.position_upper()(j), 3.0);
+                q(j) = lo + u(rng) * (hi - lo);
+            }
+            return q;
+        };
+        std::vector<Transform> pa, pt;
+        auto place = [&](const std::vector<Transform>& poses, int s, const Eigen::Vector3d& p) {
+            return body[s] < 0 ? p : Eigen::Vector3d(poses[body[s]].act(p));
+        };
+        for (int trial = 0; trial < 40; trial++) {
+            const VecX qa = random_q();
+            const double step = trial % 4 == 0 ? 1.0 : trial % 4 == 1 ? 0.1 : 0.01;
+            const VecX qb = qa + step * (random_q() - qa);  // inside the limits (convex)
+            const double bound = checker.clearance_change_bound(qa, qb);
+            BOOST_REQUIRE(std::isfinite(bound));
+            compute_body_poses(model, qa, pa);
+            double moved = 0.0;
+            for (int i = 1; i <= 8; i++) {
+                compute_body_poses(model, qa + (i / 8.0) * (qb - qa), pt);
+                for (size_t s = 0; s < c.spheres.size(); s++) {
+                    moved =
+                        std::max(moved, (place(pt, s, local[s]) - place(pa, s, local[s])).norm());
+                    if (c.meshes) {
+                        const Frame& frame = model.frames()[model.frame_id(c.spheres[s].frame)];
+                        for (const Eigen::Vector3d& p : c.meshes->points[s]) {
+                            const Eigen::Vector3d x = frame.placement.act(p);
+                            moved = std::max(moved, (place(pt, s, x) - place(pa, s, x)).norm());
+                        }
+                    }
+                }
+                for (const auto& [a, b] : checker.self_pairs) {
+                    const double before = (place(pa, a, local[a]) - place(pa, b, local[b])).norm();
+                    const double after = (place(pt, a, local[a]) - place(pt, b, local[b])).norm();
+                    moved = std::max(moved, std::abs(after - before));
+                }
+            }
+            BOOST_TEST(moved <= bound * (1.0 + 1e-12) + 1e-15);
+            if (c.meshes) {  // on the Panda, a bound, not a blanket
+                BOOST_TEST(bound <= 12.0 * moved);
+                worst_ratio = std::max(worst_ratio, bound / moved);
+            }
+            steps++;
+        }
+        BOOST_CHECK_THROW(checker.clearance_change_bound(VecX::Zero(model.nv() + 1), random_q()),
+                          RaptorError);
+    }
+    BOOST_TEST(steps == 160);
+    BOOST_TEST_MESSAGE("clearance_change_bound / largest motion on the Panda: at most "
+                       << worst_ratio);
+}
+
+BOOST_AUTO_TEST_CASE(sample_checks_find_what_measuring_every_sample_finds) {
+    // Paths through and past a shelf and a post on the Panda: check_samples gives the failing
+    // samples of calling closest() on every one, measuring fewer on clear paths; with
+    // first_failure, a failing sample exactly when there is one. On the spheres its closest
+    // pair is the least of every sample's; with the meshes, closest() is a bound that may jump
+    // where a grown sphere clears an obstacle, so only the failing samples must agree.
+    auto model = spherized_panda();
+    const std::vector<CollisionSphere> spheres = panda_spheres(*model);
+    auto meshes =
+        std::make_shared<const MeshSamples>(mesh_samples(spheres, benchmark_panda("panda.urdf")));
+    BoxObstacle shelf;
+    shelf.center = Eigen::Vector3d(0.55, 0.0, 0.45);
+    shelf.half_sizes = Eigen::Vector3d(0.15, 0.4, 0.02);
+    CylinderObstacle post;
+    post.center = Eigen::Vector3d(0.0, 0.55, 0.4);
+    post.radius = 0.05;
+    post.half_length = 0.4;
+    CollisionSettings settings;
+    settings.self_collision = true;
+    std::mt19937 rng(23);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    for (const bool on_meshes : {false, true}) {
+        SphereCollisionChecker checker(model, spheres, Obstacles({shelf}, {}, {post}), settings);
+        if (on_meshes) {
+            checker.use_meshes(meshes);
+        }
+        int clear_paths = 0, failing_paths = 0, measured = 0;
+        for (int trial = 0; trial < 24; trial++) {
+            VecX qa(model->nv()), qb(model->nv());
+            for (int j = 0; j < model->nv(); j++) {
+                const double lo = model->position_lower()(j), hi = model->position_upper()(j);
+                qa(j) = lo + u(rng) * (hi - lo);
+                qb(j) = qa(j) + (trial % 2 ? 0.3 : 1.0) * (lo + u(rng) * (hi - lo) - qa(j));
+            }
+            std::vector<VecX> qs;
+            for (int i = 0; i < 1000; i++) {
+                qs.push_back(qa + (i / 999.0) * (qb - qa));
+            }
+            std::vector<int> failing;
+            double least = std::numeric_limits<double>::infinity();
+            for (int i = 0; i < 1000; i++) {
+                const SphereContact c = checker.closest(qs[i]);
+                least = std::min(least, c.distance);
+                if (c.distance < 0.0) {
+                    failing.push_back(i);
+                }
+            }
+            const SampleCheck check = checker.check_samples(qs);
+            BOOST_TEST(check.failing == failing, boost::test_tools::per_element());
+            BOOST_TEST(check.failing_contacts.size() == failing.size());
+            if (!on_meshes) {
+                BOOST_TEST(check.closest.distance == least);
+            }
+            const SampleCheck quick = checker.check_samples(qs, true);
+            BOOST_TEST(quick.failing.size() == (failing.empty() ? 0u : 1u));
+            if (!failing.empty()) {
+                BOOST_TEST(std::count(failing.begin(), failing.end(), quick.failing[0]) == 1);
+                BOOST_TEST(quick.closest.distance < 0.0);
+                failing_paths++;
+            } else {
+                clear_paths++;
+                measured += check.measured;
+            }
+        }
+        BOOST_TEST_MESSAGE((on_meshes ? "meshes" : "spheres")
+                           << ", clear paths: " << measured << " of " << 1000 * clear_paths
+                           << " samples measured");
+        BOOST_TEST(clear_paths > 2);
+        BOOST_TEST(failing_paths > 2);
+        BOOST_TEST(measured < 1000 * clear_paths);  // clear paths skip samples
+    }
 }
 
 BOOST_AUTO_TEST_CASE(far_pairs_leave_out_exactly_the_pairs_that_stay_far) {
