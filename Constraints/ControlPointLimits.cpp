@@ -25,24 +25,71 @@ const BSplineCurves* spline_of(const std::shared_ptr<Trajectories>& traj) {
                       ": needs a BSplineCurves or a TimeScaled around one, got " + traj->name());
 }
 
-int count_rows(const std::shared_ptr<Trajectories>& traj, int order, const VecX& limit) {
+/// Column c: the derivative control points of the unit vector e_c (joint 0; every joint
+/// shares the knots), (control_points - order) x control_points.
+MatX control_point_map(const std::shared_ptr<Trajectories>& traj, int order) {
     const BSplineCurves* spline = spline_of(traj);
-    if (order < 1 || order > spline->degree) {
-        throw RaptorError(std::string(kName) + ": order " + std::to_string(order) +
-                          " (1: velocity, 2: acceleration) must be within 1 .. the degree " +
-                          std::to_string(spline->degree));
+    const int C = spline->control_points;
+    MatX M = MatX::Zero(C - order, C);
+    VecX unit = VecX::Zero(spline->varLength);
+    for (int c = 0; c < C; c++) {
+        unit(c) = 1.0;
+        M.col(c) = spline->derivative_control_points(unit, order).row(0).transpose();
+        unit(c) = 0.0;
     }
-    check_size(kName, "limit", limit.size(), traj->Nact);
+    return M.unaryExpr([](double v) { return std::abs(v) < 1e-12 ? 0.0 : v; });
+}
+
+void check_order(const std::string& who, const BSplineCurves& spline, int order, int highest) {
+    if (order < 1 || order > std::min(spline.degree, highest)) {
+        throw RaptorError(who + ": order " + std::to_string(order) +
+                          " (1: velocity, 2: acceleration) must be within 1 .. " +
+                          (highest < spline.degree
+                               ? std::to_string(highest)
+                               : "the degree " + std::to_string(spline.degree)));
+    }
+}
+
+int count_rows(const std::string& who, const std::shared_ptr<Trajectories>& traj, int order,
+               const VecX& limit, int points) {
+    const BSplineCurves* spline = spline_of(traj);
+    check_order(who, *spline, order, spline->degree);
+    check_size(who, "limit", limit.size(), traj->Nact);
     int bounded = 0;
     for (int j = 0; j < traj->Nact; j++) {
         if (!(limit(j) > 0.0)) {
-            throw RaptorError(std::string(kName) + ": the limit of joint " + std::to_string(j) +
-                              " is " + to_string(limit(j)) + ", must be > 0 (+inf: unbounded)");
+            throw RaptorError(who + ": the limit of joint " + std::to_string(j) + " is " +
+                              to_string(limit(j)) + ", must be > 0 (+inf: unbounded)");
         }
         bounded += std::isfinite(limit(j));
     }
     const int sides = traj->duration_index() >= 0 ? 2 : 1;
-    return bounded * (spline->control_points - order) * sides;
+    return bounded * points * sides;
+}
+
+/// Row i, column c: the order-th derivative of basis function c at instants(i) (joint 0).
+MatX instant_map(const std::shared_ptr<Trajectories>& traj, int order, const VecX& instants) {
+    const BSplineCurves* spline = spline_of(traj);
+    const std::string who = "SampledDerivativeLimits";
+    check_order(who, *spline, order, 2);
+    const double end = spline->tspan(spline->N - 1);
+    const int C = spline->control_points;
+    MatX M = MatX::Zero(instants.size(), C);
+    VecX unit = VecX::Zero(spline->varLength), q, q_d, q_dd;
+    for (int i = 0; i < instants.size(); i++) {
+        if (!(instants(i) >= 0.0 && instants(i) <= end)) {
+            throw RaptorError(who + ": instant " + std::to_string(i) + " = " +
+                              to_string(instants(i)) + " is outside the B-spline's span [0, " +
+                              to_string(end) + "]");
+        }
+        for (int c = 0; c < C; c++) {
+            unit(c) = 1.0;
+            spline->compute(unit, instants(i), q, q_d, q_dd);
+            M(i, c) = order == 1 ? q_d(0) : q_dd(0);
+            unit(c) = 0.0;
+        }
+    }
+    return M.unaryExpr([](double v) { return std::abs(v) < 1e-12 ? 0.0 : v; });
 }
 
 }  // namespace
@@ -50,28 +97,27 @@ int count_rows(const std::shared_ptr<Trajectories>& traj, int order, const VecX&
 ControlPointLimits::ControlPointLimits(std::shared_ptr<Trajectories> traj_in, int order_in,
                                        const VecX& limit_in,
                                        std::vector<std::string> joint_names_in)
-    : Constraints(kName, count_rows(traj_in, order_in, limit_in), traj_in->varLength),
+    : ControlPointLimits(kName, traj_in, order_in, limit_in, std::move(joint_names_in),
+                         control_point_map(traj_in, order_in)) {}
+
+ControlPointLimits::ControlPointLimits(std::string name_in, std::shared_ptr<Trajectories> traj_in,
+                                       int order_in, const VecX& limit_in,
+                                       std::vector<std::string> joint_names_in, MatX M)
+    : Constraints(name_in,
+                  count_rows(name_in, traj_in, order_in, limit_in, static_cast<int>(M.rows())),
+                  traj_in->varLength),
       traj(std::move(traj_in)),
       order(order_in),
       limit(limit_in),
-      joint_names(std::move(joint_names_in)) {
+      joint_names(std::move(joint_names_in)),
+      M_(std::move(M)) {
     if (!joint_names.empty()) {
         check_size(name, "joint_names", static_cast<Eigen::Index>(joint_names.size()), traj->Nact);
     }
     spline_ = spline_of(traj);
     duration_index_ = traj->duration_index();
     control_points_ = spline_->control_points;
-    const int C = control_points_, P = C - order;
-    // D is linear in z: column c of M is the derivative control points of the unit vector e_c
-    // (joint 0; every joint shares the knots).
-    M_ = MatX::Zero(P, C);
-    VecX unit = VecX::Zero(spline_->varLength);
-    for (int c = 0; c < C; c++) {
-        unit(c) = 1.0;
-        M_.col(c) = spline_->derivative_control_points(unit, order).row(0).transpose();
-        unit(c) = 0.0;
-    }
-    M_ = M_.unaryExpr([](double v) { return std::abs(v) < 1e-12 ? 0.0 : v; });
+    const int C = control_points_, P = static_cast<int>(M_.rows());
     for (int j = 0; j < traj->Nact; j++) {
         if (!std::isfinite(limit(j))) {
             continue;
@@ -166,6 +212,32 @@ std::string ControlPointLimits::row_description(int k) const {
 std::shared_ptr<Constraints> ControlPointLimits::on_grid(Regrid& grid) const {
     std::shared_ptr<Trajectories> moved = grid.trajectory(traj);
     return moved ? std::make_shared<ControlPointLimits>(moved, order, limit, joint_names) : nullptr;
+}
+
+SampledDerivativeLimits::SampledDerivativeLimits(std::shared_ptr<Trajectories> traj_in,
+                                                 int order_in, const VecX& limit_in,
+                                                 const VecX& instants_in,
+                                                 std::vector<std::string> joint_names_in)
+    : ControlPointLimits("SampledDerivativeLimits", traj_in, order_in, limit_in,
+                         std::move(joint_names_in), instant_map(traj_in, order_in, instants_in)),
+      instants(instants_in) {}
+
+std::string SampledDerivativeLimits::row_description(int k) const {
+    const Row& r = rows[k];
+    const std::string joint =
+        joint_names.empty() ? "joint " + std::to_string(r.joint) : joint_names[r.joint];
+    return std::string(order == 1 ? "velocity" : "acceleration") + " of " + joint +
+           " at s = " + to_string(instants(r.point)) +
+           (r.side > 0   ? " (upper side)"
+            : r.side < 0 ? " (lower side)"
+                         : "");
+}
+
+std::shared_ptr<Constraints> SampledDerivativeLimits::on_grid(Regrid& grid) const {
+    std::shared_ptr<Trajectories> moved = grid.trajectory(traj);
+    return moved ? std::make_shared<SampledDerivativeLimits>(moved, order, limit, instants,
+                                                             joint_names)
+                 : nullptr;
 }
 
 }  // namespace RAPTOR

@@ -47,6 +47,10 @@ class ControlPointLimits : public Constraints {
     std::vector<Row> rows;
 
   protected:
+    /// The rows of any linear map of each joint's control points: D of one joint = M * its
+    /// control points (M: rows x control_points), for SampledDerivativeLimits.
+    ControlPointLimits(std::string name, std::shared_ptr<Trajectories> traj, int order,
+                       const VecX& limit, std::vector<std::string> joint_names, MatX M);
     void evaluate(const VecX& z, bool compute_derivatives, bool compute_hessian) override;
     void fill_bounds() override;
 
@@ -56,6 +60,25 @@ class ControlPointLimits : public Constraints {
     int control_points_ = 0;
     /// (control_points - order) x control_points: D of one joint = M * its control points.
     MatX M_;
+};
+
+/// ControlPointLimits' rows at given instants instead of at the control points: |d^k q_j / dt^k|
+/// <= L_j at the parameters `instants` of the B-spline (times of its own span; for a TimeScaled,
+/// of its path on [0, 1], so t = s T), each row the order-th derivative of the B-spline's basis
+/// there times joint j's control points, scaled by 1 / T^k the same way. Unlike the hull rows
+/// these hold at the instants only: between them the derivative may exceed the limit (a cheap
+/// surrogate of the true extreme where a later rule makes the limits hold for every t, as the
+/// motion planner's exact duration rule does). order: 1 or 2. RaptorError for an instant outside
+/// the span or a trajectory ControlPointLimits refuses.
+class SampledDerivativeLimits : public ControlPointLimits {
+  public:
+    SampledDerivativeLimits(std::shared_ptr<Trajectories> traj, int order, const VecX& limit,
+                            const VecX& instants, std::vector<std::string> joint_names = {});
+
+    std::string row_description(int k) const override;
+    std::shared_ptr<Constraints> on_grid(Regrid& grid) const override;
+
+    VecX instants;
 };
 
 }  // namespace RAPTOR

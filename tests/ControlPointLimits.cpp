@@ -80,6 +80,42 @@ BOOST_AUTO_TEST_CASE(rows_bound_the_motion_for_every_t) {
     }
 }
 
+BOOST_AUTO_TEST_CASE(sampled_rows_are_the_derivatives_at_their_instants) {
+    // SampledDerivativeLimits: each row is the B-spline's derivative at its instant (on the
+    // TimeScaled: q^(k)(s T) T^k against L T^k), with exact derivatives; at the limit the
+    // instants themselves hold with equality somewhere, and bad instants are refused.
+    const Eigen::Vector3d limit(1.5, 2.0, 0.7);
+    const VecX instants = VecX::LinSpaced(17, 0.0, 1.0);
+    for (unsigned seed : {8u, 9u}) {
+        auto [scaled, z] = scaled_spline(3, 11, 0.9 + 0.2 * seed, seed);
+        const double T = z(scaled->duration_index());
+        auto fixed = std::make_shared<BSplineCurves>(1.3, 7, 3, Uniform, 5, 11);
+        for (int order : {1, 2}) {
+            SampledDerivativeLimits rows(scaled, order, limit, instants, {"a", "b", "c"});
+            BOOST_TEST(rows.m == 2 * 3 * 17);
+            test::check_constraint(rows, z, 1e-6, seed);
+            rows.compute(z, false);
+            VecX q, q_d, q_dd;
+            for (int k = 0; k < rows.m; k++) {
+                const auto& r = rows.rows[k];
+                scaled->compute(z, instants(r.point) * T, q, q_d, q_dd);
+                const double x = (order == 1 ? q_d(r.joint) : q_dd(r.joint)) * std::pow(T, order);
+                BOOST_TEST(rows.g(k) == x - r.side * limit(r.joint) * std::pow(T, order),
+                           boost::test_tools::tolerance(1e-9));
+            }
+            BOOST_TEST(rows.row_description(1) ==
+                       std::string(order == 1 ? "velocity" : "acceleration") +
+                           " of a at s = 0 (lower side)");
+            SampledDerivativeLimits on_fixed(fixed, order, limit, 1.3 * instants);
+            BOOST_TEST(on_fixed.m == 3 * 17);
+            test::check_constraint(on_fixed, test::random_vector(fixed->varLength, seed), 1e-6,
+                                   seed);
+        }
+        BOOST_CHECK_THROW(SampledDerivativeLimits(scaled, 3, limit, instants), RaptorError);
+        BOOST_CHECK_THROW(SampledDerivativeLimits(scaled, 1, limit, 1.5 * instants), RaptorError);
+    }
+}
+
 BOOST_AUTO_TEST_CASE(unbounded_joints_names_and_bad_input) {
     auto [scaled, z] = scaled_spline(3, 8, 1.0, 7);
     ControlPointLimits rows(scaled, 2, Eigen::Vector3d(2.0, inf, 1.0), {"a", "b", "c"});
