@@ -165,6 +165,10 @@ MotionPlannerSettings::MotionPlannerSettings() {
     solver.tol = 1e-3;
     solver.numeric_options["constr_viol_tol"] = 1e-6;
     solver.numeric_options["acceptable_tol"] = 1e-2;
+    // Measured on MotionBenchMaker (28 problems, 2 threads): the quality-function oracle gives
+    // faster motions (mean 2.10 s against 2.23-2.46 s over three runs with the probing one) at
+    // the same plan time; the project's default (probing) was chosen on the examples.
+    solver.mu_oracle = "quality-function";
     repair.max_rounds = 6;
     repair.max_added_per_round = 16;
     repair.warn_unverified = false;

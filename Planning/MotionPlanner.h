@@ -89,7 +89,8 @@ struct MotionPlannerSettings {
     int check_samples = 1000;
 
     /// Ipopt's settings for the path optimizations (quiet, at most 200 iterations, tol 1e-3 with
-    /// constr_viol_tol 1e-6: feasibility matters, the cost only shapes the path).
+    /// constr_viol_tol 1e-6: feasibility matters, the cost only shapes the path; the
+    /// quality-function mu oracle, measured to give faster motions here).
     SolverSettings solver;
     /// The planner's own repair after each solve (its collision check at check_samples samples,
     /// not Optimizer's): at most max_rounds solves per seed, max_added_per_round instants added

@@ -4,7 +4,8 @@
 //   raptor_motion_benchmark --robot URDF --srdf SRDF [--dynamics URDF] [--meshes URDF]
 //       --problems DIR --output DIR [--threads N] [--time-limit S] [--lock JOINT=VALUE]...
 //       [--max-problems N]
-//       [--families A,B] [--acceleration-limits a1,...,an] [--hull-duration] [--quiet] [--verbose]
+//       [--families A,B] [--acceleration-limits a1,...,an] [--hull-duration] [--mesh-self-pairs]
+//       [--quiet] [--verbose]
 //
 // DIR holds sceneNNNN.yaml / requestNNNN.yaml pairs or folders of them (one per family). For
 // each problem: OUTPUT/<family>/<NNNN>.csv when it succeeds (t, q1..qn, q_d1..q_dn, q_dd1..q_ddn,
@@ -307,6 +308,8 @@ int main(int argc, char** argv) {
             locks[lock.substr(0, eq)] = std::atof(lock.substr(eq + 1).c_str());
         } else if (arg == "--quiet") {
             quiet = true;
+        } else if (arg == "--mesh-self-pairs") {
+            settings.mesh_self_pairs = true;
         } else if (arg == "--hull-duration") {
             settings.minimize_duration = false;
         } else if (arg == "--verbose") {
@@ -317,13 +320,13 @@ int main(int argc, char** argv) {
         }
     }
     if (robot.empty() || srdf_path.empty() || problems_dir.empty() || output_dir.empty()) {
-        std::cerr
-            << "usage: " << argv[0]
-            << " --robot URDF --srdf SRDF [--dynamics URDF] [--meshes URDF] --problems DIR "
-               "--output DIR "
-               "[--threads N] [--time-limit S] [--lock JOINT=VALUE]... [--max-problems N] "
-               "[--families A,B] [--acceleration-limits a1,...,an] [--hull-duration] [--quiet] "
-               "[--verbose]\n";
+        std::cerr << "usage: " << argv[0]
+                  << " --robot URDF --srdf SRDF [--dynamics URDF] [--meshes URDF] --problems DIR "
+                     "--output DIR "
+                     "[--threads N] [--time-limit S] [--lock JOINT=VALUE]... [--max-problems N] "
+                     "[--families A,B] [--acceleration-limits a1,...,an] [--hull-duration] "
+                     "[--mesh-self-pairs] [--quiet] "
+                     "[--verbose]\n";
         return 2;
     }
     try {
