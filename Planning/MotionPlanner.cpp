@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <fstream>
+#include <functional>
 #include <iomanip>
 #include <iostream>
 #include <limits>
@@ -630,6 +631,39 @@ MotionPlan MotionPlanner::plan(const Obstacles& obstacles, const AllowedCollisio
         }
     }
 
+    // One Ipopt solve of either stage: collision rows on `traj` for the pairs not in `far` (on
+    // `row_spheres`), the stage's own blocks and costs (add_blocks), the bounds and the guess
+    // (clamped into them), the time left of the plan's limit; Ipopt's time joins the outcome's.
+    RepairSettings no_repair;  // the planner repairs on its own check, not Optimizer's
+    no_repair.enabled = false;
+    no_repair.warn_unverified = false;
+    auto solve_stage = [&](const std::shared_ptr<Trajectories>& traj,
+                           const std::vector<CollisionSphere>& row_spheres,
+                           const CollisionSettings& rows, const AllowedCollisions& far,
+                           const std::function<void(Optimizer&)>& add_blocks, const VecX& lower,
+                           const VecX& upper, const VecX& guess, Outcome& out) {
+        CollisionSettings optimized = rows;
+        optimized.allowed_spheres = far;
+        Ipopt::SmartPtr<Optimizer> problem = new Optimizer();
+        problem->traj = traj;
+        auto collision =
+            std::make_shared<CollisionAvoidance>(model, traj, row_spheres, obstacles, optimized);
+        if (collision->m > 0) {
+            problem->add_constraint(collision);
+        }
+        add_blocks(*problem);
+        problem->z_lower = lower;
+        problem->z_upper = upper;
+        problem->initial_guess = guess.cwiseMax(lower).cwiseMin(upper);
+        problem->stop_request = &stop;
+        SolverSettings solver = settings.solver;
+        solver.max_cpu_time = std::max(
+            0.01, std::min(solver.max_cpu_time, settings.time_limit - seconds_since(started)));
+        problem->solve(solver, no_repair);
+        out.optimization_time += problem->solve_time;
+        return problem;
+    };
+
     // One seed: its path, the path optimization at T = 1 with the repair on its fine grid, the
     // check of every pair at check_samples samples (failing pairs get rows and it re-solves),
     // then the duration rule and the torque check.
@@ -670,41 +704,20 @@ MotionPlan MotionPlanner::plan(const Obstacles& obstacles, const AllowedCollisio
         // Pairs that stay far from contact along the seed get no rows; a pair that comes near
         // later (the check below) gets them in the next round.
         AllowedCollisions far = mine.far_pairs(curve_samples(*path_curve, z, 64), activation);
-        RepairSettings no_repair;
-        no_repair.enabled = false;
-        no_repair.warn_unverified = false;
         for (int round = 0;; round++) {
             if (stop.load() || Clock::now() > deadline) {
                 out.why = "stopped";
                 return out;
             }
-            CollisionSettings optimized = rows;
-            optimized.allowed_spheres = far;
-            const auto t_build = Clock::now();
             path_curve = std::make_shared<BSplineCurves>(grid, n, p, C);
-            Ipopt::SmartPtr<Optimizer> problem = new Optimizer();
-            problem->traj = path_curve;
-            auto collision = std::make_shared<CollisionAvoidance>(model, path_curve, row_spheres,
-                                                                  obstacles, optimized);
-            if (collision->m > 0) {
-                problem->add_constraint(collision);
-            }
-            problem->add_cost(std::make_shared<MinimizePathLength>(path_curve), 1.0);
-            problem->add_cost(std::make_shared<MinimizeJerk>(path_curve), 1e-7);
-            problem->z_lower = z_lower;
-            problem->z_upper = z_upper;
-            problem->initial_guess = z.cwiseMax(z_lower).cwiseMin(z_upper);
-            problem->stop_request = &stop;
-            SolverSettings solver = settings.solver;
-            solver.max_cpu_time = std::max(
-                0.01, std::min(solver.max_cpu_time, settings.time_limit - seconds_since(started)));
             const auto t_solve = Clock::now();
-            if (settings.verbose) {
-                std::cerr << "seed " << k << " round " << round << ": built in "
-                          << seconds_since(t_build) << " s\n";
-            }
-            problem->solve(solver, no_repair);
-            out.optimization_time += problem->solve_time;
+            const Ipopt::SmartPtr<Optimizer> problem = solve_stage(
+                path_curve, row_spheres, rows, far,
+                [&](Optimizer& o) {
+                    o.add_cost(std::make_shared<MinimizePathLength>(path_curve), 1.0);
+                    o.add_cost(std::make_shared<MinimizeJerk>(path_curve), 1e-7);
+                },
+                z_lower, z_upper, z, out);
             if (settings.verbose) {
                 std::cerr << "seed " << k << " round " << round << ": rows "
                           << problem->num_constraints() << ", solve " << seconds_since(t_solve)
@@ -822,36 +835,22 @@ MotionPlan MotionPlanner::plan(const Obstacles& obstacles, const AllowedCollisio
                 }
                 auto path = std::make_shared<BSplineCurves>(time_grid, n, p, C);
                 auto timed = std::make_shared<TimeScaled>(path, T);
-                CollisionSettings optimized = rows;
-                optimized.allowed_spheres = time_far;
-                Ipopt::SmartPtr<Optimizer> problem = new Optimizer();
-                problem->traj = timed;
-                auto collision = std::make_shared<CollisionAvoidance>(model, timed, row_spheres,
-                                                                      obstacles, optimized);
-                if (collision->m > 0) {
-                    problem->add_constraint(collision);
-                }
-                problem->add_constraint(std::make_shared<ControlPointLimits>(
-                    timed, 1, limits.velocity, model->joint_names()));
-                if (limits.acceleration.array().isFinite().any()) {
-                    problem->add_constraint(std::make_shared<ControlPointLimits>(
-                        timed, 2, limits.acceleration, model->joint_names()));
-                }
-                problem->add_cost(std::make_shared<MinimizeDuration>(timed), 1.0);
-                problem->z_lower = VecX(n * C + 1);
-                problem->z_upper = VecX(n * C + 1);
-                problem->z_lower << z_lower, std::max(duration_floor, 1e-3 * T);
-                problem->z_upper << z_upper, T;
-                problem->initial_guess =
-                    guess.cwiseMax(problem->z_lower).cwiseMin(problem->z_upper);
-                problem->stop_request = &stop;
-                SolverSettings solver = settings.solver;
-                solver.max_cpu_time = std::max(
-                    0.01,
-                    std::min(solver.max_cpu_time, settings.time_limit - seconds_since(started)));
+                VecX lower(n * C + 1), upper(n * C + 1);
+                lower << z_lower, std::max(duration_floor, 1e-3 * T);
+                upper << z_upper, T;
                 const auto t_solve = Clock::now();
-                problem->solve(solver, no_repair);
-                out.optimization_time += problem->solve_time;
+                const Ipopt::SmartPtr<Optimizer> problem = solve_stage(
+                    timed, row_spheres, rows, time_far,
+                    [&](Optimizer& o) {
+                        o.add_constraint(std::make_shared<ControlPointLimits>(
+                            timed, 1, limits.velocity, model->joint_names()));
+                        if (limits.acceleration.array().isFinite().any()) {
+                            o.add_constraint(std::make_shared<ControlPointLimits>(
+                                timed, 2, limits.acceleration, model->joint_names()));
+                        }
+                        o.add_cost(std::make_shared<MinimizeDuration>(timed), 1.0);
+                    },
+                    lower, upper, guess, out);
                 if (settings.verbose) {
                     std::cerr << "seed " << k << " duration round " << round << ": rows "
                               << problem->num_constraints() << ", solve " << seconds_since(t_solve)
