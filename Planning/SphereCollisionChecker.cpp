@@ -229,7 +229,7 @@ void SphereCollisionChecker::use_meshes(std::shared_ptr<const MeshShares> prepar
                                                       settings.allowed, settings.allowed_spheres);
 }
 
-SampleCheck SphereCollisionChecker::check_samples(const std::vector<VecX>& qs, bool first_failure) {
+SampleCheck SphereCollisionChecker::check_samples(const std::vector<VecX>& qs) {
     SampleCheck out;
     out.closest.distance = std::numeric_limits<double>::infinity();
     const int count = static_cast<int>(qs.size());
@@ -257,20 +257,8 @@ SampleCheck SphereCollisionChecker::check_samples(const std::vector<VecX>& qs, b
         }
         return out;
     };
-    if (first_failure) {
-        // A coarse pass first: a colliding path usually fails at many samples.
-        for (int i = 0; i < count; i += 25) {
-            measure(i);
-            if (failed[i]) {
-                return collect();
-            }
-        }
-    }
     for (int i = 0; i < count;) {
         const SphereContact c = measure(i);
-        if (first_failure && failed[i]) {
-            return collect();
-        }
         if (c.sphere < 0) {
             return collect();  // no pair is checked
         }

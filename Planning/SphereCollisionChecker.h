@@ -26,7 +26,7 @@ struct SphereContact {
 /// What SphereCollisionChecker::check_samples found along a sequence of configurations.
 struct SampleCheck {
     /// A lower bound of the clearance at every configuration, attained (measured) at one of
-    /// them (sphere = -1 when no pair is checked; with first_failure, the first failing one).
+    /// them (sphere = -1 when no pair is checked).
     SphereContact closest;
     std::vector<int> failing;                     // the failing configurations, ascending
     std::vector<SphereContact> failing_contacts;  // closest() at each of them
@@ -50,14 +50,14 @@ class SphereCollisionChecker {
     /// The pair with the smallest clearance at q (sphere = -1 when no pair is checked).
     SphereContact closest(const VecX& q);
     /// closest() along configurations qs (a path's samples, in order): the same failing ones
-    /// and a closest pair no farther than at any of them, as if closest() were called on each,
-    /// but skipping those that cannot fail. After clearance d > 0 at one, the following ones
-    /// whose clearance_change_bound from it is below d are clear (each pair's measure there is
-    /// its grown sphere's distance, >= 0 where it is used, or the clearance of its share or
-    /// sphere, at least d minus how far their points moved); at the end the skipped ones whose
-    /// lower bound d - bound is below the closest found are measured too. first_failure: a
-    /// pass/fail answer (every 25th configuration first), returning at the first failing one.
-    SampleCheck check_samples(const std::vector<VecX>& qs, bool first_failure = false);
+    /// as calling closest() on each, and a closest pair whose distance bounds every one's
+    /// clearance from below, skipping those that cannot fail. After clearance d > 0 at one,
+    /// the following ones whose clearance_change_bound from it is below d are clear (each
+    /// pair's measure there is its grown sphere's distance, >= 0 where it is used, or the
+    /// clearance of its share or sphere, at least d minus how far their points moved); at the
+    /// end the skipped ones whose lower bound d - bound is below the closest found are
+    /// measured too.
+    SampleCheck check_samples(const std::vector<VecX>& qs);
     /// How far any point of a checked sphere, or of its mesh share, can move between
     /// configurations qa and qb (dim nv each, within the position limits); for a self pair, how
     /// far one sphere can move relative to the other (the joints above only one of them). Along the

@@ -409,10 +409,10 @@ BOOST_AUTO_TEST_CASE(clearance_change_bounds_hold_along_joint_space_segments) {
 
 BOOST_AUTO_TEST_CASE(sample_checks_find_what_measuring_every_sample_finds) {
     // Paths through and past a shelf and a post on the Panda: check_samples gives the failing
-    // samples of calling closest() on every one, measuring fewer on clear paths; with
-    // first_failure, a failing sample exactly when there is one. On the spheres its closest
-    // pair is the least of every sample's; with the meshes, closest() is a bound that may jump
-    // where a grown sphere clears an obstacle, so only the failing samples must agree.
+    // samples of calling closest() on every one, measuring fewer on clear paths. On the
+    // spheres its closest pair is the least of every sample's; with the meshes, closest() is a
+    // bound that may jump where a grown sphere clears an obstacle, so only the failing samples
+    // must agree.
     auto model = spherized_panda();
     const std::vector<CollisionSphere> spheres = panda_spheres(*model);
     auto meshes =
@@ -460,11 +460,7 @@ BOOST_AUTO_TEST_CASE(sample_checks_find_what_measuring_every_sample_finds) {
             if (!on_meshes) {
                 BOOST_TEST(check.closest.distance == least);
             }
-            const SampleCheck quick = checker.check_samples(qs, true);
-            BOOST_TEST(quick.failing.size() == (failing.empty() ? 0u : 1u));
             if (!failing.empty()) {
-                BOOST_TEST(std::count(failing.begin(), failing.end(), quick.failing[0]) == 1);
-                BOOST_TEST(quick.closest.distance < 0.0);
                 failing_paths++;
             } else {
                 clear_paths++;
