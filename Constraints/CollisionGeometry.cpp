@@ -247,6 +247,7 @@ MeshSamples mesh_samples(const std::vector<CollisionSphere>& spheres, const Mode
         out.radius.push_back(sphere.radius);
     }
     out.points.resize(spheres.size());
+    out.triangles.resize(spheres.size());
     // Each link's meshes, placed in the link's frame (in double precision).
     std::map<std::string, std::vector<std::array<Eigen::Vector3d, 3>>> link_triangles;
     for (const CollisionShape& shape : mesh_model.collision_shapes()) {
@@ -287,11 +288,15 @@ MeshSamples mesh_samples(const std::vector<CollisionSphere>& spheres, const Mode
                               mesh_model.source() + " but no sphere");
         }
         std::vector<std::vector<Eigen::Vector3d>> shares;
-        const double growth =
-            grow_to_contain(local, TriangleMesh(triangles), spacing, &shares, &out.covering_radius);
+        std::vector<std::vector<int>> share_triangles;
+        const double growth = grow_to_contain(local, TriangleMesh(triangles), spacing, &shares,
+                                              &out.covering_radius, &share_triangles);
         for (size_t k = 0; k < mine.size(); k++) {
             out.radius[mine[k]] = local[k].radius;
             out.points[mine[k]] = std::move(shares[k]);
+            for (int t : share_triangles[k]) {
+                out.triangles[mine[k]].push_back(triangles[t]);
+            }
         }
         if (growth > 0.0) {
             out.report.push_back(link + ": " + std::to_string(mine.size()) +

@@ -1,6 +1,7 @@
 #ifndef RAPTOR_COLLISION_GEOMETRY_H
 #define RAPTOR_COLLISION_GEOMETRY_H
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -104,6 +105,13 @@ struct MeshSamples {
     std::vector<double> radius;
     std::vector<std::vector<Eigen::Vector3d>> points;
     double covering_radius = 0.0;
+    /// Per sphere, the mesh triangles (in the sphere's frame) with a sample in its share. A
+    /// point x of a triangle is within covering_radius of one of that triangle's samples, so x
+    /// lies in the grown sphere of that sample's share and on one of its triangles: the least
+    /// over two links' sphere pairs of the grown spheres' clearance (where >= 0) or else the
+    /// distance between their triangles is a lower bound of the meshes' distance, and exact
+    /// where the triangles decide (SphereCollisionChecker's self pairs on the meshes).
+    std::vector<std::vector<std::array<Eigen::Vector3d, 3>>> triangles;
     /// What contain_meshes reports (one line per link that needed growth).
     std::vector<std::string> report;
 };

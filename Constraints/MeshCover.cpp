@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "RaptorError.h"
+#include "TriangleDistance.h"
 #include "Utils.h"
 
 namespace RAPTOR {
@@ -12,40 +13,6 @@ namespace RAPTOR {
 namespace {
 
 using Vec3 = Eigen::Vector3d;
-
-/// The closest point of triangle abc to p (Ericson, Real-Time Collision Detection, 5.1.5:
-/// the Voronoi regions of the corners, then of the edges, else the face).
-Vec3 closest_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
-    const Vec3 ab = b - a, ac = c - a, ap = p - a;
-    const double d1 = ab.dot(ap), d2 = ac.dot(ap);
-    if (d1 <= 0.0 && d2 <= 0.0) {
-        return a;
-    }
-    const Vec3 bp = p - b;
-    const double d3 = ab.dot(bp), d4 = ac.dot(bp);
-    if (d3 >= 0.0 && d4 <= d3) {
-        return b;
-    }
-    const double vc = d1 * d4 - d3 * d2;
-    if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0) {
-        return a + d1 / (d1 - d3) * ab;
-    }
-    const Vec3 cp = p - c;
-    const double d5 = ab.dot(cp), d6 = ac.dot(cp);
-    if (d6 >= 0.0 && d5 <= d6) {
-        return c;
-    }
-    const double vb = d5 * d2 - d1 * d6;
-    if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0) {
-        return a + d2 / (d2 - d6) * ac;
-    }
-    const double va = d3 * d6 - d5 * d4;
-    if (va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0) {
-        return b + (d4 - d3) / ((d4 - d3) + (d5 - d6)) * (c - b);
-    }
-    const double denom = 1.0 / (va + vb + vc);
-    return a + ab * (vb * denom) + ac * (vc * denom);
-}
 
 struct Cluster {
     std::vector<int> samples;
@@ -92,7 +59,7 @@ TriangleMesh::TriangleMesh(std::vector<std::array<Vec3, 3>> triangles)
 double TriangleMesh::distance(const Vec3& p) const {
     double best = std::numeric_limits<double>::infinity();
     for (const auto& t : corners_) {
-        best = std::min(best, (closest_on_triangle(p, t[0], t[1], t[2]) - p).squaredNorm());
+        best = std::min(best, (closest_point_on_triangle(p, t[0], t[1], t[2]) - p).squaredNorm());
     }
     return std::sqrt(best);
 }
@@ -115,14 +82,16 @@ bool TriangleMesh::contains(const Vec3& p) const {
 }
 
 std::vector<Vec3> TriangleMesh::surface_samples(double spacing, double* covering_radius,
-                                                std::vector<Vec3>* normals) const {
+                                                std::vector<Vec3>* normals,
+                                                std::vector<int>* triangle_of) const {
     if (!(spacing > 0.0)) {
         throw RaptorError("TriangleMesh::surface_samples: spacing " + to_string(spacing) +
                           " must be > 0");
     }
     std::vector<Vec3> out;
     double radius = 0.0;
-    for (const auto& t : corners_) {
+    for (size_t index = 0; index < corners_.size(); index++) {
+        const auto& t = corners_[index];
         const double longest =
             std::max({(t[1] - t[0]).norm(), (t[2] - t[1]).norm(), (t[0] - t[2]).norm()});
         const int k = std::max(1, static_cast<int>(std::ceil(longest / spacing)));
@@ -138,6 +107,9 @@ std::vector<Vec3> TriangleMesh::surface_samples(double spacing, double* covering
                               (t[2] - t[0]) * (static_cast<double>(j) / k));
                 if (normals != nullptr) {
                     normals->push_back(normal);
+                }
+                if (triangle_of != nullptr) {
+                    triangle_of->push_back(static_cast<int>(index));
                 }
             }
         }
@@ -319,12 +291,14 @@ std::vector<LocalSphere> cover_mesh(const TriangleMesh& mesh, double max_excess,
 }
 
 double grow_to_contain(std::vector<LocalSphere>& spheres, const TriangleMesh& mesh, double spacing,
-                       std::vector<std::vector<Vec3>>* shares, double* covering_radius) {
+                       std::vector<std::vector<Vec3>>* shares, double* covering_radius,
+                       std::vector<std::vector<int>>* share_triangles) {
     if (spheres.empty()) {
         throw RaptorError("grow_to_contain: no spheres to grow");
     }
     double h = 0.0;
-    const std::vector<Vec3> samples = mesh.surface_samples(spacing, &h, nullptr);
+    std::vector<int> triangle_of;
+    const std::vector<Vec3> samples = mesh.surface_samples(spacing, &h, nullptr, &triangle_of);
     // Each sample goes to the sphere that needs the least growth to hold it; each sphere grows
     // by the most its samples need. Growing one at a time instead would let a grown sphere win
     // every later sample and snowball. The largest growth is the cover's deficiency plus the
@@ -333,10 +307,14 @@ double grow_to_contain(std::vector<LocalSphere>& spheres, const TriangleMesh& me
     if (shares != nullptr) {
         shares->assign(spheres.size(), {});
     }
+    if (share_triangles != nullptr) {
+        share_triangles->assign(spheres.size(), {});
+    }
     for (const LocalSphere& s : spheres) {
         original.push_back(s.radius);
     }
-    for (const Vec3& p : samples) {
+    for (size_t i = 0; i < samples.size(); i++) {
+        const Vec3& p = samples[i];
         int best = 0;
         double least = std::numeric_limits<double>::infinity();
         for (int k = 0; k < static_cast<int>(spheres.size()); k++) {
@@ -349,6 +327,11 @@ double grow_to_contain(std::vector<LocalSphere>& spheres, const TriangleMesh& me
         need[best] = std::max(need[best], least);
         if (shares != nullptr) {
             (*shares)[best].push_back(p);
+        }
+        // Samples come triangle by triangle: the list stays ascending without duplicates.
+        if (share_triangles != nullptr && ((*share_triangles)[best].empty() ||
+                                           (*share_triangles)[best].back() != triangle_of[i])) {
+            (*share_triangles)[best].push_back(triangle_of[i]);
         }
     }
     if (covering_radius != nullptr) {

@@ -32,9 +32,11 @@ class TriangleMesh {
     /// *covering_radius of one of them: each triangle is cut into k^2 equal triangles (k the
     /// smallest with longest edge / k <= spacing) and their corners are returned; a point of a
     /// triangle is within its circumradius bound, longest edge / sqrt(3), of a corner. normals:
-    /// the unit normal of each sample's triangle (zero for a degenerate one).
+    /// the unit normal of each sample's triangle (zero for a degenerate one). triangle_of (when
+    /// given): the index of each sample's triangle.
     std::vector<Eigen::Vector3d> surface_samples(double spacing, double* covering_radius,
-                                                 std::vector<Eigen::Vector3d>* normals) const;
+                                                 std::vector<Eigen::Vector3d>* normals,
+                                                 std::vector<int>* triangle_of = nullptr) const;
 
   private:
     std::vector<std::array<Eigen::Vector3d, 3>> corners_;
@@ -62,10 +64,13 @@ std::vector<LocalSphere> cover_mesh(const TriangleMesh& mesh, double max_excess,
 /// the largest growth of a radius (0 when they already contain it). For a hand-made sphere model (a
 /// spherized URDF) that must contain the real collision meshes.
 /// shares (when given): per sphere, the samples it was grown to hold (every sample in exactly
-/// one share); *covering_radius: the samples' covering radius.
+/// one share); *covering_radius: the samples' covering radius; share_triangles (when given):
+/// per sphere, the triangles (indices, ascending) with a sample in its share. Every point of a
+/// triangle lies within the covering radius of one of that triangle's own samples.
 double grow_to_contain(std::vector<LocalSphere>& spheres, const TriangleMesh& mesh, double spacing,
                        std::vector<std::vector<Eigen::Vector3d>>* shares = nullptr,
-                       double* covering_radius = nullptr);
+                       double* covering_radius = nullptr,
+                       std::vector<std::vector<int>>* share_triangles = nullptr);
 
 }  // namespace RAPTOR
 

@@ -79,9 +79,10 @@ struct MotionPlannerSettings {
     /// the limits, at most the hull's. Last, T is raised (x 1.05) until the torques at the check
     /// samples are within torque_fraction of the limits.
     /// With MotionPlanner::meshes: check self pairs on the meshes too (SphereCollisionChecker::
-    /// use_meshes(..., true)); off by default: correct but, as written, minutes per plan on the
-    /// Panda (its narrow phase compares thousands of samples per pair).
-    bool mesh_self_pairs = false;
+    /// use_meshes(..., true): the exact distance between mesh triangles where the grown spheres
+    /// overlap). Off: self pairs are checked on the model's spheres, which may leave parts of
+    /// the meshes out (the benchmark Panda's do).
+    bool mesh_self_pairs = true;
     bool minimize_duration = true;
     int duration_rounds = 3;
     double torque_fraction = 0.98;
@@ -125,8 +126,9 @@ struct MotionPlan {
     double optimization_time = 0.0;  // s: Ipopt's, summed over the winning seed's solves
 
     // The final check (check_samples samples).
-    /// m, the closest pair the check measured: a lower bound of the clearance at every sample
-    /// (SphereCollisionChecker::check_samples skips samples proven clear by more).
+    /// m, the closest pair the check measured (SphereCollisionChecker::check_samples): the
+    /// least clearance of all samples when below 1 mm; every sample clears by at least
+    /// min(min_clearance, 1 mm).
     double min_clearance = 0.0;
     std::string closest_pair;
     double velocity_ratio = 0.0, acceleration_ratio = 0.0, torque_ratio = 0.0;  // max |x| / limit

@@ -73,8 +73,8 @@ SphereCollisionChecker::SphereCollisionChecker(std::shared_ptr<const Model> mode
     }
 }
 
-void SphereCollisionChecker::change_bounds(const VecX& qa, const VecX& qb, double& obstacle,
-                                           double& self) {
+void SphereCollisionChecker::pair_motions(const VecX& qa, const VecX& qb,
+                                          std::vector<double>& self_motion) {
     if (qa.size() != model->nv() || qb.size() != model->nv()) {
         throw RaptorError(
             "SphereCollisionChecker::clearance_change_bound: configurations of dims " +
@@ -86,38 +86,35 @@ void SphereCollisionChecker::change_bounds(const VecX& qa, const VecX& qb, doubl
     auto extra = [&](int k, bool on_shares) {
         return on_shares && shares_ ? std::max(0.0, shares_->samples->radius[k]) : 0.0;
     };
-    obstacle = 0.0;
     for (size_t k = 0; k < spheres.size(); k++) {
         double motion = 0.0;
         for (const auto& [b, lever] : sphere_levers_[k]) {
             motion += (lever < 0.0 ? 1.0 : lever + extra(k, true)) * std::abs(body_step_(b));
         }
-        sphere_motion_[k] = motion;
+        sphere_motion_[k] =
+            std::isfinite(motion) ? motion : std::numeric_limits<double>::infinity();
     }
-    for (const auto& [s, o] : shares_ ? mesh_pairs_ : obstacle_pairs) {
-        obstacle = std::max(obstacle, sphere_motion_[s]);
-    }
-    self = 0.0;
-    for (const auto& levers : self_levers_) {
+    self_motion.resize(self_levers_.size());
+    for (size_t p = 0; p < self_levers_.size(); p++) {
         double motion = 0.0;
-        for (const SelfLever& l : levers) {
+        for (const SelfLever& l : self_levers_[p]) {
             motion += (l.lever < 0.0 ? 1.0 : l.lever + extra(l.sphere, mesh_self_pairs_)) *
                       std::abs(body_step_(l.body));
         }
-        self = std::max(self, motion);
-    }
-    if (!std::isfinite(obstacle)) {
-        obstacle = std::numeric_limits<double>::infinity();
-    }
-    if (!std::isfinite(self)) {
-        self = std::numeric_limits<double>::infinity();
+        self_motion[p] = std::isfinite(motion) ? motion : std::numeric_limits<double>::infinity();
     }
 }
 
 double SphereCollisionChecker::clearance_change_bound(const VecX& qa, const VecX& qb) {
-    double obstacle = 0.0, self = 0.0;
-    change_bounds(qa, qb, obstacle, self);
-    return std::max(obstacle, self);
+    pair_motions(qa, qb, self_motion_);
+    double bound = 0.0;
+    for (const auto& [s, o] : shares_ ? mesh_pairs_ : obstacle_pairs) {
+        bound = std::max(bound, sphere_motion_[s]);
+    }
+    for (double motion : self_motion_) {
+        bound = std::max(bound, motion);
+    }
+    return bound;
 }
 
 void SphereCollisionChecker::compute_centers(const VecX& q) {
@@ -196,6 +193,14 @@ std::shared_ptr<const SphereCollisionChecker::MeshShares> SphereCollisionChecker
                 begin, std::min(begin + 32, r), [&](int i) { return runs[i].center; },
                 [&](int i) { return runs[i].radius; }));
         }
+        std::vector<Triangle> triangles;
+        if (k < meshes->triangles.size()) {
+            for (const Triangle& t : meshes->triangles[k]) {
+                triangles.push_back({frame.placement.act(t[0]), frame.placement.act(t[1]),
+                                     frame.placement.act(t[2])});
+            }
+        }
+        out->triangles.emplace_back(std::move(triangles));
         out->points.push_back(std::move(points));
         out->runs.push_back(std::move(runs));
         out->blocks.push_back(std::move(blocks));
@@ -232,58 +237,62 @@ void SphereCollisionChecker::use_meshes(std::shared_ptr<const MeshShares> prepar
 SampleCheck SphereCollisionChecker::check_samples(const std::vector<VecX>& qs) {
     SampleCheck out;
     out.closest.distance = std::numeric_limits<double>::infinity();
-    const int count = static_cast<int>(qs.size());
-    std::vector<double> lower(count, std::numeric_limits<double>::infinity());
-    std::vector<char> failed(count, 0);
-    std::vector<SphereContact> contacts(count);
-    auto measure = [&](int i) {
-        const SphereContact c = closest(qs[i]);
-        out.measured++;
-        if (c.sphere >= 0 && c.distance < out.closest.distance) {
-            out.closest = c;
-        }
-        if (c.sphere >= 0 && c.distance < 0.0) {
-            failed[i] = 1;
-            contacts[i] = c;
-        }
-        return c;
-    };
-    auto collect = [&]() {
-        for (int i = 0; i < count; i++) {
-            if (failed[i]) {
-                out.failing.push_back(i);
-                out.failing_contacts.push_back(contacts[i]);
-            }
-        }
+    const auto& checked = shares_ ? mesh_pairs_ : obstacle_pairs;
+    const int obstacle_count = static_cast<int>(checked.size());
+    const int pair_count = obstacle_count + static_cast<int>(self_pairs.size());
+    if (pair_count == 0) {
         return out;
-    };
-    for (int i = 0; i < count;) {
-        const SphereContact c = measure(i);
-        if (c.sphere < 0) {
-            return collect();  // no pair is checked
-        }
-        // The obstacle pairs and the self pairs apart: a self pair moves only with the joints
-        // between its spheres.
-        const double obstacle_clearance = least_obstacle_, self_clearance = least_self_;
-        int j = i + 1;
-        for (; j < count && c.distance > 0.0; j++) {
-            double obstacle = 0.0, self = 0.0;
-            change_bounds(qs[i], qs[j], obstacle, self);
-            if (!(obstacle < obstacle_clearance) || !(self < self_clearance)) {
-                break;
+    }
+    // Per pair, a lower bound of its clearance at the current configuration: measured where it
+    // is at most check_resolution, otherwise the last measure less how far the pair's points
+    // may have moved since (change_bounds' levers, step by step).
+    std::vector<double> lower(pair_count, -std::numeric_limits<double>::infinity());
+    std::vector<double> self_motion(self_pairs.size());
+    // Narrow phases stop at this: beyond it, an exact value only lets a pair skip a little longer.
+    const double cutoff = check_resolution + 0.01;
+    for (size_t i = 0; i < qs.size(); i++) {
+        if (i > 0) {
+            pair_motions(qs[i - 1], qs[i], self_motion);
+            for (int p = 0; p < obstacle_count; p++) {
+                lower[p] -= sphere_motion_[checked[p].first];
             }
-            lower[j] = std::min(obstacle_clearance - obstacle, self_clearance - self);
+            for (size_t p = 0; p < self_pairs.size(); p++) {
+                lower[obstacle_count + p] -= self_motion[p];
+            }
+        } else if (qs[i].size() != model->nv()) {
+            compute_centers(qs[i]);  // throws naming the sizes
         }
-        i = j;
-    }
-    // The skipped configurations that might hold the closest pair (none of them fails: each is
-    // clear by its lower bound > 0).
-    for (int i = 0; i < count; i++) {
-        if (std::isfinite(lower[i]) && lower[i] < out.closest.distance) {
-            measure(i);
+        bool measured = false;
+        SphereContact least;
+        least.distance = std::numeric_limits<double>::infinity();
+        for (int p = 0; p < pair_count; p++) {
+            if (lower[p] > check_resolution) {
+                continue;
+            }
+            if (!measured) {
+                compute_centers(qs[i]);
+                measured = true;
+                out.measured++;
+            }
+            const SphereContact c =
+                p < obstacle_count
+                    ? obstacle_pair_contact(checked[p].first, checked[p].second, cutoff)
+                    : self_pair_contact(self_pairs[p - obstacle_count].first,
+                                        self_pairs[p - obstacle_count].second, cutoff);
+            lower[p] = c.distance;
+            if (c.distance < least.distance) {
+                least = c;
+            }
+        }
+        if (least.distance < out.closest.distance) {
+            out.closest = least;
+        }
+        if (least.distance < 0.0) {
+            out.failing.push_back(static_cast<int>(i));
+            out.failing_contacts.push_back(least);
         }
     }
-    return collect();
+    return out;
 }
 
 double SphereCollisionChecker::self_pair_clearance(const VecX& q, int a, int b) {
@@ -303,140 +312,84 @@ double SphereCollisionChecker::sphere_clearance(const VecX& q, int k) {
     return least;
 }
 
+SphereContact SphereCollisionChecker::obstacle_pair_contact(int s, int o, double cutoff) {
+    if (!shares_) {
+        return {s, o, -1, obstacles.signed_distance(o, centers_[s]) - spheres[s].radius, false};
+    }
+    const MeshShares& shares = *shares_;
+    const double h = shares.samples->covering_radius;
+    const double broad = obstacles.signed_distance(o, centers_[s]) -
+                         std::max(spheres[s].radius, shares.samples->radius[s]);
+    if (broad >= 0.0 || shares.points[s].empty()) {
+        return {s, o, -1, broad, false};
+    }
+    const int b = sphere_body_[s];
+    auto place = [&](const Eigen::Vector3d& p) {
+        return b < 0 ? p : Eigen::Vector3d(body_poses_[b].act(p));
+    };
+    // The least signed distance of the share's points; a block or run whose bounding sphere is
+    // farther than the least so far cannot lower it. Only values below the cutoff matter.
+    double d = std::isfinite(cutoff) ? cutoff + h : std::numeric_limits<double>::infinity();
+    const auto& runs = shares.runs[s];
+    const auto& points = shares.points[s];
+    for (const MeshShares::Bound& block : shares.blocks[s]) {
+        if (obstacles.signed_distance(o, place(block.center)) - block.radius >= d) {
+            continue;
+        }
+        for (int r = block.begin; r < block.end; r++) {
+            if (obstacles.signed_distance(o, place(runs[r].center)) - runs[r].radius >= d) {
+                continue;
+            }
+            for (int i = runs[r].begin; i < runs[r].end; i++) {
+                d = std::min(d, obstacles.signed_distance(o, place(points[i])));
+            }
+        }
+    }
+    return {s, o, -1, d - h, true};
+}
+
+SphereContact SphereCollisionChecker::self_pair_contact(int a, int b, double cutoff) {
+    if (shares_ && mesh_self_pairs_ && shares_->triangles[a].size() > 0 &&
+        shares_->triangles[b].size() > 0) {
+        // The grown spheres hold the shares: clear by d >= 0, a lower bound of the meshes'.
+        const double broad = (centers_[a] - centers_[b]).norm() - shares_->samples->radius[a] -
+                             shares_->samples->radius[b];
+        if (broad >= 0.0) {
+            return {a, -1, b, broad, false};
+        }
+        return {a, -1, b, mesh_self_clearance(a, b, cutoff), true};
+    }
+    return {a, -1, b,
+            (centers_[a] - centers_[b]).norm() - spheres[a].self_collision_radius() -
+                spheres[b].self_collision_radius(),
+            false};
+}
+
 SphereContact SphereCollisionChecker::closest(const VecX& q) {
     compute_centers(q);
     SphereContact best;
     best.distance = std::numeric_limits<double>::infinity();
-    if (shares_) {
-        const MeshShares& shares = *shares_;
-        const double h = shares.samples->covering_radius;
-        for (const auto& [s, o] : mesh_pairs_) {
-            const double broad = obstacles.signed_distance(o, centers_[s]) -
-                                 std::max(spheres[s].radius, shares.samples->radius[s]);
-            if (broad >= 0.0 || shares.points[s].empty()) {
-                if (broad < best.distance) {
-                    best = {s, o, -1, broad, false};
-                }
-                continue;
-            }
-            const int b = sphere_body_[s];
-            auto place = [&](const Eigen::Vector3d& p) {
-                return b < 0 ? p : Eigen::Vector3d(body_poses_[b].act(p));
-            };
-            // The least signed distance of the share's points; a block or run whose bounding
-            // sphere is farther than the least so far cannot lower it.
-            // Only values below the least so far matter.
-            double d = std::isfinite(best.distance) ? best.distance + h
-                                                    : std::numeric_limits<double>::infinity();
-            const auto& runs = shares.runs[s];
-            const auto& points = shares.points[s];
-            for (const MeshShares::Bound& block : shares.blocks[s]) {
-                if (obstacles.signed_distance(o, place(block.center)) - block.radius >= d) {
-                    continue;
-                }
-                for (int r = block.begin; r < block.end; r++) {
-                    if (obstacles.signed_distance(o, place(runs[r].center)) - runs[r].radius >= d) {
-                        continue;
-                    }
-                    for (int i = runs[r].begin; i < runs[r].end; i++) {
-                        d = std::min(d, obstacles.signed_distance(o, place(points[i])));
-                    }
-                }
-            }
-            d -= h;
-            if (d < best.distance) {
-                best = {s, o, -1, d, true};
-            }
-        }
-    } else {
-        for (const auto& [s, o] : obstacle_pairs) {
-            const double d = obstacles.signed_distance(o, centers_[s]) - spheres[s].radius;
-            if (d < best.distance) {
-                best = {s, o, -1, d, false};
-            }
+    // The least so far is each narrow phase's cutoff: only values below it matter.
+    for (const auto& [s, o] : shares_ ? mesh_pairs_ : obstacle_pairs) {
+        const SphereContact c = obstacle_pair_contact(s, o, best.distance);
+        if (c.distance < best.distance) {
+            best = c;
         }
     }
-    least_obstacle_ = best.distance;
-    least_self_ = std::numeric_limits<double>::infinity();
     for (const auto& [a, b] : self_pairs) {
-        if (shares_ && mesh_self_pairs_ && !shares_->points[a].empty() &&
-            !shares_->points[b].empty()) {
-            // The grown spheres hold the shares: clear by d >= 0, a lower bound of the meshes'.
-            const double broad = (centers_[a] - centers_[b]).norm() - shares_->samples->radius[a] -
-                                 shares_->samples->radius[b];
-            const bool narrow = broad < 0.0;
-            const double d = narrow ? mesh_self_clearance(a, b, best.distance) : broad;
-            least_self_ = std::min(least_self_, d);
-            if (d < best.distance) {
-                best = {a, -1, b, d, narrow};
-            }
-            continue;
-        }
-        const double d = (centers_[a] - centers_[b]).norm() - spheres[a].self_collision_radius() -
-                         spheres[b].self_collision_radius();
-        least_self_ = std::min(least_self_, d);
-        if (d < best.distance) {
-            best = {a, -1, b, d, false};
+        const SphereContact c = self_pair_contact(a, b, best.distance);
+        if (c.distance < best.distance) {
+            best = c;
         }
     }
     return best;
 }
 
 double SphereCollisionChecker::mesh_self_clearance(int a, int b, double cutoff) {
-    const MeshShares& shares = *shares_;
-    const double h = shares.samples->covering_radius;
-    // Every surface point lies within h of a sample: samples 2h + d apart keep the surfaces d
-    // apart. Only distances below the caller's cutoff matter. Branch and bound: block pairs in
-    // the order of their bounding spheres' distance, stopping at the first that cannot come
-    // below the least so far; within a pair, run pairs likewise skipped.
     const int body_a = sphere_body_[a], body_b = sphere_body_[b];
-    auto place = [&](int body, const Eigen::Vector3d& p) {
-        return body < 0 ? p : Eigen::Vector3d(body_poses_[body].act(p));
-    };
-    double d = std::isfinite(cutoff) ? cutoff + 2.0 * h : std::numeric_limits<double>::infinity();
-    const auto& blocks_a = shares.blocks[a];
-    const auto& blocks_b = shares.blocks[b];
-    const auto& runs_a = shares.runs[a];
-    const auto& runs_b = shares.runs[b];
-    const auto& points_a = shares.points[a];
-    const auto& points_b = shares.points[b];
-    block_pairs_.clear();
-    const int nb = static_cast<int>(blocks_b.size());
-    for (int ia = 0; ia < static_cast<int>(blocks_a.size()); ia++) {
-        const Eigen::Vector3d ca = place(body_a, blocks_a[ia].center);
-        for (int ib = 0; ib < nb; ib++) {
-            const double bound = (ca - place(body_b, blocks_b[ib].center)).norm() -
-                                 blocks_a[ia].radius - blocks_b[ib].radius;
-            if (bound < d) {
-                block_pairs_.emplace_back(bound, ia * nb + ib);
-            }
-        }
-    }
-    std::sort(block_pairs_.begin(), block_pairs_.end());
-    for (const auto& [bound, index] : block_pairs_) {
-        if (bound >= d) {
-            break;
-        }
-        const MeshShares::Bound& block_a = blocks_a[index / nb];
-        const MeshShares::Bound& block_b = blocks_b[index % nb];
-        for (int ra = block_a.begin; ra < block_a.end; ra++) {
-            const Eigen::Vector3d cra = place(body_a, runs_a[ra].center);
-            for (int rb = block_b.begin; rb < block_b.end; rb++) {
-                if ((cra - place(body_b, runs_b[rb].center)).norm() - runs_a[ra].radius -
-                        runs_b[rb].radius >=
-                    d) {
-                    continue;
-                }
-                for (int i = runs_a[ra].begin; i < runs_a[ra].end; i++) {
-                    const Eigen::Vector3d pa = place(body_a, points_a[i]);
-                    for (int j = runs_b[rb].begin; j < runs_b[rb].end; j++) {
-                        d = std::min(d, (pa - place(body_b, points_b[j])).norm());
-                    }
-                }
-            }
-        }
-    }
-    return d - 2.0 * h;
+    const Transform pose_a = body_a < 0 ? Transform() : body_poses_[body_a];
+    const Transform pose_b = body_b < 0 ? Transform() : body_poses_[body_b];
+    return shares_->triangles[a].distance(shares_->triangles[b], pose_a.inverse() * pose_b, cutoff);
 }
 
 std::string SphereCollisionChecker::describe(const SphereContact& contact) const {

@@ -7,6 +7,7 @@
 
 #include "CollisionAvoidance.h"
 #include "CollisionGeometry.h"
+#include "TriangleDistance.h"
 
 namespace RAPTOR {
 
@@ -25,12 +26,14 @@ struct SphereContact {
 
 /// What SphereCollisionChecker::check_samples found along a sequence of configurations.
 struct SampleCheck {
-    /// A lower bound of the clearance at every configuration, attained (measured) at one of
-    /// them (sphere = -1 when no pair is checked).
+    /// The least measure of a pair (sphere = -1 when no pair is checked): the least clearance
+    /// of all configurations when below the checker's check_resolution; every configuration
+    /// clears by at least min(closest.distance, check_resolution).
     SphereContact closest;
-    std::vector<int> failing;                     // the failing configurations, ascending
-    std::vector<SphereContact> failing_contacts;  // closest() at each of them
-    int measured = 0;                             // configurations closest() was called on
+    std::vector<int> failing;  // the failing configurations, ascending
+    /// At each of them the pair closest() would name (the least of the pairs measured there).
+    std::vector<SphereContact> failing_contacts;
+    int measured = 0;  // configurations at which some pair was measured
 };
 
 /// Collision queries of a sphere-covered arm at single configurations: the state validity
@@ -50,13 +53,15 @@ class SphereCollisionChecker {
     /// The pair with the smallest clearance at q (sphere = -1 when no pair is checked).
     SphereContact closest(const VecX& q);
     /// closest() along configurations qs (a path's samples, in order): the same failing ones
-    /// as calling closest() on each, and a closest pair whose distance bounds every one's
-    /// clearance from below, skipping those that cannot fail. After clearance d > 0 at one,
-    /// the following ones whose clearance_change_bound from it is below d are clear (each
-    /// pair's measure there is its grown sphere's distance, >= 0 where it is used, or the
-    /// clearance of its share or sphere, at least d minus how far their points moved); at the
-    /// end the skipped ones whose lower bound d - bound is below the closest found are
-    /// measured too.
+    /// as calling closest() on each, measuring each pair only where it may be within
+    /// check_resolution. Pair by pair, a measure d at one configuration bounds its clearance
+    /// at the following ones by d less how far its points may have moved since (the levers of
+    /// clearance_change_bound, summed step by step; a measure on the meshes is the grown
+    /// spheres' clearance or its narrow phase's, both lower bounds of the part of the meshes
+    /// the pair answers for); the pair is measured again where that bound falls to
+    /// check_resolution. The closest pair is the least measure: exact (the least of every
+    /// sample's closest()) when it is below check_resolution; every configuration clears by at
+    /// least min(closest.distance, check_resolution).
     SampleCheck check_samples(const std::vector<VecX>& qs);
     /// How far any point of a checked sphere, or of its mesh share, can move between
     /// configurations qa and qb (dim nv each, within the position limits); for a self pair, how
@@ -80,8 +85,9 @@ class SphereCollisionChecker {
     /// clearance to within the covering radius h: min over its points of signed distance - h
     /// (on_mesh contacts). A negative value means the mesh may be within h of touching; a
     /// positive one that it is that far clear. With self_pairs, self pairs of two spheres with
-    /// shares likewise: the grown spheres first, else the least distance between their shares'
-    /// points minus 2h (on_mesh); without, on the spheres. is_clear (the sampler's check) and
+    /// shares likewise: the grown spheres first, else the exact distance between the mesh
+    /// triangles their shares lie on (MeshSamples::triangles, TriangleTree; on_mesh, 0 where
+    /// the meshes touch or cross); without, on the spheres. is_clear (the sampler's check) and
     /// far_pairs stay on the spheres. nullptr turns it off.
     void use_meshes(std::shared_ptr<const MeshSamples> meshes, bool self_pairs = false);
 
@@ -98,13 +104,14 @@ class SphereCollisionChecker {
         std::shared_ptr<const MeshSamples> samples;
         std::vector<std::vector<Eigen::Vector3d>> points;
         std::vector<std::vector<Bound>> runs, blocks;
+        /// Each sphere's triangles (MeshSamples::triangles) in its body's frame.
+        std::vector<TriangleTree> triangles;
     };
     static std::shared_ptr<const MeshShares> prepare_meshes(
         const Model& model, const std::vector<CollisionSphere>& spheres,
         std::shared_ptr<const MeshSamples> meshes);
-    /// self_pairs: measure self pairs on the meshes too (off by default: a narrow phase between
-    /// two shares costs milliseconds, and a plan checks 1000 configurations; see
-    /// Planning/README.md).
+    /// self_pairs: measure self pairs on the meshes too (MotionPlannerSettings::mesh_self_pairs
+    /// decides for the planner).
     void use_meshes(std::shared_ptr<const MeshShares> prepared, bool self_pairs = false);
     /// "panda_link5 (sphere panda_link5_c3) against box 'shelf_top', 12.3 mm deep" or
     /// "... against panda_link7 (sphere ...), 4.0 mm clear".
@@ -119,6 +126,8 @@ class SphereCollisionChecker {
     std::vector<CollisionSphere> spheres;
     Obstacles obstacles;
     CollisionSettings settings;
+    /// m: check_samples measures a pair wherever its clearance may be below this.
+    double check_resolution = 0.001;
     /// The checked pairs: (sphere, obstacle) and (sphere, sphere).
     std::vector<std::pair<int, int>> obstacle_pairs, self_pairs;
     /// Configurations checked so far (is_clear and closest calls).
@@ -126,11 +135,9 @@ class SphereCollisionChecker {
 
   private:
     void compute_centers(const VecX& q);
-    /// The clearance of the mesh shares of spheres a and b at the last compute_centers, to
-    /// within twice the covering radius (a lower bound), when it is below cutoff; otherwise a
-    /// value >= cutoff.
+    /// min(cutoff, the distance between the triangles of spheres a and b) at the last
+    /// compute_centers: a lower bound of their shares' clearance, exact on the meshes.
     double mesh_self_clearance(int a, int b, double cutoff);
-    std::vector<std::pair<double, int>> block_pairs_;  // scratch of mesh_self_clearance
     bool mesh_self_pairs_ = false;
     std::vector<int> sphere_body_;
     /// Per sphere, the bodies above it (its own first) with the lever of each one's joint: the
@@ -143,12 +150,15 @@ class SphereCollisionChecker {
         double lever = 0.0;
     };
     std::vector<std::vector<SelfLever>> self_levers_;
-    /// The bounds of clearance_change_bound for the obstacle pairs and for the self pairs.
-    void change_bounds(const VecX& qa, const VecX& qb, double& obstacle, double& self);
-    VecX body_step_;  // scratch of change_bounds
-    std::vector<double> sphere_motion_;
-    /// The last closest(): the least of the obstacle pairs and of the self pairs (+inf: none).
-    double least_obstacle_ = 0.0, least_self_ = 0.0;
+    /// How far the points of each sphere (sphere_motion_, obstacle pairs) and of each self pair
+    /// relative to each other (self_motion, by self_pairs) can move between qa and qb.
+    void pair_motions(const VecX& qa, const VecX& qb, std::vector<double>& self_motion);
+    /// closest()'s measure of one pair at the last compute_centers; narrow phases on the meshes
+    /// give min(their value, cutoff) (a lower bound either way).
+    SphereContact obstacle_pair_contact(int sphere, int obstacle, double cutoff);
+    SphereContact self_pair_contact(int a, int b, double cutoff);
+    VecX body_step_;  // scratch of pair_motions
+    std::vector<double> sphere_motion_, self_motion_;
     std::vector<Eigen::Vector3d> sphere_local_;  // centre in its body's frame
     std::vector<Transform> body_poses_;
     std::vector<Eigen::Vector3d> centers_;

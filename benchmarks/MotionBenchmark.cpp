@@ -4,7 +4,7 @@
 //   raptor_motion_benchmark --robot URDF --srdf SRDF [--dynamics URDF] [--meshes URDF]
 //       --problems DIR --output DIR [--threads N] [--time-limit S] [--lock JOINT=VALUE]...
 //       [--max-problems N]
-//       [--families A,B] [--acceleration-limits a1,...,an] [--hull-duration] [--mesh-self-pairs]
+//       [--families A,B] [--acceleration-limits a1,...,an] [--hull-duration] [--sphere-self-pairs]
 //       [--quiet] [--verbose]
 //
 // DIR holds sceneNNNN.yaml / requestNNNN.yaml pairs or folders of them (one per family). For
@@ -309,7 +309,9 @@ int main(int argc, char** argv) {
         } else if (arg == "--quiet") {
             quiet = true;
         } else if (arg == "--mesh-self-pairs") {
-            settings.mesh_self_pairs = true;
+            settings.mesh_self_pairs = true;  // the default since self pairs on meshes are cheap
+        } else if (arg == "--sphere-self-pairs") {
+            settings.mesh_self_pairs = false;
         } else if (arg == "--hull-duration") {
             settings.minimize_duration = false;
         } else if (arg == "--verbose") {
@@ -325,7 +327,7 @@ int main(int argc, char** argv) {
                      "--output DIR "
                      "[--threads N] [--time-limit S] [--lock JOINT=VALUE]... [--max-problems N] "
                      "[--families A,B] [--acceleration-limits a1,...,an] [--hull-duration] "
-                     "[--mesh-self-pairs] [--quiet] "
+                     "[--sphere-self-pairs] [--quiet] "
                      "[--verbose]\n";
         return 2;
     }

@@ -131,6 +131,7 @@ raptor_add_test(KinovaData)
 raptor_add_test(Regrid)
 raptor_add_test(CollisionGeometry)
 raptor_add_test(MeshCover)
+raptor_add_test(TriangleDistance)
 # Certification for every t (Certification/): intervals and polynomial pieces, the limits, a
 # whole problem.
 foreach(certification_test PolynomialPieces CertifyLimits CertifyCollisions CertifyTorques Certify)

@@ -14,6 +14,7 @@
 #include "FrameKinematics.h"
 #include "KinovaCollisionSpheres.h"
 #include "Polynomial.h"
+#include "TrajectoryChecks.h"
 
 BOOST_AUTO_TEST_SUITE(test_CertifyCollisions)
 

@@ -16,12 +16,15 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <random>
 #include <sstream>
 
 #include "CollisionGeometry.h"
+#include "MeshFiles.h"
 #include "MotionPlanRequest.h"
 #include "MotionPlanner.h"
 #include "Srdf.h"
+#include "TriangleDistance.h"
 
 BOOST_AUTO_TEST_SUITE(test_MotionBenchmarkCheck)
 
@@ -267,6 +270,61 @@ Verdict check_csv(MeshRobot& robot, const KDL::Tree& dynamics_tree, KDL::TreeIdS
 }
 
 }  // namespace
+
+BOOST_AUTO_TEST_CASE(triangle_tree_distance_agrees_with_fcl_on_the_panda_meshes) {
+    // The self pairs' narrow phase (TriangleTree, Constraints/TriangleDistance.h) against FCL's
+    // mesh distance on the benchmark Panda's link5, link7 and hand meshes at random relative
+    // poses, from touching to 0.2 m apart: the same distance where FCL finds none in contact,
+    // 0 where FCL finds contact.
+    const std::string dir = kPanda + "meshes/collision/";
+    auto ours = [&](const std::string& file) {
+        const std::vector<float> f = read_mesh(dir + file);
+        std::vector<Triangle> out;
+        for (size_t k = 0; k + 8 < f.size(); k += 9) {
+            out.push_back({Eigen::Vector3d(f[k], f[k + 1], f[k + 2]),
+                           Eigen::Vector3d(f[k + 3], f[k + 4], f[k + 5]),
+                           Eigen::Vector3d(f[k + 6], f[k + 7], f[k + 8])});
+        }
+        return TriangleTree(out);
+    };
+    const std::vector<std::string> files = {"link5.obj", "link7.obj", "hand.obj"};
+    std::mt19937 rng(29);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    int apart = 0, touching = 0;
+    for (size_t i = 0; i < files.size(); i++) {
+        for (size_t j = 0; j < files.size(); j++) {
+            const TriangleTree a = ours(files[i]), b = ours(files[j]);
+            const auto fa = fcl_mesh_from_obj(dir + files[i], Eigen::Vector3d::Ones());
+            const auto fb = fcl_mesh_from_obj(dir + files[j], Eigen::Vector3d::Ones());
+            for (int trial = 0; trial < 8; trial++) {
+                const Eigen::Vector3d axis = Eigen::Vector3d(u(rng), u(rng), u(rng)).normalized();
+                const Eigen::Matrix3d R = Eigen::AngleAxisd(3.0 * u(rng), axis).toRotationMatrix();
+                const Eigen::Vector3d p =
+                    (0.05 + 0.03 * trial) * Eigen::Vector3d(u(rng), u(rng), u(rng));
+                fcl::Transform3d T = fcl::Transform3d::Identity();
+                T.linear() = R;
+                T.translation() = p;
+                fcl::CollisionObjectd oa(fa, fcl::Transform3d::Identity()), ob(fb, T);
+                fcl::CollisionRequestd ask;
+                fcl::CollisionResultd hit;
+                const double mine = a.distance(b, Transform(R, p));
+                if (fcl::collide(&oa, &ob, ask, hit) > 0) {
+                    BOOST_TEST(mine == 0.0);
+                    touching++;
+                    continue;
+                }
+                fcl::DistanceRequestd request(true);
+                fcl::DistanceResultd result;
+                fcl::distance(&oa, &ob, request, result);
+                BOOST_TEST(mine == result.min_distance, boost::test_tools::tolerance(1e-6));
+                apart++;
+            }
+        }
+    }
+    BOOST_TEST_MESSAGE("TriangleTree vs FCL: " << apart << " apart, " << touching << " touching");
+    BOOST_TEST(apart > 10);
+    BOOST_TEST(touching > 10);
+}
 
 BOOST_AUTO_TEST_CASE(planned_trajectories_are_clean_on_the_meshes_and_within_kdl_torques) {
     // The benchmark's spherized Panda plans, its collision meshes check (files.meshes): the

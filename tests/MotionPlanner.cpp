@@ -410,9 +410,9 @@ BOOST_AUTO_TEST_CASE(clearance_change_bounds_hold_along_joint_space_segments) {
 BOOST_AUTO_TEST_CASE(sample_checks_find_what_measuring_every_sample_finds) {
     // Paths through and past a shelf and a post on the Panda: check_samples gives the failing
     // samples of calling closest() on every one, measuring fewer on clear paths. On the
-    // spheres its closest pair is the least of every sample's; with the meshes, closest() is a
-    // bound that may jump where a grown sphere clears an obstacle, so only the failing samples
-    // must agree.
+    // spheres its closest pair is the least of every sample's where that is below the
+    // resolution; with the meshes, closest() is a bound that may jump where a grown sphere
+    // clears an obstacle, so only the failing samples must agree.
     auto model = spherized_panda();
     const std::vector<CollisionSphere> spheres = panda_spheres(*model);
     auto meshes =
@@ -428,10 +428,11 @@ BOOST_AUTO_TEST_CASE(sample_checks_find_what_measuring_every_sample_finds) {
     settings.self_collision = true;
     std::mt19937 rng(23);
     std::uniform_real_distribution<double> u(0.0, 1.0);
-    for (const bool on_meshes : {false, true}) {
+    for (const int mode : {0, 1, 2}) {  // spheres, meshes, meshes with self pairs on them
+        const bool on_meshes = mode > 0;
         SphereCollisionChecker checker(model, spheres, Obstacles({shelf}, {}, {post}), settings);
         if (on_meshes) {
-            checker.use_meshes(meshes);
+            checker.use_meshes(meshes, mode == 2);
         }
         int clear_paths = 0, failing_paths = 0, measured = 0;
         for (int trial = 0; trial < 24; trial++) {
@@ -458,7 +459,13 @@ BOOST_AUTO_TEST_CASE(sample_checks_find_what_measuring_every_sample_finds) {
             BOOST_TEST(check.failing == failing, boost::test_tools::per_element());
             BOOST_TEST(check.failing_contacts.size() == failing.size());
             if (!on_meshes) {
-                BOOST_TEST(check.closest.distance == least);
+                // Exact below the resolution; above it, a measure, and every sample clears by
+                // the resolution.
+                if (least < checker.check_resolution) {
+                    BOOST_TEST(check.closest.distance == least);
+                } else {
+                    BOOST_TEST(check.closest.distance >= least);
+                }
             }
             if (!failing.empty()) {
                 failing_paths++;
@@ -467,7 +474,9 @@ BOOST_AUTO_TEST_CASE(sample_checks_find_what_measuring_every_sample_finds) {
                 measured += check.measured;
             }
         }
-        BOOST_TEST_MESSAGE((on_meshes ? "meshes" : "spheres")
+        BOOST_TEST_MESSAGE((mode == 2   ? "meshes with self pairs"
+                            : on_meshes ? "meshes"
+                                        : "spheres")
                            << ", clear paths: " << measured << " of " << 1000 * clear_paths
                            << " samples measured");
         BOOST_TEST(clear_paths > 2);
