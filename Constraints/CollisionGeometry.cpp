@@ -252,7 +252,7 @@ MeshSamples mesh_samples(const std::vector<CollisionSphere>& spheres, const Mode
     std::map<std::string, std::vector<std::array<Eigen::Vector3d, 3>>> link_triangles;
     for (const CollisionShape& shape : mesh_model.collision_shapes()) {
         const Frame& frame = mesh_model.frames()[shape.frame];
-        if (shape.type != CollisionShape::Type::Mesh || frame.body < 0) {
+        if (shape.type != CollisionShape::Type::Mesh) {
             continue;
         }
         std::string tried;
@@ -282,6 +282,9 @@ MeshSamples mesh_samples(const std::vector<CollisionSphere>& spheres, const Mode
                 mine.push_back(k);
                 local.push_back({spheres[k].center, spheres[k].radius});
             }
+        }
+        if (mine.empty() && mesh_model.frames()[mesh_model.frame_id(link)].body < 0) {
+            continue;  // the fixed base without spheres (SphereCoverSettings::include_base off)
         }
         if (mine.empty()) {
             throw RaptorError("mesh_samples: link '" + link + "' has a collision mesh in " +

@@ -83,7 +83,8 @@ SphereCover collision_spheres_from_urdf(
 
 /// Grows a hand-made sphere model (a spherized URDF's spheres) until, link by link, it
 /// contains the collision meshes of `mesh_model`, the same robot described with meshes (links
-/// matched by frame name, each mesh placed by its <origin>; shapes on the fixed base skipped):
+/// matched by frame name, each mesh placed by its <origin>; the fixed base's shapes only where
+/// it has spheres, SphereCoverSettings::include_base):
 /// grow_to_contain (MeshCover.h) on each link's spheres with surface samples `spacing` apart.
 /// Obstacle pairs use the grown radius; self-collision pairs keep the model's own (the sphere's
 /// self_radius): a hand-made model is tuned for the robot's own contacts, and links that sit

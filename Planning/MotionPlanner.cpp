@@ -199,6 +199,9 @@ MotionPlannerSetup make_motion_planner(const MotionPlannerFiles& files,
     srdf.check_links(*model);
     SphereCoverSettings cover_settings;
     cover_settings.print_warnings = false;
+    // The base's spheres: constant against the scene (checked at the start), but arms fold
+    // back to it (the Panda's fingers and link6 reach its link0).
+    cover_settings.include_base = true;
     SphereCover cover = collision_spheres_from_urdf(*model, cover_settings);
     for (const std::string& w : cover.warnings) {
         setup.notes.push_back(files.robot + ": " + w);

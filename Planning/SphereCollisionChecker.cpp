@@ -389,7 +389,10 @@ double SphereCollisionChecker::mesh_self_clearance(int a, int b, double cutoff) 
     const int body_a = sphere_body_[a], body_b = sphere_body_[b];
     const Transform pose_a = body_a < 0 ? Transform() : body_poses_[body_a];
     const Transform pose_b = body_b < 0 ? Transform() : body_poses_[body_b];
-    return shares_->triangles[a].distance(shares_->triangles[b], pose_a.inverse() * pose_b, cutoff);
+    const double d =
+        shares_->triangles[a].distance(shares_->triangles[b], pose_a.inverse() * pose_b, cutoff);
+    // Surfaces give no depth: touching or crossing is a contact of kMeshCrossing.
+    return d > 0.0 ? d : -kMeshCrossing;
 }
 
 std::string SphereCollisionChecker::describe(const SphereContact& contact) const {

@@ -25,6 +25,10 @@ struct SphereContact {
 };
 
 /// What SphereCollisionChecker::check_samples found along a sequence of configurations.
+/// The depth SphereCollisionChecker gives a self contact of two meshes that touch or cross (m):
+/// surfaces give no penetration depth, and a contact must be negative.
+constexpr double kMeshCrossing = 1e-4;
+
 struct SampleCheck {
     /// The least measure of a pair (sphere = -1 when no pair is checked): the least clearance
     /// of all configurations when below the checker's check_resolution; every configuration
@@ -86,9 +90,9 @@ class SphereCollisionChecker {
     /// (on_mesh contacts). A negative value means the mesh may be within h of touching; a
     /// positive one that it is that far clear. With self_pairs, self pairs of two spheres with
     /// shares likewise: the grown spheres first, else the exact distance between the mesh
-    /// triangles their shares lie on (MeshSamples::triangles, TriangleTree; on_mesh, 0 where
-    /// the meshes touch or cross); without, on the spheres. is_clear (the sampler's check) and
-    /// far_pairs stay on the spheres. nullptr turns it off.
+    /// triangles their shares lie on (MeshSamples::triangles, TriangleTree; on_mesh,
+    /// -kMeshCrossing where the meshes touch or cross); without, on the spheres. is_clear (the
+    /// sampler's check) and far_pairs stay on the spheres. nullptr turns it off.
     void use_meshes(std::shared_ptr<const MeshSamples> meshes, bool self_pairs = false);
 
     /// use_meshes' form of the samples for this checker's model and spheres: each share in its
@@ -136,7 +140,8 @@ class SphereCollisionChecker {
   private:
     void compute_centers(const VecX& q);
     /// min(cutoff, the distance between the triangles of spheres a and b) at the last
-    /// compute_centers: a lower bound of their shares' clearance, exact on the meshes.
+    /// compute_centers: a lower bound of their shares' clearance, exact on the meshes;
+    /// -kMeshCrossing where they touch or cross.
     double mesh_self_clearance(int a, int b, double cutoff);
     bool mesh_self_pairs_ = false;
     std::vector<int> sphere_body_;

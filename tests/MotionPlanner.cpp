@@ -20,6 +20,7 @@
 #include "SphereCollisionChecker.h"
 #include "Srdf.h"
 #include "TrajectoryChecks.h"
+#include "TriangleDistance.h"
 
 // One suite per file: the files are compiled together into raptor_tests (tests/CMakeLists.txt),
 // and ctest runs each suite as the test of that name.
@@ -207,8 +208,8 @@ BOOST_AUTO_TEST_CASE(mesh_checks_bound_the_meshes_clearance) {
 BOOST_AUTO_TEST_CASE(mesh_self_checks_bound_the_meshes_distance) {
     // Self pairs on the meshes: the checker's clearance of panda_link5 and panda_link7 (not
     // disabled in the SRDF) is a lower bound of their meshes' distance and, where it measured
-    // the meshes, within 4 mm of it (measured: points of link7's mesh every 2 mm, within
-    // 1.2 mm of every point of it, and their exact distance to link5's mesh).
+    // the meshes, that distance (every triangle pair's; also below a sampling of link7's mesh
+    // measured against link5's), negative where they touch.
     auto model = spherized_panda();
     const std::vector<CollisionSphere> spheres = panda_spheres(*model);
     const Model mesh_model = benchmark_panda("panda.urdf");
@@ -281,18 +282,65 @@ BOOST_AUTO_TEST_CASE(mesh_self_checks_bound_the_meshes_distance) {
         for (const Eigen::Vector3d& p : link7) {
             measured = std::min(measured, mesh5.distance(to5.act(p)));
         }
+        // The meshes' exact distance: every triangle pair.
+        double exact = std::numeric_limits<double>::infinity();
+        for (const auto& t7 : link7_triangles) {
+            const Triangle placed = {to5.act(t7[0]), to5.act(t7[1]), to5.act(t7[2])};
+            for (const auto& t5 : link5) {
+                exact = std::min(exact, triangle_distance(t5, placed));
+            }
+        }
+        BOOST_TEST(exact <= measured + 1e-12);
         const SphereContact contact = checker.closest(q);
-        BOOST_TEST(contact.distance <= measured + 1e-9);
+        BOOST_TEST(contact.distance <= exact + 1e-9);
         if (contact.on_mesh) {
+            // The triangles' distance, or a contact of kMeshCrossing where they touch or cross.
             on_mesh++;
-            BOOST_TEST(contact.distance >= measured - 0.004, checker.describe(contact));
+            BOOST_TEST(contact.distance == (exact > 0.0 ? exact : -kMeshCrossing),
+                       boost::test_tools::tolerance(1e-9));
         }
         if (trial == 0) {
             BOOST_TEST(contact.on_mesh);
-            BOOST_TEST(contact.distance <= 0.0, checker.describe(contact));  // a contact
+            BOOST_TEST(exact == 0.0);
+            BOOST_TEST(contact.distance < 0.0, checker.describe(contact));  // a contact
         }
     }
     BOOST_TEST(on_mesh > 0);
+}
+
+BOOST_AUTO_TEST_CASE(the_planner_checks_the_base_against_the_arm) {
+    // make_motion_planner keeps the fixed base's spheres (SphereCoverSettings::include_base) and
+    // samples its mesh: where a plan without them had panda_leftfinger's mesh cross panda_link0's
+    // (FCL; bookshelf_thin 0028 at t = 5.317 s), the check on the meshes finds the contact.
+    MotionPlannerFiles files;
+    files.robot = kPanda + "panda_spherized.urdf";
+    files.srdf = kPanda + "panda.srdf";
+    files.meshes = kPanda + "panda.urdf";
+    const MotionPlannerSetup setup = make_motion_planner(files, MotionPlannerSettings());
+    const MotionPlanner& planner = *setup.planner;
+    int base = -1;
+    for (size_t k = 0; k < planner.spheres.size(); k++) {
+        if (planner.spheres[k].frame == "panda_link0") {
+            base = static_cast<int>(k);
+        }
+    }
+    BOOST_REQUIRE(base >= 0);
+    BOOST_TEST(!planner.meshes->triangles[base].empty());
+    CollisionSettings settings;
+    settings.self_collision = true;
+    settings.allowed = planner.robot_allowed;
+    SphereCollisionChecker checker(planner.model, planner.spheres, Obstacles(), settings);
+    checker.use_meshes(planner.meshes, true);
+    VecX q(7);
+    q << 2.216375693, -1.496573502, 2.127529958, -2.741842091, 1.591722024, 1.725722242,
+        1.152391757;
+    const SphereContact contact = checker.closest(q);
+    BOOST_TEST(contact.distance < 0.0, checker.describe(contact));
+    BOOST_TEST(contact.on_mesh);
+    const std::set<std::string> links = {planner.spheres[contact.sphere].frame,
+                                         planner.spheres[contact.other].frame};
+    BOOST_TEST((links == std::set<std::string>{"panda_link0", "panda_leftfinger"}),
+               checker.describe(contact));
 }
 
 BOOST_AUTO_TEST_CASE(clearance_change_bounds_hold_along_joint_space_segments) {
