@@ -84,6 +84,7 @@ struct PathCheck {
     std::vector<std::pair<double, double>> failing;
     std::vector<SphereContact> mesh_contacts;  // the failing samples' contacts on a mesh
     int measured = 0;                          // samples whose pairs were measured
+    int self_failing = 0;                      // failing samples whose contact is a self pair
 };
 
 PathCheck check_path(SphereCollisionChecker& checker, const BSplineCurves& curve, const VecX& z,
@@ -100,6 +101,7 @@ PathCheck check_path(SphereCollisionChecker& checker, const BSplineCurves& curve
         if (c.on_mesh) {
             out.mesh_contacts.push_back(c);
         }
+        out.self_failing += c.obstacle < 0;
     }
     return out;
 }
@@ -739,7 +741,8 @@ MotionPlan MotionPlanner::plan(const Obstacles& obstacles, const AllowedCollisio
             const PathCheck check = check_path(mine, *path_curve, z, settings.check_samples);
             if (settings.verbose) {
                 std::cerr << "seed " << k << " round " << round
-                          << " check: " << check.failing.size() << " failing, " << check.measured
+                          << " check: " << check.failing.size() << " failing ("
+                          << check.self_failing << " self), " << check.measured
                           << " samples measured, " << seconds_since(t_check) << " s\n";
             }
             out.closest = check.closest;
