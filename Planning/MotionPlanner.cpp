@@ -157,6 +157,9 @@ struct Outcome {
     double optimization_time = 0.0;
     SphereContact closest;
     double velocity_ratio = 0.0, acceleration_ratio = 0.0, torque_ratio = 0.0;
+    /// When this seed must stop: the plan's deadline or its own seed_time_limit.
+    std::chrono::steady_clock::time_point deadline;
+    bool own_limit = false;  // the seed's limit comes before the plan's
 };
 
 }  // namespace
@@ -663,7 +666,8 @@ MotionPlan MotionPlanner::plan(const Obstacles& obstacles, const AllowedCollisio
         problem->stop_request = &stop;
         SolverSettings solver = settings.solver;
         solver.max_cpu_time = std::max(
-            0.01, std::min(solver.max_cpu_time, settings.time_limit - seconds_since(started)));
+            0.01, std::min(solver.max_cpu_time,
+                           std::chrono::duration<double>(out.deadline - Clock::now()).count()));
         problem->solve(solver, no_repair);
         out.optimization_time += problem->solve_time;
         return problem;
@@ -674,6 +678,22 @@ MotionPlan MotionPlanner::plan(const Obstacles& obstacles, const AllowedCollisio
     // then the duration rule and the torque check.
     auto attempt = [&](int k, SphereCollisionChecker& mine) -> Outcome {
         Outcome out;
+        out.deadline = deadline;
+        if (std::isfinite(settings.seed_time_limit)) {
+            const auto own =
+                Clock::now() +
+                std::chrono::duration_cast<Clock::duration>(
+                    std::chrono::duration<double>(std::max(0.0, settings.seed_time_limit)));
+            out.own_limit = own < deadline;
+            out.deadline = std::min(own, deadline);
+        }
+        // Past the seed's deadline: "stopped" when the plan's came (not a failure of its own).
+        auto out_of_time = [&]() {
+            out.why = out.own_limit && !stop.load()
+                          ? "its time limit of " + fixed(settings.seed_time_limit, 1) + " s reached"
+                          : "stopped";
+            return out;
+        };
         std::vector<VecX> path;
         if (k == 0) {
             path = {q_start, q_goal};
@@ -710,9 +730,8 @@ MotionPlan MotionPlanner::plan(const Obstacles& obstacles, const AllowedCollisio
         // later (the check below) gets them in the next round.
         AllowedCollisions far = mine.far_pairs(curve_samples(*path_curve, z, 64), activation);
         for (int round = 0;; round++) {
-            if (stop.load() || Clock::now() > deadline) {
-                out.why = "stopped";
-                return out;
+            if (stop.load() || Clock::now() > out.deadline) {
+                return out_of_time();
             }
             path_curve = std::make_shared<BSplineCurves>(grid, n, p, C);
             const auto t_solve = Clock::now();
@@ -836,7 +855,7 @@ MotionPlan MotionPlanner::plan(const Obstacles& obstacles, const AllowedCollisio
             VecX guess = VecX(n * C + 1);
             guess << z, T;
             for (int round = 0; round < settings.duration_rounds; round++) {
-                if (stop.load() || Clock::now() > deadline) {
+                if (stop.load() || Clock::now() > out.deadline) {
                     break;
                 }
                 auto path = std::make_shared<BSplineCurves>(time_grid, n, p, C);

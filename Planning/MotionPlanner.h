@@ -6,6 +6,7 @@
 // parallel, a timed rest-to-rest B-spline within position, velocity, acceleration and torque
 // limits, checked before it is returned. See Planning/README.md ("Motion planning").
 
+#include <limits>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -62,6 +63,11 @@ struct MotionPlannerSettings {
     int max_seeds = 12;
     int threads = 1;
     double time_limit = 10.0;
+    /// s: the most one seed may take (from its start; +inf: up to time_limit), so that a seed
+    /// stuck in a narrow passage leaves time for the next ones. Measured on MotionBenchMaker's
+    /// cage family (60 problems, 2 threads, 10 s): 55 solved without, 57 at 2 s, 59 at 3 s, 58
+    /// at 5 s.
+    double seed_time_limit = 3.0;
     SeedPathSettings seed_path;
     /// m: the sampled paths keep this clearance (less where the start or the goal is nearer).
     /// 0 by default: a margin closes the narrow passages of cages and shelves to the sampler,

@@ -2,9 +2,9 @@
 // through RAPTOR's MotionPlanner, for any arm given its URDF and SRDF.
 //
 //   raptor_motion_benchmark --robot URDF --srdf SRDF [--dynamics URDF] [--meshes URDF]
-//       --problems DIR --output DIR [--threads N] [--time-limit S] [--lock JOINT=VALUE]...
-//       [--max-problems N]
-//       [--families A,B] [--acceleration-limits a1,...,an] [--hull-duration] [--sphere-self-pairs]
+//       --problems DIR --output DIR [--threads N] [--time-limit S] [--seed-time-limit S]
+//       [--lock JOINT=VALUE]... [--max-problems N] [--families A,B]
+//       [--acceleration-limits a1,...,an] [--hull-duration] [--sphere-self-pairs]
 //       [--quiet] [--verbose]
 //
 // DIR holds sceneNNNN.yaml / requestNNNN.yaml pairs or folders of them (one per family). For
@@ -292,6 +292,8 @@ int main(int argc, char** argv) {
             settings.threads = std::atoi(argv[++k]);
         } else if (arg == "--time-limit" && has_value) {
             settings.time_limit = std::atof(argv[++k]);
+        } else if (arg == "--seed-time-limit" && has_value) {
+            settings.seed_time_limit = std::atof(argv[++k]);
         } else if (arg == "--max-problems" && has_value) {
             max_problems = std::atoi(argv[++k]);
         } else if (arg == "--families" && has_value) {
@@ -325,7 +327,8 @@ int main(int argc, char** argv) {
         std::cerr << "usage: " << argv[0]
                   << " --robot URDF --srdf SRDF [--dynamics URDF] [--meshes URDF] --problems DIR "
                      "--output DIR "
-                     "[--threads N] [--time-limit S] [--lock JOINT=VALUE]... [--max-problems N] "
+                     "[--threads N] [--time-limit S] [--seed-time-limit S] [--lock JOINT=VALUE]... "
+                     "[--max-problems N] "
                      "[--families A,B] [--acceleration-limits a1,...,an] [--hull-duration] "
                      "[--sphere-self-pairs] [--quiet] "
                      "[--verbose]\n";
@@ -371,8 +374,12 @@ int main(int argc, char** argv) {
         }
         std::ostringstream header;
         header << setup.description << "; " << settings.threads << " thread(s), time limit "
-               << settings.time_limit << " s per problem; B-spline degree " << settings.degree
-               << ", " << settings.control_points << " control points"
+               << settings.time_limit << " s per problem";
+        if (std::isfinite(settings.seed_time_limit)) {
+            header << ", " << settings.seed_time_limit << " s per seed";
+        }
+        header << "; B-spline degree " << settings.degree << ", " << settings.control_points
+               << " control points"
                << (settings.minimize_duration ? ", minimum time" : ", no minimum-time stage")
                << ".";
         std::cout << header.str() << "\n" << problems.size() << " problems\n";

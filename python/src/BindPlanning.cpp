@@ -106,6 +106,7 @@ void bind_planning(py::module_& m) {
         .def_readwrite("max_seeds", &MotionPlannerSettings::max_seeds)
         .def_readwrite("threads", &MotionPlannerSettings::threads)
         .def_readwrite("time_limit", &MotionPlannerSettings::time_limit)
+        .def_readwrite("seed_time_limit", &MotionPlannerSettings::seed_time_limit)
         .def_readwrite("seed_clearance", &MotionPlannerSettings::seed_clearance)
         .def_readwrite("minimize_duration", &MotionPlannerSettings::minimize_duration)
         .def_readwrite("duration_rounds", &MotionPlannerSettings::duration_rounds)
