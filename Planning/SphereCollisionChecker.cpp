@@ -245,7 +245,7 @@ SampleCheck SphereCollisionChecker::check_samples(const std::vector<VecX>& qs) {
     }
     // Per pair, a lower bound of its clearance at the current configuration: measured where it
     // is at most check_resolution, otherwise the last measure less how far the pair's points
-    // may have moved since (change_bounds' levers, step by step).
+    // may have moved since (pair_motions' levers, step by step).
     std::vector<double> lower(pair_count, -std::numeric_limits<double>::infinity());
     std::vector<double> self_motion(self_pairs.size());
     // Narrow phases stop at this: beyond it, an exact value only lets a pair skip a little longer.
@@ -389,10 +389,11 @@ double SphereCollisionChecker::mesh_self_clearance(int a, int b, double cutoff) 
     const int body_a = sphere_body_[a], body_b = sphere_body_[b];
     const Transform pose_a = body_a < 0 ? Transform() : body_poses_[body_a];
     const Transform pose_b = body_b < 0 ? Transform() : body_poses_[body_b];
-    const double d =
-        shares_->triangles[a].distance(shares_->triangles[b], pose_a.inverse() * pose_b, cutoff);
-    // Surfaces give no depth: touching or crossing is a contact of kMeshCrossing.
-    return d > 0.0 ? d : -kMeshCrossing;
+    // Surfaces give no depth: touching or crossing is a contact of kMeshCrossing. The tree
+    // looks for a crossing even when the cutoff is not positive (a contact found before).
+    const double d = shares_->triangles[a].distance(
+        shares_->triangles[b], pose_a.inverse() * pose_b, std::max(cutoff, 1e-9));
+    return std::min(d > 0.0 ? d : -kMeshCrossing, cutoff);
 }
 
 std::string SphereCollisionChecker::describe(const SphereContact& contact) const {

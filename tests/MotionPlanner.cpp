@@ -341,6 +341,27 @@ BOOST_AUTO_TEST_CASE(the_planner_checks_the_base_against_the_arm) {
                                          planner.spheres[contact.other].frame};
     BOOST_TEST((links == std::set<std::string>{"panda_link0", "panda_leftfinger"}),
                checker.describe(contact));
+
+    // A floor 0.05 mm into the base's mesh, with no self contact: closest() names the floor. (A
+    // self pair must not report a crossing of kMeshCrossing just because the cutoff it gets, the
+    // least so far, is negative.)
+    const VecX ready = (VecX(7) << 0, -0.785, 0, -2.356, 0, 1.571, 0.785).finished();
+    BOOST_REQUIRE(checker.closest(ready).distance > 0.0);
+    double lowest = std::numeric_limits<double>::infinity();
+    for (const Eigen::Vector3d& p : planner.meshes->points[base]) {
+        const Frame& frame = planner.model->frames()[planner.model->frame_id("panda_link0")];
+        lowest = std::min(lowest, frame.placement.act(p)(2));
+    }
+    BoxObstacle floor;
+    const double top = lowest - planner.meshes->covering_radius + 5e-5;
+    floor.center = Eigen::Vector3d(0.0, 0.0, top - 0.5);
+    floor.half_sizes = Eigen::Vector3d(2.0, 2.0, 0.5);
+    SphereCollisionChecker on_floor(planner.model, planner.spheres, Obstacles({floor}, {}, {}),
+                                    settings);
+    on_floor.use_meshes(planner.meshes, true);
+    const SphereContact touch = on_floor.closest(ready);
+    BOOST_TEST(touch.obstacle == 0, on_floor.describe(touch));
+    BOOST_TEST(touch.distance == -5e-5, boost::test_tools::tolerance(1e-6));
 }
 
 BOOST_AUTO_TEST_CASE(clearance_change_bounds_hold_along_joint_space_segments) {
