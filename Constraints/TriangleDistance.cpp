@@ -186,7 +186,6 @@ int TriangleTree::build(int begin, int end) {
     return index;
 }
 
-long long g_tri_calls = 0, g_node_visits = 0;
 double TriangleTree::distance(const TriangleTree& other, const Transform& other_in_this,
                               double cutoff) const {
     if (nodes_.empty() || other.nodes_.empty() || cutoff <= 0.0) {
@@ -214,7 +213,6 @@ double TriangleTree::distance(const TriangleTree& other, const Transform& other_
             continue;
         }
         const Node &a = nodes_[pair.mine], &b = other.nodes_[pair.theirs];
-        g_node_visits++;
         if (a.first < 0 && b.first < 0) {
             for (int j = b.begin; j < b.end; j++) {
                 for (int c = 0; c < 3; c++) {
@@ -237,7 +235,6 @@ double TriangleTree::distance(const TriangleTree& other, const Transform& other_
                                      triangles_[i], best)) {
                         continue;
                     }
-                    g_tri_calls++;
                     best = std::min(best, triangle_distance(triangles_[i], placed[j - b.begin]));
                 }
             }

@@ -247,17 +247,16 @@ SampleCheck SphereCollisionChecker::check_samples(const std::vector<VecX>& qs) {
     // is at most check_resolution, otherwise the last measure less how far the pair's points
     // may have moved since (pair_motions' levers, step by step).
     std::vector<double> lower(pair_count, -std::numeric_limits<double>::infinity());
-    std::vector<double> self_motion(self_pairs.size());
     // Narrow phases stop at this: beyond it, an exact value only lets a pair skip a little longer.
     const double cutoff = check_resolution + 0.01;
     for (size_t i = 0; i < qs.size(); i++) {
         if (i > 0) {
-            pair_motions(qs[i - 1], qs[i], self_motion);
+            pair_motions(qs[i - 1], qs[i], self_motion_);
             for (int p = 0; p < obstacle_count; p++) {
                 lower[p] -= sphere_motion_[checked[p].first];
             }
             for (size_t p = 0; p < self_pairs.size(); p++) {
-                lower[obstacle_count + p] -= self_motion[p];
+                lower[obstacle_count + p] -= self_motion_[p];
             }
         } else if (qs[i].size() != model->nv()) {
             compute_centers(qs[i]);  // throws naming the sizes
