@@ -87,8 +87,8 @@ struct PathCheck {
     int self_failing = 0;                      // failing samples whose contact is a self pair
 };
 
-PathCheck check_path(SphereCollisionChecker& checker, const BSplineCurves& curve, const VecX& z,
-                     int count) {
+PathCheck check_samples_of(SphereCollisionChecker& checker, const BSplineCurves& curve,
+                           const VecX& z, int count) {
     PathCheck out;
     out.qs = curve_samples(curve, z, count);
     const SampleCheck check = checker.check_samples(out.qs);
@@ -104,6 +104,19 @@ PathCheck check_path(SphereCollisionChecker& checker, const BSplineCurves& curve
         out.self_failing += c.obstacle < 0;
     }
     return out;
+}
+
+/// The check of a path: first at `coarse` samples (when 0 < coarse < count), whose failures
+/// are enough to repair from; only a path that passes them is checked at all `count`.
+PathCheck check_path(SphereCollisionChecker& checker, const BSplineCurves& curve, const VecX& z,
+                     int count, int coarse) {
+    if (coarse > 1 && coarse < count) {
+        PathCheck first = check_samples_of(checker, curve, z, coarse);
+        if (!first.failing.empty()) {
+            return first;
+        }
+    }
+    return check_samples_of(checker, curve, z, count);
 }
 
 /// The repair of a path grid: the worst sample of each failing stretch joins it (at most
@@ -729,52 +742,11 @@ MotionPlan MotionPlanner::plan(const Obstacles& obstacles, const AllowedCollisio
         // Pairs that stay far from contact along the seed get no rows; a pair that comes near
         // later (the check below) gets them in the next round.
         AllowedCollisions far = mine.far_pairs(curve_samples(*path_curve, z, 64), activation);
-        for (int round = 0;; round++) {
-            if (stop.load() || Clock::now() > out.deadline) {
-                return out_of_time();
-            }
-            path_curve = std::make_shared<BSplineCurves>(grid, n, p, C);
-            const auto t_solve = Clock::now();
-            const Ipopt::SmartPtr<Optimizer> problem = solve_stage(
-                path_curve, row_spheres, rows, far,
-                [&](Optimizer& o) {
-                    o.add_cost(std::make_shared<MinimizePathLength>(path_curve), 1.0);
-                    o.add_cost(std::make_shared<MinimizeJerk>(path_curve), 1e-7);
-                },
-                z_lower, z_upper, z, out);
-            if (settings.verbose) {
-                std::cerr << "seed " << k << " round " << round << ": rows "
-                          << problem->num_constraints() << ", solve " << seconds_since(t_solve)
-                          << " s (ipopt " << problem->solve_time << " s, " << problem->iterations
-                          << " it, grid " << grid.size() << ") "
-                          << describe_status(problem->solve_status) << "\n";
-            }
-            if (problem->solution.size() != n * C || !problem->ifFeasible) {
-                out.why = "path optimization: " + describe_status(problem->solve_status) +
-                          ", infeasible (" + problem->max_violation_where + ")";
-                return out;
-            }
-            z = problem->solution;
-            // Every pair, at the check samples.
-            const auto t_check = Clock::now();
-            const PathCheck check = check_path(mine, *path_curve, z, settings.check_samples);
-            if (settings.verbose) {
-                std::cerr << "seed " << k << " round " << round
-                          << " check: " << check.failing.size() << " failing ("
-                          << check.self_failing << " self), " << check.measured
-                          << " samples measured, " << seconds_since(t_check) << " s\n";
-            }
-            out.closest = check.closest;
-            if (check.failing.empty()) {
-                break;
-            }
-            if (round + 1 >= settings.repair.max_rounds) {
-                out.why = "collision at the check samples after " + std::to_string(round) +
-                          " repair rounds: " + mine.describe(out.closest);
-                return out;
-            }
-            // The worst sample of each failing stretch joins the grid, and the pairs that came
-            // near get rows.
+        // After a failing check: the worst sample of each failing stretch joins the grid, the
+        // pairs that came near get rows, and spheres whose share of the mesh touched grow.
+        // False when none of it changed anything (another solve would repeat this one).
+        auto repair_rows = [&](const PathCheck& check, VecX& grid, AllowedCollisions& far,
+                               std::vector<CollisionSphere>& row_spheres) {
             const int added =
                 add_failing_instants(grid, check, settings.repair.max_added_per_round);
             AllowedCollisions kept = still_far(far, mine.far_pairs(check.qs, activation));
@@ -836,11 +808,59 @@ MotionPlan MotionPlanner::plan(const Obstacles& obstacles, const AllowedCollisio
                 }
                 kept = without;
             }
-            if (added == 0 && !grew && kept.size() == far.size()) {
+            const bool changed = added > 0 || grew || kept.size() != far.size();
+            far = kept;
+            return changed;
+        };
+        for (int round = 0;; round++) {
+            if (stop.load() || Clock::now() > out.deadline) {
+                return out_of_time();
+            }
+            path_curve = std::make_shared<BSplineCurves>(grid, n, p, C);
+            const auto t_solve = Clock::now();
+            const Ipopt::SmartPtr<Optimizer> problem = solve_stage(
+                path_curve, row_spheres, rows, far,
+                [&](Optimizer& o) {
+                    o.add_cost(std::make_shared<MinimizePathLength>(path_curve), 1.0);
+                    o.add_cost(std::make_shared<MinimizeJerk>(path_curve), 1e-7);
+                },
+                z_lower, z_upper, z, out);
+            if (settings.verbose) {
+                std::cerr << "seed " << k << " round " << round << ": rows "
+                          << problem->num_constraints() << ", solve " << seconds_since(t_solve)
+                          << " s (ipopt " << problem->solve_time << " s, " << problem->iterations
+                          << " it, grid " << grid.size() << ") "
+                          << describe_status(problem->solve_status) << "\n";
+            }
+            if (problem->solution.size() != n * C || !problem->ifFeasible) {
+                out.why = "path optimization: " + describe_status(problem->solve_status) +
+                          ", infeasible (" + problem->max_violation_where + ")";
+                return out;
+            }
+            z = problem->solution;
+            // Every pair, at the check samples.
+            const auto t_check = Clock::now();
+            const PathCheck check = check_path(mine, *path_curve, z, settings.check_samples,
+                                               settings.coarse_check_samples);
+            if (settings.verbose) {
+                std::cerr << "seed " << k << " round " << round
+                          << " check: " << check.failing.size() << " failing ("
+                          << check.self_failing << " self), " << check.measured
+                          << " samples measured, " << seconds_since(t_check) << " s\n";
+            }
+            out.closest = check.closest;
+            if (check.failing.empty()) {
+                break;
+            }
+            if (round + 1 >= settings.repair.max_rounds) {
+                out.why = "collision at the check samples after " + std::to_string(round) +
+                          " repair rounds: " + mine.describe(out.closest);
+                return out;
+            }
+            if (!repair_rows(check, grid, far, row_spheres)) {
                 out.why = "collision at the check samples: " + mine.describe(out.closest);
                 return out;
             }
-            far = kept;
         }
 
         double T = hull_duration(*path_curve, z);
@@ -852,6 +872,7 @@ MotionPlan MotionPlanner::plan(const Obstacles& obstacles, const AllowedCollisio
             // the check samples; failing instants join its grid for the next of duration_rounds.
             VecX time_grid = grid;
             AllowedCollisions time_far = far;
+            std::vector<CollisionSphere> time_spheres = row_spheres;
             VecX guess = VecX(n * C + 1);
             guess << z, T;
             for (int round = 0; round < settings.duration_rounds; round++) {
@@ -865,7 +886,7 @@ MotionPlan MotionPlanner::plan(const Obstacles& obstacles, const AllowedCollisio
                 upper << z_upper, T;
                 const auto t_solve = Clock::now();
                 const Ipopt::SmartPtr<Optimizer> problem = solve_stage(
-                    timed, row_spheres, rows, time_far,
+                    timed, time_spheres, rows, time_far,
                     [&](Optimizer& o) {
                         o.add_constraint(std::make_shared<ControlPointLimits>(
                             timed, 1, limits.velocity, model->joint_names()));
@@ -873,7 +894,8 @@ MotionPlan MotionPlanner::plan(const Obstacles& obstacles, const AllowedCollisio
                             o.add_constraint(std::make_shared<ControlPointLimits>(
                                 timed, 2, limits.acceleration, model->joint_names()));
                         }
-                        o.add_cost(std::make_shared<MinimizeDuration>(timed), 1.0);
+                        o.add_cost(std::make_shared<MinimizeDuration>(timed),
+                                   settings.duration_cost_weight);
                     },
                     lower, upper, guess, out);
                 if (settings.verbose) {
@@ -894,8 +916,9 @@ MotionPlan MotionPlanner::plan(const Obstacles& obstacles, const AllowedCollisio
                     break;
                 }
                 const auto t_check = Clock::now();
-                const PathCheck check = check_path(mine, BSplineCurves(time_grid, n, p, C), z_fast,
-                                                   settings.check_samples);
+                const PathCheck check =
+                    check_path(mine, BSplineCurves(time_grid, n, p, C), z_fast,
+                               settings.check_samples, settings.coarse_check_samples);
                 if (settings.verbose) {
                     std::cerr << "seed " << k << " duration round " << round
                               << " check: " << check.failing.size() << " failing, "
@@ -907,14 +930,9 @@ MotionPlan MotionPlanner::plan(const Obstacles& obstacles, const AllowedCollisio
                     out.closest = check.closest;
                     break;
                 }
-                const int added =
-                    add_failing_instants(time_grid, check, settings.repair.max_added_per_round);
-                const AllowedCollisions kept =
-                    still_far(time_far, mine.far_pairs(check.qs, activation));
-                if (added == 0 && kept.size() == time_far.size()) {
+                if (!repair_rows(check, time_grid, time_far, time_spheres)) {
                     break;
                 }
-                time_far = kept;
                 guess = problem->solution;
             }
         }

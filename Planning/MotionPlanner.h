@@ -90,10 +90,20 @@ struct MotionPlannerSettings {
     /// the meshes out (the benchmark Panda's do).
     bool mesh_self_pairs = true;
     bool minimize_duration = true;
+    /// The minimum-time stage's cost is this times T. At 1, Ipopt's tol (1e-3, on the
+    /// complementarity too) stopped it after 4-5 iterations, 7 % below the hull's T, with the
+    /// cost's gradient spread as tiny multipliers over hundreds of far-off limit rows; at 100
+    /// it goes on to the minimum (first 8 problems of each MotionBenchMaker family, 2 threads:
+    /// mean motion 2.23 s -> 1.86 s; benchmarks/README.md).
+    double duration_cost_weight = 100.0;
     int duration_rounds = 3;
     double torque_fraction = 0.98;
     /// Samples of the final check (uniform over [0, T], both ends included).
     int check_samples = 1000;
+    /// A path between solves is first checked at this many samples (0: off): a failing one is
+    /// repaired from those failures (its worst instants, the pairs that came near), and only a
+    /// path that passes them is checked at all check_samples.
+    int coarse_check_samples = 125;
 
     /// Ipopt's settings for the path optimizations (quiet, at most 200 iterations, tol 1e-3 with
     /// constr_viol_tol 1e-6: feasibility matters, the cost only shapes the path; the

@@ -5,6 +5,8 @@
 //       --problems DIR --output DIR [--threads N] [--time-limit S] [--seed-time-limit S]
 //       [--lock JOINT=VALUE]... [--max-problems N] [--families A,B]
 //       [--acceleration-limits a1,...,an] [--hull-duration] [--sphere-self-pairs]
+//       [--duration-cost-weight W] [--coarse-check-samples N] [--instances N]
+//       [--control-points N] [--activation-distance M]
 //       [--quiet] [--verbose]
 //
 // DIR holds sceneNNNN.yaml / requestNNNN.yaml pairs or folders of them (one per family). For
@@ -314,6 +316,16 @@ int main(int argc, char** argv) {
             settings.mesh_self_pairs = true;  // the default since self pairs on meshes are cheap
         } else if (arg == "--sphere-self-pairs") {
             settings.mesh_self_pairs = false;
+        } else if (arg == "--duration-cost-weight" && has_value) {
+            settings.duration_cost_weight = std::atof(argv[++k]);
+        } else if (arg == "--coarse-check-samples" && has_value) {
+            settings.coarse_check_samples = std::atoi(argv[++k]);
+        } else if (arg == "--instances" && has_value) {
+            settings.instances = std::atoi(argv[++k]);
+        } else if (arg == "--control-points" && has_value) {
+            settings.control_points = std::atoi(argv[++k]);
+        } else if (arg == "--activation-distance" && has_value) {
+            settings.activation_distance = std::atof(argv[++k]);
         } else if (arg == "--hull-duration") {
             settings.minimize_duration = false;
         } else if (arg == "--verbose") {
@@ -330,7 +342,8 @@ int main(int argc, char** argv) {
                      "[--threads N] [--time-limit S] [--seed-time-limit S] [--lock JOINT=VALUE]... "
                      "[--max-problems N] "
                      "[--families A,B] [--acceleration-limits a1,...,an] [--hull-duration] "
-                     "[--sphere-self-pairs] [--quiet] "
+                     "[--sphere-self-pairs] [--duration-cost-weight W] [--coarse-check-samples N] "
+                     "[--instances N] [--control-points N] [--activation-distance M] [--quiet] "
                      "[--verbose]\n";
         return 2;
     }

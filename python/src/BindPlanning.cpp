@@ -109,9 +109,11 @@ void bind_planning(py::module_& m) {
         .def_readwrite("seed_time_limit", &MotionPlannerSettings::seed_time_limit)
         .def_readwrite("seed_clearance", &MotionPlannerSettings::seed_clearance)
         .def_readwrite("minimize_duration", &MotionPlannerSettings::minimize_duration)
+        .def_readwrite("duration_cost_weight", &MotionPlannerSettings::duration_cost_weight)
         .def_readwrite("duration_rounds", &MotionPlannerSettings::duration_rounds)
         .def_readwrite("torque_fraction", &MotionPlannerSettings::torque_fraction)
         .def_readwrite("check_samples", &MotionPlannerSettings::check_samples)
+        .def_readwrite("coarse_check_samples", &MotionPlannerSettings::coarse_check_samples)
         .def_readwrite("verbose", &MotionPlannerSettings::verbose);
 
     py::class_<MotionPlan>(m, "MotionPlan", py::dynamic_attr(),

@@ -93,7 +93,8 @@ def test_motion_planner_on_a_benchmark_problem(motion_planner):
     np.testing.assert_allclose(s["q"][0], plan.q_start[plan.dofs], atol=1e-12)
     np.testing.assert_allclose(s["q"][-1], plan.q_goal[plan.dofs], atol=1e-12)
     np.testing.assert_allclose(s["q_d"][[0, -1]], 0.0, atol=1e-9)  # rest to rest
-    velocity = np.array([2.175, 2.175, 2.175, 2.175, 2.61, 2.61, 2.61])
+    # The benchmark URDF's limits (Franka's datasheet values times 1.1).
+    velocity = np.array([2.3925, 2.3925, 2.3925, 2.3925, 2.871, 2.871, 2.871])
     assert np.all(np.abs(s["q_d"]) <= velocity + 1e-9)
     assert 0.0 < plan.velocity_ratio <= 1.0 + 1e-9 and 0.0 < plan.torque_ratio <= 0.98
     assert plan.min_clearance >= 0.0
