@@ -662,7 +662,7 @@ MotionPlan MotionPlanner::plan(const Obstacles& obstacles, const AllowedCollisio
                            const std::vector<CollisionSphere>& row_spheres,
                            const CollisionSettings& rows, const AllowedCollisions& far,
                            const std::function<void(Optimizer&)>& add_blocks, const VecX& lower,
-                           const VecX& upper, const VecX& guess, Outcome& out) {
+                           const VecX& upper, const VecX& guess, Outcome& out, int max_iterations) {
         CollisionSettings optimized = rows;
         optimized.allowed_spheres = far;
         Ipopt::SmartPtr<Optimizer> problem = new Optimizer();
@@ -678,6 +678,7 @@ MotionPlan MotionPlanner::plan(const Obstacles& obstacles, const AllowedCollisio
         problem->initial_guess = guess.cwiseMax(lower).cwiseMin(upper);
         problem->stop_request = &stop;
         SolverSettings solver = settings.solver;
+        solver.max_iter = std::min(solver.max_iter, max_iterations);
         solver.max_cpu_time = std::max(
             0.01, std::min(solver.max_cpu_time,
                            std::chrono::duration<double>(out.deadline - Clock::now()).count()));
@@ -824,7 +825,7 @@ MotionPlan MotionPlanner::plan(const Obstacles& obstacles, const AllowedCollisio
                     o.add_cost(std::make_shared<MinimizePathLength>(path_curve), 1.0);
                     o.add_cost(std::make_shared<MinimizeJerk>(path_curve), 1e-7);
                 },
-                z_lower, z_upper, z, out);
+                z_lower, z_upper, z, out, settings.solver.max_iter);
             if (settings.verbose) {
                 std::cerr << "seed " << k << " round " << round << ": rows "
                           << problem->num_constraints() << ", solve " << seconds_since(t_solve)
@@ -897,7 +898,7 @@ MotionPlan MotionPlanner::plan(const Obstacles& obstacles, const AllowedCollisio
                         o.add_cost(std::make_shared<MinimizeDuration>(timed),
                                    settings.duration_cost_weight);
                     },
-                    lower, upper, guess, out);
+                    lower, upper, guess, out, settings.duration_max_iterations);
                 if (settings.verbose) {
                     std::cerr << "seed " << k << " duration round " << round << ": rows "
                               << problem->num_constraints() << ", solve " << seconds_since(t_solve)

@@ -110,6 +110,7 @@ void bind_planning(py::module_& m) {
         .def_readwrite("seed_clearance", &MotionPlannerSettings::seed_clearance)
         .def_readwrite("minimize_duration", &MotionPlannerSettings::minimize_duration)
         .def_readwrite("duration_cost_weight", &MotionPlannerSettings::duration_cost_weight)
+        .def_readwrite("duration_max_iterations", &MotionPlannerSettings::duration_max_iterations)
         .def_readwrite("duration_rounds", &MotionPlannerSettings::duration_rounds)
         .def_readwrite("torque_fraction", &MotionPlannerSettings::torque_fraction)
         .def_readwrite("check_samples", &MotionPlannerSettings::check_samples)
