@@ -758,6 +758,36 @@ BOOST_AUTO_TEST_CASE(benchmark_problems_are_planned_at_rest_within_every_limit) 
     }
 }
 
+BOOST_AUTO_TEST_CASE(the_minimum_time_stage_goes_on_to_its_minimum) {
+    // table_pick 0003 on the spheres, one thread: with the cost T alone, Ipopt's tol stopped the
+    // stage a few iterations from its start (its complementarity measure met by tiny
+    // multipliers of many limit rows far from their bounds); weighted by duration_cost_weight
+    // it goes on (measured: 2.15 s alone, 1.41 s weighted; in free space both reach 1.35 s).
+    // Both are timed by the exact rule, so both stay within the limits.
+    const PlanningScene scene = read_planning_scene(kProblems + "/table_pick_panda/scene0003.yaml");
+    const MotionPlanner probe = benchmark_planner();
+    const PlanningQuery query =
+        resolve_request(read_motion_plan_request(kProblems + "/table_pick_panda/request0003.yaml"),
+                        *probe.model, scene.robot_state, false);
+    std::map<double, MotionPlan> plans;
+    for (double weight : {1.0, MotionPlannerSettings().duration_cost_weight}) {
+        MotionPlannerSettings settings;
+        settings.threads = 1;
+        settings.time_limit = 120.0;  // no time pressure (the sanitizer build runs 3-5x slower)
+        settings.seed_time_limit = std::numeric_limits<double>::infinity();
+        settings.duration_cost_weight = weight;
+        const MotionPlanner planner = benchmark_planner(settings);
+        plans[weight] = planner.plan(scene.obstacles, scene.allowed, query.q_start, query.q_goal);
+        BOOST_TEST_REQUIRE(plans[weight].success, plans[weight].failure);
+        BOOST_TEST(plans[weight].velocity_ratio <= 1.0 + 1e-9);
+        BOOST_TEST(plans[weight].acceleration_ratio <= 1.0 + 1e-9);
+    }
+    const double weighted = plans.rbegin()->second.duration, alone = plans.begin()->second.duration;
+    BOOST_TEST_MESSAGE("table_pick 0003: " << alone << " s with T alone, " << weighted
+                                           << " s weighted");
+    BOOST_TEST(weighted < 0.8 * alone);
+}
+
 BOOST_AUTO_TEST_CASE(failures_say_why) {
     MotionPlannerSettings settings;
     settings.time_limit = 2.0;
