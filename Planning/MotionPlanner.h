@@ -97,8 +97,9 @@ struct MotionPlannerSettings {
     /// mean motion 2.23 s -> 1.86 s; benchmarks/README.md).
     double duration_cost_weight = 100.0;
     /// Ipopt iterations per minimum-time solve (at most the solver's max_iter): a solve stopped
-    /// there keeps its iterate when it is feasible (the same 56 problems: 40 iterations gave
-    /// median plan 0.87 s and mean motion 1.83 s, no cap 0.98 s and 1.82 s, 25 0.78 s and 1.92 s).
+    /// there keeps its iterate when it is feasible. Repair rounds had taken 66-150 iterations
+    /// (up to 1.4 s) for paths that then failed; the same 56 problems, one run each: 40 gave
+    /// median plan 0.87 s and mean motion 1.83 s, no cap 0.98 s and 1.82 s, 25 0.78 s and 1.92 s.
     int duration_max_iterations = 40;
     int duration_rounds = 3;
     double torque_fraction = 0.98;

@@ -131,6 +131,14 @@ def test_motion_planner_on_dicts_and_failures(motion_planner):
     with pytest.raises(TypeError):
         raptor.make_motion_planner(os.path.join(MBM, "panda_spherized.urdf"),
                                    os.path.join(MBM, "panda.srdf"), no_such_setting=1)
+    # The minimum-time stage's and the check's settings, as in C++.
+    settings = raptor.MotionPlannerSettings()
+    assert settings.duration_cost_weight == 100.0 and settings.duration_max_iterations == 40
+    assert settings.coarse_check_samples == 125
+    tuned = raptor.make_motion_planner(os.path.join(MBM, "panda_spherized.urdf"),
+                                       os.path.join(MBM, "panda.srdf"), duration_cost_weight=1.0,
+                                       coarse_check_samples=0).planner
+    assert tuned.settings.duration_cost_weight == 1.0 and tuned.settings.coarse_check_samples == 0
 
 
 def test_motion_planner_reaches_a_pose_goal_from_a_dict(motion_planner):
