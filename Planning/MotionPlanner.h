@@ -74,27 +74,28 @@ struct MotionPlannerSettings {
     /// and the optimization adds safety_margin anyway.
     double seed_clearance = 0.0;
 
-    /// The duration: first the smallest T at which the convex hull of the path's velocity and
-    /// acceleration control points lies within the limits (so they hold for every t); then,
-    /// with minimize_duration, the minimum-time stage: T a decision variable, cost T, the same
-    /// collision rows and the hull rows (ControlPointLimits) for velocity and acceleration,
-    /// from that feasible start; its result replaces the first only when every pair passes the
-    /// check at check_samples samples (failing instants join its grid, at most duration_rounds
-    /// solves). Then the exact rule times the path that stands: the smallest T at which its
-    /// true velocity and acceleration extremes (Bernstein refinement, certify_bounds) are within
-    /// the limits, at most the hull's. Last, T is raised (x 1.05) until the torques at the check
-    /// samples are within torque_fraction of the limits.
     /// With MotionPlanner::meshes: check self pairs on the meshes too (SphereCollisionChecker::
     /// use_meshes(..., true): the exact distance between mesh triangles where the grown spheres
     /// overlap). Off: self pairs are checked on the model's spheres, which may leave parts of
     /// the meshes out (the benchmark Panda's do).
     bool mesh_self_pairs = true;
+    /// The duration: first the smallest T at which the convex hull of the path's velocity and
+    /// acceleration control points lies within the limits (so they hold for every t); then,
+    /// with minimize_duration, the minimum-time stage: T a decision variable, cost
+    /// duration_cost_weight T, the same collision rows and the hull rows (ControlPointLimits)
+    /// for velocity and acceleration, from that feasible start; its result replaces the first
+    /// only when every pair passes the check at check_samples samples (a failing check is
+    /// repaired like the path stage's: failing instants, the pairs that came near, grown
+    /// spheres; at most duration_rounds solves). Then the exact rule times the path that
+    /// stands: the smallest T at which its true velocity and acceleration extremes (Bernstein
+    /// refinement, certify_bounds) are within the limits, at most the hull's. Last, T is raised
+    /// (x 1.05) until the torques at the check samples are within torque_fraction of the limits.
     bool minimize_duration = true;
     /// The minimum-time stage's cost is this times T. At 1, Ipopt's tol (1e-3, on the
     /// complementarity too) stopped it after 4-5 iterations, 7 % below the hull's T, with the
     /// cost's gradient spread as tiny multipliers over hundreds of far-off limit rows; at 100
     /// it goes on to the minimum (first 8 problems of each MotionBenchMaker family, 2 threads:
-    /// mean motion 2.23 s -> 1.86 s; benchmarks/README.md).
+    /// mean motion 2.23 s -> 1.86 s; all 420: 2.15 s -> 1.73 s; benchmarks/README.md).
     double duration_cost_weight = 100.0;
     /// Ipopt iterations per minimum-time solve (at most the solver's max_iter): a solve stopped
     /// there keeps its iterate when it is feasible. Repair rounds had taken 66-150 iterations
@@ -105,9 +106,10 @@ struct MotionPlannerSettings {
     double torque_fraction = 0.98;
     /// Samples of the final check (uniform over [0, T], both ends included).
     int check_samples = 1000;
-    /// A path between solves is first checked at this many samples (0: off): a failing one is
-    /// repaired from those failures (its worst instants, the pairs that came near), and only a
-    /// path that passes them is checked at all check_samples.
+    /// A path between solves is first checked at this many samples (off at 0 or at least
+    /// check_samples): a failing one is repaired from those failures (its worst instants, the
+    /// pairs that came near), and only a path that passes them is checked at all check_samples
+    /// (only that check accepts one).
     int coarse_check_samples = 125;
 
     /// Ipopt's settings for the path optimizations (quiet, at most 200 iterations, tol 1e-3 with
