@@ -813,59 +813,10 @@ MotionPlan MotionPlanner::plan(const Obstacles& obstacles, const AllowedCollisio
             far = kept;
             return changed;
         };
-        for (int round = 0;; round++) {
-            if (stop.load() || Clock::now() > out.deadline) {
-                return out_of_time();
-            }
-            path_curve = std::make_shared<BSplineCurves>(grid, n, p, C);
-            const auto t_solve = Clock::now();
-            const Ipopt::SmartPtr<Optimizer> problem = solve_stage(
-                path_curve, row_spheres, rows, far,
-                [&](Optimizer& o) {
-                    o.add_cost(std::make_shared<MinimizePathLength>(path_curve), 1.0);
-                    o.add_cost(std::make_shared<MinimizeJerk>(path_curve), 1e-7);
-                },
-                z_lower, z_upper, z, out, settings.solver.max_iter);
-            if (settings.verbose) {
-                std::cerr << "seed " << k << " round " << round << ": rows "
-                          << problem->num_constraints() << ", solve " << seconds_since(t_solve)
-                          << " s (ipopt " << problem->solve_time << " s, " << problem->iterations
-                          << " it, grid " << grid.size() << ") "
-                          << describe_status(problem->solve_status) << "\n";
-            }
-            if (problem->solution.size() != n * C || !problem->ifFeasible) {
-                out.why = "path optimization: " + describe_status(problem->solve_status) +
-                          ", infeasible (" + problem->max_violation_where + ")";
-                return out;
-            }
-            z = problem->solution;
-            // Every pair, at the check samples.
-            const auto t_check = Clock::now();
-            const PathCheck check = check_path(mine, *path_curve, z, settings.check_samples,
-                                               settings.coarse_check_samples);
-            if (settings.verbose) {
-                std::cerr << "seed " << k << " round " << round
-                          << " check: " << check.failing.size() << " failing ("
-                          << check.self_failing << " self), " << check.measured
-                          << " samples measured, " << seconds_since(t_check) << " s\n";
-            }
-            out.closest = check.closest;
-            if (check.failing.empty()) {
-                break;
-            }
-            if (round + 1 >= settings.repair.max_rounds) {
-                out.why = "collision at the check samples after " + std::to_string(round) +
-                          " repair rounds: " + mine.describe(out.closest);
-                return out;
-            }
-            if (!repair_rows(check, grid, far, row_spheres)) {
-                out.why = "collision at the check samples: " + mine.describe(out.closest);
-                return out;
-            }
-        }
-
-        double T = hull_duration(*path_curve, z);
-        if (settings.minimize_duration) {
+        // The minimum-time stage on the path z stands for (grid, far, row_spheres: its rows);
+        // true when a faster path passed the check and replaced z.
+        auto minimize_time = [&]() {
+            double T = hull_duration(*path_curve, z);
             // The fastest motion near this path: T free (TimeScaled around the path B-spline),
             // the same collision rows, the hull of the velocity and acceleration control points
             // within the limits for every t (ControlPointLimits), cost T. It starts from (z, T),
@@ -929,19 +880,80 @@ MotionPlan MotionPlanner::plan(const Obstacles& obstacles, const AllowedCollisio
                 if (check.failing.empty()) {
                     z = z_fast;  // its duration: the exact rule below
                     out.closest = check.closest;
-                    break;
+                    return true;
                 }
                 if (!repair_rows(check, time_grid, time_far, time_spheres)) {
                     break;
                 }
                 guess = problem->solution;
             }
+            return false;
+        };
+        // A sampled path may go to the minimum-time stage as it is (its rows repair it there);
+        // only when that fails does it take the path optimization first.
+        const bool timed_first = k > 0 && settings.minimize_duration &&
+                                 settings.time_sampled_paths_first && minimize_time();
+        if (!timed_first) {
+            for (int round = 0;; round++) {
+                if (stop.load() || Clock::now() > out.deadline) {
+                    return out_of_time();
+                }
+                path_curve = std::make_shared<BSplineCurves>(grid, n, p, C);
+                const auto t_solve = Clock::now();
+                const Ipopt::SmartPtr<Optimizer> problem = solve_stage(
+                    path_curve, row_spheres, rows, far,
+                    [&](Optimizer& o) {
+                        o.add_cost(std::make_shared<MinimizePathLength>(path_curve), 1.0);
+                        o.add_cost(std::make_shared<MinimizeJerk>(path_curve), 1e-7);
+                    },
+                    z_lower, z_upper, z, out, settings.solver.max_iter);
+                if (settings.verbose) {
+                    std::cerr << "seed " << k << " round " << round << ": rows "
+                              << problem->num_constraints() << ", solve " << seconds_since(t_solve)
+                              << " s (ipopt " << problem->solve_time << " s, "
+                              << problem->iterations << " it, grid " << grid.size() << ") "
+                              << describe_status(problem->solve_status) << "\n";
+                }
+                if (problem->solution.size() != n * C || !problem->ifFeasible) {
+                    out.why = "path optimization: " + describe_status(problem->solve_status) +
+                              ", infeasible (" + problem->max_violation_where + ")";
+                    return out;
+                }
+                z = problem->solution;
+                // Every pair, at the check samples.
+                const auto t_check = Clock::now();
+                const PathCheck check = check_path(mine, *path_curve, z, settings.check_samples,
+                                                   settings.coarse_check_samples);
+                if (settings.verbose) {
+                    std::cerr << "seed " << k << " round " << round
+                              << " check: " << check.failing.size() << " failing ("
+                              << check.self_failing << " self), " << check.measured
+                              << " samples measured, " << seconds_since(t_check) << " s\n";
+                }
+                out.closest = check.closest;
+                if (check.failing.empty()) {
+                    break;
+                }
+                if (round + 1 >= settings.repair.max_rounds) {
+                    out.why = "collision at the check samples after " + std::to_string(round) +
+                              " repair rounds: " + mine.describe(out.closest);
+                    return out;
+                }
+                if (!repair_rows(check, grid, far, row_spheres)) {
+                    out.why = "collision at the check samples: " + mine.describe(out.closest);
+                    return out;
+                }
+            }
+            if (settings.minimize_duration) {
+                minimize_time();
+            }
         }
+
         // The path's exact extremes set T (at most the hull's, which the minimum-time rows used:
         // the same path, scaled a little faster); the torques are checked at the samples and T
         // raised until they are within torque_fraction of the limits.
         const auto t_timing = Clock::now();
-        T = exact_duration(z) * (1.0 + 1e-9);
+        double T = exact_duration(z) * (1.0 + 1e-9);
         for (int raise = 0; raise < 60; raise++) {
             BSplineCurves timed(T, settings.check_samples, n, Uniform, p, C);
             const std::vector<VecX> tau = torques(timed, z);

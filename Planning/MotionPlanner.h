@@ -102,6 +102,12 @@ struct MotionPlannerSettings {
     /// (up to 1.4 s) for paths that then failed; the same 56 problems, one run each: 40 gave
     /// median plan 0.87 s and mean motion 1.83 s, no cap 0.98 s and 1.82 s, 25 0.78 s and 1.92 s.
     int duration_max_iterations = 40;
+    /// A sampled seed goes to the minimum-time stage as it is, without the path optimization
+    /// first; only when no round of it passes does the seed take the usual two stages. Off by
+    /// default for now: one full MotionBenchMaker run with it (benchmarks/README.md) gave plan
+    /// time median 0.75 s, mean 1.07 s, 98th 2.97 s and motion 1.73 s against 0.89-0.90 s,
+    /// 1.23-1.26 s, 3.29-3.51 s and 1.71-1.73 s in two runs without, but 417 solved against 419.
+    bool time_sampled_paths_first = false;
     int duration_rounds = 3;
     double torque_fraction = 0.98;
     /// Samples of the final check (uniform over [0, T], both ends included).

@@ -5,7 +5,7 @@
 //       --problems DIR --output DIR [--threads N] [--time-limit S] [--seed-time-limit S]
 //       [--lock JOINT=VALUE]... [--max-problems N] [--families A,B]
 //       [--acceleration-limits a1,...,an] [--hull-duration] [--sphere-self-pairs]
-//       [--duration-cost-weight W] [--duration-max-iterations N]
+//       [--duration-cost-weight W] [--duration-max-iterations N] [--time-sampled-paths-first]
 //       [--coarse-check-samples N] [--instances N]
 //       [--control-points N] [--activation-distance M]
 //       [--quiet] [--verbose]
@@ -319,6 +319,8 @@ int main(int argc, char** argv) {
             settings.mesh_self_pairs = false;
         } else if (arg == "--duration-cost-weight" && has_value) {
             settings.duration_cost_weight = std::atof(argv[++k]);
+        } else if (arg == "--time-sampled-paths-first") {
+            settings.time_sampled_paths_first = true;
         } else if (arg == "--duration-max-iterations" && has_value) {
             settings.duration_max_iterations = std::atoi(argv[++k]);
         } else if (arg == "--coarse-check-samples" && has_value) {
@@ -346,7 +348,8 @@ int main(int argc, char** argv) {
                      "[--max-problems N] "
                      "[--families A,B] [--acceleration-limits a1,...,an] [--hull-duration] "
                      "[--sphere-self-pairs] [--duration-cost-weight W] "
-                     "[--duration-max-iterations N] [--coarse-check-samples N] "
+                     "[--duration-max-iterations N] [--time-sampled-paths-first] "
+                     "[--coarse-check-samples N] "
                      "[--instances N] [--control-points N] [--activation-distance M] [--quiet] "
                      "[--verbose]\n";
         return 2;

@@ -786,6 +786,20 @@ BOOST_AUTO_TEST_CASE(the_minimum_time_stage_goes_on_to_its_minimum) {
     BOOST_TEST_MESSAGE("table_pick 0003: " << alone << " s with T alone, " << weighted
                                            << " s weighted");
     BOOST_TEST(weighted < 0.8 * alone);
+    // A sampled seed timed first (time_sampled_paths_first), on two threads so that one runs:
+    // within the limits and clear at the samples like any plan.
+    MotionPlannerSettings settings;
+    settings.threads = 2;
+    settings.time_limit = 120.0;
+    settings.seed_time_limit = std::numeric_limits<double>::infinity();
+    settings.time_sampled_paths_first = true;
+    const MotionPlan first = benchmark_planner(settings).plan(scene.obstacles, scene.allowed,
+                                                              query.q_start, query.q_goal);
+    BOOST_TEST_REQUIRE(first.success, first.failure);
+    BOOST_TEST(first.velocity_ratio <= 1.0 + 1e-9);
+    BOOST_TEST(first.acceleration_ratio <= 1.0 + 1e-9);
+    BOOST_TEST(first.torque_ratio <= settings.torque_fraction + 1e-9);
+    BOOST_TEST(first.min_clearance >= 0.0);
 }
 
 BOOST_AUTO_TEST_CASE(failures_say_why) {
