@@ -819,9 +819,11 @@ MotionPlan MotionPlanner::plan(const Obstacles& obstacles, const AllowedCollisio
             double T = hull_duration(*path_curve, z);
             // The fastest motion near this path: T free (TimeScaled around the path B-spline),
             // the same collision rows, the hull of the velocity and acceleration control points
-            // within the limits for every t (ControlPointLimits), cost T. It starts from (z, T),
-            // which is feasible, and replaces it only when it passes the check of every pair at
-            // the check samples; failing instants join its grid for the next of duration_rounds.
+            // within the limits for every t (ControlPointLimits), cost duration_cost_weight T.
+            // It starts from (z, T), which is feasible after the path optimization (a sampled
+            // seed timed first need not be), and replaces z only when it passes the check of
+            // every pair at the check samples; a failing check is repaired (repair_rows) for the
+            // next of duration_rounds.
             VecX time_grid = grid;
             AllowedCollisions time_far = far;
             std::vector<CollisionSphere> time_spheres = row_spheres;
