@@ -86,6 +86,12 @@ std::vector<std::pair<int, int>> CollisionAvoidance::self_pairs(
 
 namespace {
 
+/// Instance i's fraction of the time span (CollisionSettings::keep_row's s).
+double span_fraction(const Trajectories& traj, int i) {
+    const double span = traj.tspan(traj.N - 1) - traj.tspan(0);
+    return traj.N > 1 && span > 0.0 ? (traj.tspan(i) - traj.tspan(0)) / span : 0.0;
+}
+
 int collision_rows(const std::shared_ptr<const Model>& model,
                    const std::shared_ptr<Trajectories>& traj,
                    const std::vector<CollisionSphere>& spheres, const Obstacles& obstacles,
@@ -108,13 +114,26 @@ int collision_rows(const std::shared_ptr<const Model>& model,
         }
     }
     obstacles.validate(who);
-    const size_t per_instance =
+    const auto reachable =
         CollisionAvoidance::reachable_pairs(*model, spheres, obstacles, settings.safety_margin,
-                                            settings.allowed, settings.allowed_spheres)
-            .size() +
-        (settings.self_collision ? CollisionAvoidance::self_pairs(*model, spheres, settings).size()
-                                 : 0);
-    return static_cast<int>(per_instance) * traj->N;
+                                            settings.allowed, settings.allowed_spheres);
+    const auto pairs = settings.self_collision
+                           ? CollisionAvoidance::self_pairs(*model, spheres, settings)
+                           : std::vector<std::pair<int, int>>();
+    if (!settings.keep_row) {
+        return static_cast<int>(reachable.size() + pairs.size()) * traj->N;
+    }
+    int rows = 0;
+    for (int i = 0; i < traj->N; i++) {
+        const double s = span_fraction(*traj, i);
+        for (const auto& [a, o] : reachable) {
+            rows += settings.keep_row(s, a, o, -1);
+        }
+        for (const auto& [a, b] : pairs) {
+            rows += settings.keep_row(s, a, -1, b);
+        }
+    }
+    return rows;
 }
 
 CollisionSettings settings_of(double safety_margin, bool self_collision) {
@@ -167,12 +186,20 @@ CollisionAvoidance::CollisionAvoidance(std::shared_ptr<const Model> model_in,
                                            settings.allowed, settings.allowed_spheres);
     const auto pairs =
         self_collision ? self_pairs(*model, spheres, settings) : std::vector<std::pair<int, int>>();
+    const auto& keep = settings.keep_row;
     for (int i = 0; i < traj->N; i++) {
+        const double s_i = span_fraction(*traj, i);
         for (const auto& [s, o] : reachable) {
+            if (keep && !keep(s_i, s, o, -1)) {
+                continue;
+            }
             declare_row(static_cast<int>(rows.size()), columns[s]);
             rows.push_back(Row{i, s, o, -1});
         }
         for (const auto& [a, b] : pairs) {
+            if (keep && !keep(s_i, a, -1, b)) {
+                continue;
+            }
             declare_row(static_cast<int>(rows.size()), columns[a]);
             declare_row(static_cast<int>(rows.size()), columns[b]);
             rows.push_back(Row{i, a, -1, b});

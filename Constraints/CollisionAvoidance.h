@@ -1,6 +1,7 @@
 #ifndef RAPTOR_COLLISION_AVOIDANCE_H
 #define RAPTOR_COLLISION_AVOIDANCE_H
 
+#include <functional>
 #include <memory>
 
 #include "AllowedCollisions.h"
@@ -45,6 +46,12 @@ struct CollisionSettings {
     /// sphere (both names). A planner leaves out the pairs that stay far apart along its seed
     /// this way (MotionPlanner); sphere names must be unique for it to mean one sphere.
     AllowedCollisions allowed_spheres;
+    /// When set, a pair's row at an instance exists only where this returns true: a planner
+    /// keeps a pair's rows near the instants at which its seed came near. Arguments: s, the
+    /// instance's fraction of the time span (0 at the first instance, 1 at the last: unchanged by
+    /// a regrid or a time scaling), the robot sphere, and the obstacle (an Obstacles index) or,
+    /// for a self pair, -1 and the other sphere (else -1). Called in the constructor only.
+    std::function<bool(double s, int sphere, int obstacle, int other)> keep_row;
 };
 
 /// The arm, covered by spheres, keeps clear of obstacles (oriented boxes, spheres and cylinders)

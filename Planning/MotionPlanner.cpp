@@ -83,6 +83,7 @@ struct PathCheck {
     SphereContact closest;
     std::vector<std::pair<double, double>> failing;
     std::vector<SphereContact> mesh_contacts;  // the failing samples' contacts on a mesh
+    std::vector<double> mesh_contact_at;       // their parameters in [0, 1]
     int measured = 0;                          // samples whose pairs were measured
     int self_failing = 0;                      // failing samples whose contact is a self pair
 };
@@ -100,6 +101,7 @@ PathCheck check_samples_of(SphereCollisionChecker& checker, const BSplineCurves&
         out.failing.emplace_back(static_cast<double>(check.failing[k]) / (samples - 1), c.distance);
         if (c.on_mesh) {
             out.mesh_contacts.push_back(c);
+            out.mesh_contact_at.push_back(out.failing.back().first);
         }
         out.self_failing += c.obstacle < 0;
     }
@@ -150,16 +152,104 @@ int add_failing_instants(VecX& grid, const PathCheck& check, int max_added) {
     return added;
 }
 
-/// The pairs of `far` that are still far along the samples.
-AllowedCollisions still_far(const AllowedCollisions& far, const AllowedCollisions& far_now) {
-    AllowedCollisions kept;
-    for (const auto& pair : far.pairs()) {
-        if (far_now.allowed(pair.first, pair.second)) {
-            kept.allow(pair.first, pair.second);
+/// Where along a path (s in [0, 1]) each pair of a checker came within the activation distance.
+/// A pair gets collision rows at the instances within `window` of those places (at all of them
+/// when the window is infinite: the rule before windows) and none when it never came near.
+class NearPairs {
+  public:
+    NearPairs(const SphereCollisionChecker& checker, double window)
+        : window_(window),
+          spheres_(static_cast<int>(checker.spheres.size())),
+          obstacles_(checker.obstacles.size()),
+          at_(checker.obstacle_pairs.size() + checker.self_pairs.size()),
+          obstacle_index_(static_cast<size_t>(spheres_) * obstacles_, -1),
+          self_index_(static_cast<size_t>(spheres_) * spheres_, -1) {
+        for (size_t k = 0; k < checker.obstacle_pairs.size(); k++) {
+            const auto [a, o] = checker.obstacle_pairs[k];
+            obstacle_index_[a * obstacles_ + o] = static_cast<int>(k);
+        }
+        for (size_t k = 0; k < checker.self_pairs.size(); k++) {
+            const auto [a, b] = checker.self_pairs[k];
+            self_index_[a * spheres_ + b] = self_index_[b * spheres_ + a] =
+                static_cast<int>(checker.obstacle_pairs.size() + k);
         }
     }
-    return kept;
-}
+    /// The pairs near at `count` uniform samples (near_configurations' answer for them).
+    void add(const std::vector<std::vector<int>>& near, int count) {
+        for (size_t k = 0; k < near.size(); k++) {
+            for (int c : near[k]) {
+                insert(static_cast<int>(k), count > 1 ? static_cast<double>(c) / (count - 1) : 0.0);
+            }
+        }
+    }
+    /// A pair (other >= 0: a self pair) that touched at s.
+    void add_pair(int sphere, int obstacle, int other, double s) {
+        const int k = index(sphere, obstacle, other);
+        if (k >= 0) {
+            insert(k, s);
+        }
+    }
+    /// Whether the pair gets a row at s. A pair the checker does not know (none when the
+    /// rows' margin is the checker's) keeps its rows.
+    bool keeps(double s, int sphere, int obstacle, int other) const {
+        const int k = index(sphere, obstacle, other);
+        if (k < 0) {
+            return true;
+        }
+        const std::vector<double>& at = at_[k];
+        if (at.empty()) {
+            return false;
+        }
+        if (!std::isfinite(window_)) {
+            return true;
+        }
+        const auto next = std::lower_bound(at.begin(), at.end(), s - window_);
+        return next != at.end() && *next <= s + window_;
+    }
+    /// How many (pair, instant) rows the grid gets: a repair changed the rows when this grows.
+    long rows_on(const VecX& grid) const {
+        long rows = 0;
+        for (size_t k = 0; k < at_.size(); k++) {
+            for (Eigen::Index i = 0; i < grid.size(); i++) {
+                const double s = grid(i) / grid(grid.size() - 1);
+                const auto next = std::lower_bound(at_[k].begin(), at_[k].end(), s - window_);
+                rows += next != at_[k].end() && *next <= s + window_;
+            }
+        }
+        return rows;
+    }
+    /// CollisionSettings::keep_row for a solve: a snapshot, so later repairs leave it alone.
+    std::function<bool(double, int, int, int)> keep_row() const {
+        auto snapshot = std::make_shared<const NearPairs>(*this);
+        return [snapshot](double s, int sphere, int obstacle, int other) {
+            return snapshot->keeps(s, sphere, obstacle, other);
+        };
+    }
+
+  private:
+    int index(int sphere, int obstacle, int other) const {
+        if (sphere < 0 || sphere >= spheres_) {
+            return -1;
+        }
+        if (obstacle >= 0) {
+            return obstacle < obstacles_ ? obstacle_index_[sphere * obstacles_ + obstacle] : -1;
+        }
+        return other >= 0 && other < spheres_ ? self_index_[sphere * spheres_ + other] : -1;
+    }
+    void insert(int k, double s) {
+        std::vector<double>& at = at_[k];
+        const auto where = std::lower_bound(at.begin(), at.end(), s);
+        if (where == at.end() || *where != s) {
+            at.insert(where, s);
+        }
+    }
+
+    double window_;
+    int spheres_, obstacles_;
+    std::vector<std::vector<double>> at_;  // by checker pair: obstacle pairs, then self pairs
+    std::vector<int> obstacle_index_;      // sphere * obstacles_ + obstacle -> pair
+    std::vector<int> self_index_;          // a * spheres_ + b -> pair
+};
 
 /// What one seed's optimization produced.
 struct Outcome {
@@ -652,19 +742,20 @@ MotionPlan MotionPlanner::plan(const Obstacles& obstacles, const AllowedCollisio
         }
     }
 
-    // One Ipopt solve of either stage: collision rows on `traj` for the pairs not in `far` (on
-    // `row_spheres`), the stage's own blocks and costs (add_blocks), the bounds and the guess
-    // (clamped into them), the time left of the plan's limit; Ipopt's time joins the outcome's.
+    // One Ipopt solve of either stage: collision rows on `traj` for the pairs and places `near`
+    // keeps (on `row_spheres`), the stage's own blocks and costs (add_blocks), the bounds and the
+    // guess (clamped into them), the time left of the plan's limit; Ipopt's time joins the
+    // outcome's.
     RepairSettings no_repair;  // the planner repairs on its own check, not Optimizer's
     no_repair.enabled = false;
     no_repair.warn_unverified = false;
     auto solve_stage = [&](const std::shared_ptr<Trajectories>& traj,
                            const std::vector<CollisionSphere>& row_spheres,
-                           const CollisionSettings& rows, const AllowedCollisions& far,
+                           const CollisionSettings& rows, const NearPairs& near,
                            const std::function<void(Optimizer&)>& add_blocks, const VecX& lower,
                            const VecX& upper, const VecX& guess, Outcome& out, int max_iterations) {
         CollisionSettings optimized = rows;
-        optimized.allowed_spheres = far;
+        optimized.keep_row = near.keep_row();
         Ipopt::SmartPtr<Optimizer> problem = new Optimizer();
         problem->traj = traj;
         auto collision =
@@ -740,32 +831,36 @@ MotionPlan MotionPlanner::plan(const Obstacles& obstacles, const AllowedCollisio
         auto path_curve = std::make_shared<BSplineCurves>(grid, n, p, C);
         CollisionSettings rows = check_settings;
         rows.safety_margin = margin;
-        // Pairs that stay far from contact along the seed get no rows; a pair that comes near
-        // later (the check below) gets them in the next round.
-        AllowedCollisions far = mine.far_pairs(curve_samples(*path_curve, z, 64), activation);
+        // Pairs that stay far from contact along the seed get no rows, the others only near
+        // where they came near (activation_window); a pair that comes near later (the check
+        // below) gets them in the next round.
+        NearPairs near(mine, settings.activation_window);
+        near.add(mine.near_configurations(curve_samples(*path_curve, z, 64), activation), 64);
         // After a failing check: the worst sample of each failing stretch joins the grid, the
         // pairs that came near get rows, and spheres whose share of the mesh touched grow.
         // False when none of it changed anything (another solve would repeat this one).
-        auto repair_rows = [&](const PathCheck& check, VecX& grid, AllowedCollisions& far,
+        auto repair_rows = [&](const PathCheck& check, VecX& grid, NearPairs& near,
                                std::vector<CollisionSphere>& row_spheres) {
+            const long rows_before = near.rows_on(grid);
             const int added =
                 add_failing_instants(grid, check, settings.repair.max_added_per_round);
-            AllowedCollisions kept = still_far(far, mine.far_pairs(check.qs, activation));
+            near.add(mine.near_configurations(check.qs, activation),
+                     static_cast<int>(check.qs.size()));
             // A mesh contact: its sphere grows by the depth and 2 mm (no further than its
             // clearance at the start and the goal allows: the rows there are fixed), and the
             // pair gets rows.
             bool grew = false;
-            std::set<std::pair<std::string, std::string>> touched;
             std::map<int, double> depth;  // sphere: its share's deepest contact
             std::map<std::pair<int, int>, double> self_depth;  // self pair: the same
-            for (const SphereContact& c : check.mesh_contacts) {
+            for (size_t m = 0; m < check.mesh_contacts.size(); m++) {
+                const SphereContact& c = check.mesh_contacts[m];
+                near.add_pair(c.sphere, c.obstacle, c.obstacle >= 0 ? -1 : c.other,
+                              check.mesh_contact_at[m]);
                 if (c.obstacle >= 0) {
                     depth[c.sphere] = std::max(depth[c.sphere], -c.distance);
-                    touched.insert({spheres[c.sphere].name, obstacles.name(c.obstacle)});
                 } else {
                     auto& d = self_depth[{c.sphere, c.other}];
                     d = std::max(d, -c.distance);
-                    touched.insert({spheres[c.sphere].name, spheres[c.other].name});
                 }
             }
             // A self contact of two meshes: both spheres' self radii grow by half the depth and
@@ -800,20 +895,9 @@ MotionPlan MotionPlanner::plan(const Obstacles& obstacles, const AllowedCollisio
                     grew = true;
                 }
             }
-            if (!touched.empty()) {
-                AllowedCollisions without;
-                for (const auto& pair : kept.pairs()) {
-                    if (!touched.count(pair) && !touched.count({pair.second, pair.first})) {
-                        without.allow(pair.first, pair.second);
-                    }
-                }
-                kept = without;
-            }
-            const bool changed = added > 0 || grew || kept.size() != far.size();
-            far = kept;
-            return changed;
+            return added > 0 || grew || near.rows_on(grid) != rows_before;
         };
-        // The minimum-time stage on the path z stands for (grid, far, row_spheres: its rows);
+        // The minimum-time stage on the path z stands for (grid, near, row_spheres: its rows);
         // true when a faster path passed the check and replaced z.
         auto minimize_time = [&]() {
             double T = hull_duration(*path_curve, z);
@@ -825,7 +909,7 @@ MotionPlan MotionPlanner::plan(const Obstacles& obstacles, const AllowedCollisio
             // every pair at the check samples; a failing check is repaired (repair_rows) for the
             // next of duration_rounds.
             VecX time_grid = grid;
-            AllowedCollisions time_far = far;
+            NearPairs time_near = near;
             std::vector<CollisionSphere> time_spheres = row_spheres;
             VecX guess = VecX(n * C + 1);
             guess << z, T;
@@ -840,7 +924,7 @@ MotionPlan MotionPlanner::plan(const Obstacles& obstacles, const AllowedCollisio
                 upper << z_upper, T;
                 const auto t_solve = Clock::now();
                 const Ipopt::SmartPtr<Optimizer> problem = solve_stage(
-                    timed, time_spheres, rows, time_far,
+                    timed, time_spheres, rows, time_near,
                     [&](Optimizer& o) {
                         o.add_constraint(std::make_shared<ControlPointLimits>(
                             timed, 1, limits.velocity, model->joint_names()));
@@ -884,7 +968,7 @@ MotionPlan MotionPlanner::plan(const Obstacles& obstacles, const AllowedCollisio
                     out.closest = check.closest;
                     return true;
                 }
-                if (!repair_rows(check, time_grid, time_far, time_spheres)) {
+                if (!repair_rows(check, time_grid, time_near, time_spheres)) {
                     break;
                 }
                 guess = problem->solution;
@@ -903,7 +987,7 @@ MotionPlan MotionPlanner::plan(const Obstacles& obstacles, const AllowedCollisio
                 path_curve = std::make_shared<BSplineCurves>(grid, n, p, C);
                 const auto t_solve = Clock::now();
                 const Ipopt::SmartPtr<Optimizer> problem = solve_stage(
-                    path_curve, row_spheres, rows, far,
+                    path_curve, row_spheres, rows, near,
                     [&](Optimizer& o) {
                         o.add_cost(std::make_shared<MinimizePathLength>(path_curve), 1.0);
                         o.add_cost(std::make_shared<MinimizeJerk>(path_curve), 1e-7);
@@ -941,7 +1025,7 @@ MotionPlan MotionPlanner::plan(const Obstacles& obstacles, const AllowedCollisio
                               " repair rounds: " + mine.describe(out.closest);
                     return out;
                 }
-                if (!repair_rows(check, grid, far, row_spheres)) {
+                if (!repair_rows(check, grid, near, row_spheres)) {
                     out.why = "collision at the check samples: " + mine.describe(out.closest);
                     return out;
                 }

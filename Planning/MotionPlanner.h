@@ -51,6 +51,10 @@ struct MotionPlannerSettings {
     /// check after each solve looks at every pair, and the pairs that came near get rows in
     /// the re-solve, with the failing instants added to the grid.
     double activation_distance = 0.05;
+    /// A pair that came near gets rows only at the instances within this fraction of the motion
+    /// of the places where it came near (along the seed, and at the checks that failed):
+    /// infinity gives it rows at every instance.
+    double activation_window = 0.1;
     /// Self-collision rows between spheres of different links that neither the robot's nor
     /// the scene's allowed collisions exempt (an SRDF lists the adjacent links it exempts).
     bool self_collision = true;

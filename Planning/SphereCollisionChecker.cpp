@@ -414,35 +414,42 @@ std::string SphereCollisionChecker::describe(const SphereContact& contact) const
     return out.str();
 }
 
-AllowedCollisions SphereCollisionChecker::far_pairs(const std::vector<VecX>& configurations,
-                                                    double distance) {
-    // The smallest clearance of each checked pair over the configurations.
-    std::vector<double> nearest_obstacle(obstacle_pairs.size(),
-                                         std::numeric_limits<double>::infinity());
-    std::vector<double> nearest_self(self_pairs.size(), std::numeric_limits<double>::infinity());
-    for (const VecX& q : configurations) {
-        compute_centers(q);
+std::vector<std::vector<int>> SphereCollisionChecker::near_configurations(
+    const std::vector<VecX>& configurations, double distance) {
+    const size_t pairs = obstacle_pairs.size() + self_pairs.size();
+    std::vector<std::vector<int>> near(pairs);
+    for (size_t c = 0; c < configurations.size(); c++) {
+        compute_centers(configurations[c]);
         for (size_t k = 0; k < obstacle_pairs.size(); k++) {
             const auto [s, o] = obstacle_pairs[k];
-            nearest_obstacle[k] = std::min(
-                nearest_obstacle[k], obstacles.signed_distance(o, centers_[s]) - spheres[s].radius);
+            if (obstacles.signed_distance(o, centers_[s]) - spheres[s].radius <= distance) {
+                near[k].push_back(static_cast<int>(c));
+            }
         }
         for (size_t k = 0; k < self_pairs.size(); k++) {
             const auto [a, b] = self_pairs[k];
-            nearest_self[k] = std::min(nearest_self[k], (centers_[a] - centers_[b]).norm() -
-                                                            spheres[a].self_collision_radius() -
-                                                            spheres[b].self_collision_radius());
+            if ((centers_[a] - centers_[b]).norm() - spheres[a].self_collision_radius() -
+                    spheres[b].self_collision_radius() <=
+                distance) {
+                near[obstacle_pairs.size() + k].push_back(static_cast<int>(c));
+            }
         }
     }
+    return near;
+}
+
+AllowedCollisions SphereCollisionChecker::far_pairs(const std::vector<VecX>& configurations,
+                                                    double distance) {
+    const std::vector<std::vector<int>> near = near_configurations(configurations, distance);
     AllowedCollisions far;
     for (size_t k = 0; k < obstacle_pairs.size(); k++) {
-        if (nearest_obstacle[k] > distance) {
+        if (near[k].empty()) {
             far.allow(spheres[obstacle_pairs[k].first].name,
                       obstacles.name(obstacle_pairs[k].second));
         }
     }
     for (size_t k = 0; k < self_pairs.size(); k++) {
-        if (nearest_self[k] > distance) {
+        if (near[obstacle_pairs.size() + k].empty()) {
             far.allow(spheres[self_pairs[k].first].name, spheres[self_pairs[k].second].name);
         }
     }

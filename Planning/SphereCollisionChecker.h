@@ -125,6 +125,11 @@ class SphereCollisionChecker {
     /// configurations, by sphere and obstacle names (CollisionSettings::allowed_spheres): a
     /// trajectory optimization seeded near them needs no rows for them.
     AllowedCollisions far_pairs(const std::vector<VecX>& configurations, double distance);
+    /// For each checked pair (obstacle_pairs first, then self_pairs), the indices of the
+    /// configurations at which its clearance on the spheres is at most `distance`, ascending:
+    /// far_pairs are those with none. A planner gives a pair rows near those instants only.
+    std::vector<std::vector<int>> near_configurations(const std::vector<VecX>& configurations,
+                                                      double distance);
 
     std::shared_ptr<const Model> model;
     std::vector<CollisionSphere> spheres;

@@ -7,7 +7,7 @@
 //       [--acceleration-limits a1,...,an] [--hull-duration] [--sphere-self-pairs]
 //       [--duration-cost-weight W] [--duration-max-iterations N] [--time-sampled-paths-first]
 //       [--coarse-check-samples N] [--instances N]
-//       [--control-points N] [--activation-distance M]
+//       [--control-points N] [--activation-distance M] [--activation-window S]
 //       [--quiet] [--verbose]
 //
 // DIR holds sceneNNNN.yaml / requestNNNN.yaml pairs or folders of them (one per family). For
@@ -331,6 +331,8 @@ int main(int argc, char** argv) {
             settings.control_points = std::atoi(argv[++k]);
         } else if (arg == "--activation-distance" && has_value) {
             settings.activation_distance = std::atof(argv[++k]);
+        } else if (arg == "--activation-window" && has_value) {
+            settings.activation_window = std::atof(argv[++k]);
         } else if (arg == "--hull-duration") {
             settings.minimize_duration = false;
         } else if (arg == "--verbose") {
@@ -350,7 +352,8 @@ int main(int argc, char** argv) {
                      "[--sphere-self-pairs] [--duration-cost-weight W] "
                      "[--duration-max-iterations N] [--time-sampled-paths-first] "
                      "[--coarse-check-samples N] "
-                     "[--instances N] [--control-points N] [--activation-distance M] [--quiet] "
+                     "[--instances N] [--control-points N] [--activation-distance M] "
+                     "[--activation-window S] [--quiet] "
                      "[--verbose]\n";
         return 2;
     }

@@ -1,4 +1,5 @@
 #include "CollisionAvoidance.h"
+#include <algorithm>
 #include <boost/test/unit_test.hpp>
 
 #include "ConstraintChecks.h"
@@ -280,6 +281,64 @@ BOOST_AUTO_TEST_CASE(allowed_pairs_and_srdf_style_self_pairs) {
     const auto moved = c.on_grid(grid);
     BOOST_TEST_REQUIRE(moved != nullptr);
     BOOST_TEST(moved->m == 5 * (2 + 2));
+}
+
+BOOST_AUTO_TEST_CASE(keep_row_chooses_rows_by_place_along_the_motion) {
+    // A planner-style predicate: the box pair only in the second half of the motion, the self
+    // pair only at the first instance. Rows follow it exactly, with their derivatives, and a
+    // regrid asks it again at the new instants' fractions.
+    const auto model = test::kinova();
+    auto traj = std::make_shared<Polynomial>(2.0, 5, 7, Chebyshev, 3);
+    const std::vector<CollisionSphere> spheres = {
+        {"shoulder_link", Eigen::Vector3d::Zero(), 0.05, "s0"},
+        {"forearm_link", Eigen::Vector3d(0, -0.1, 0), 0.06, "s3"}};
+    BoxObstacle box;
+    box.name = "table";
+    box.center = Eigen::Vector3d(0.4, 0.1, 0.5);
+    CollisionSettings settings;
+    settings.self_collision = true;
+    settings.safety_margin = 0.01;
+    std::vector<double> asked;
+    settings.keep_row = [&asked](double s, int sphere, int obstacle, int other) {
+        asked.push_back(s);
+        if (obstacle >= 0) {
+            return sphere == 1 && s >= 0.5;
+        }
+        return other >= 0 && s == 0.0;
+    };
+    CollisionAvoidance c(model, traj, spheres, Obstacles{{box}, {}, {}}, settings);
+    BOOST_TEST(*std::min_element(asked.begin(), asked.end()) == 0.0);
+    BOOST_TEST(*std::max_element(asked.begin(), asked.end()) == 1.0);
+    int box_rows = 0, self_rows = 0;
+    for (int k = 0; k < c.m; k++) {
+        const auto& row = c.rows[k];
+        const double s = (traj->tspan(row.instance) - traj->tspan(0)) /
+                         (traj->tspan(traj->N - 1) - traj->tspan(0));
+        if (row.obstacle >= 0) {
+            BOOST_TEST(row.a == 1);
+            BOOST_TEST(s >= 0.5);
+            box_rows++;
+        } else {
+            BOOST_TEST(row.instance == 0);
+            self_rows++;
+        }
+    }
+    int second_half = 0;
+    for (int i = 0; i < traj->N; i++) {
+        second_half +=
+            (traj->tspan(i) - traj->tspan(0)) / (traj->tspan(traj->N - 1) - traj->tspan(0)) >= 0.5;
+    }
+    BOOST_TEST(second_half > 0);
+    BOOST_TEST(box_rows == second_half);
+    BOOST_TEST(self_rows == 1);
+    BOOST_TEST(c.m == box_rows + self_rows);
+    std::mt19937 rng(11);
+    test::check_constraint(c, test::random_state(traj->varLength, rng, 1.0), 1e-6, 11);
+    // On a grid of 9 instants the second half holds instants 4..8.
+    Regrid grid(Eigen::VectorXd::LinSpaced(9, 0.0, 2.0));
+    const auto moved = c.on_grid(grid);
+    BOOST_TEST_REQUIRE(moved != nullptr);
+    BOOST_TEST(moved->m == 5 + 1);
 }
 
 BOOST_AUTO_TEST_SUITE_END()

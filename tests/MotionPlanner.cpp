@@ -602,6 +602,54 @@ BOOST_AUTO_TEST_CASE(far_pairs_leave_out_exactly_the_pairs_that_stay_far) {
     }
 }
 
+BOOST_AUTO_TEST_CASE(near_configurations_list_where_each_pair_comes_near) {
+    // Each pair's list holds exactly the configurations at which its own clearance is within
+    // the distance; far_pairs are the pairs with an empty list.
+    auto model = spherized_panda();
+    const std::vector<CollisionSphere> spheres = panda_spheres(*model);
+    BoxObstacle box;
+    box.center = Eigen::Vector3d(0.5, 0.0, 0.3);
+    box.half_sizes = Eigen::Vector3d(0.1, 0.3, 0.02);
+    box.name = "shelf";
+    CollisionSettings settings;
+    settings.self_collision = true;
+    SphereCollisionChecker checker(model, spheres, Obstacles({box}), settings);
+    std::vector<VecX> qs;
+    std::mt19937 rng(5);
+    for (int k = 0; k < 6; k++) {
+        VecX q = 0.5 * (model->position_lower() + model->position_upper());
+        q += 0.6 * VecX::NullaryExpr(model->nv(), [&]() {
+                 return std::uniform_real_distribution<double>(-1, 1)(rng);
+             });
+        qs.push_back(q);
+    }
+    const double distance = 0.05;
+    const auto near = checker.near_configurations(qs, distance);
+    BOOST_TEST_REQUIRE(near.size() == checker.obstacle_pairs.size() + checker.self_pairs.size());
+    const AllowedCollisions far = checker.far_pairs(qs, distance);
+    int listed = 0, unlisted = 0;
+    for (size_t k = 0; k < near.size(); k++) {
+        const bool self = k >= checker.obstacle_pairs.size();
+        const auto [a, b] = self ? checker.self_pairs[k - checker.obstacle_pairs.size()]
+                                 : checker.obstacle_pairs[k];
+        CollisionSettings one;
+        SphereCollisionChecker single(model, {spheres[a]}, Obstacles({box}), one);
+        for (int c = 0; c < static_cast<int>(qs.size()); c++) {
+            const double clearance =
+                self ? checker.self_pair_clearance(qs[c], a, b) : single.closest(qs[c]).distance;
+            const bool in = std::find(near[k].begin(), near[k].end(), c) != near[k].end();
+            BOOST_TEST(in == (clearance <= distance), "pair " << k << " configuration " << c);
+            listed += in;
+            unlisted += !in;
+        }
+        BOOST_TEST(std::is_sorted(near[k].begin(), near[k].end()));
+        const std::string other = self ? spheres[b].name : std::string("shelf");
+        BOOST_TEST(far.allowed(spheres[a].name, other) == near[k].empty());
+    }
+    BOOST_TEST(listed > 0);
+    BOOST_TEST(unlisted > 0);
+}
+
 BOOST_AUTO_TEST_CASE(sampled_paths_go_around_a_wall) {
     // A point in the unit cube; a wall x in [0.45, 0.55], y < 0.8 (any z) between start and
     // goal.
@@ -800,6 +848,31 @@ BOOST_AUTO_TEST_CASE(the_minimum_time_stage_goes_on_to_its_minimum) {
     BOOST_TEST(first.acceleration_ratio <= 1.0 + 1e-9);
     BOOST_TEST(first.torque_ratio <= settings.torque_fraction + 1e-9);
     BOOST_TEST(first.min_clearance >= 0.0);
+}
+
+BOOST_AUTO_TEST_CASE(rows_at_every_instance_still_plan) {
+    // activation_window = infinity: a pair that came near gets rows at every instance (the rule
+    // before windows); the plan is held to the same limits and clearance as with the window.
+    const PlanningScene scene = read_planning_scene(kProblems + "/box_panda/scene0002.yaml");
+    const MotionPlanner probe = benchmark_planner();
+    const PlanningQuery query =
+        resolve_request(read_motion_plan_request(kProblems + "/box_panda/request0002.yaml"),
+                        *probe.model, scene.robot_state, false);
+    for (double window :
+         {MotionPlannerSettings().activation_window, std::numeric_limits<double>::infinity()}) {
+        MotionPlannerSettings settings;
+        settings.threads = 2;
+        settings.time_limit = 120.0;
+        settings.seed_time_limit = std::numeric_limits<double>::infinity();
+        settings.activation_window = window;
+        const MotionPlan plan = benchmark_planner(settings).plan(scene.obstacles, scene.allowed,
+                                                                 query.q_start, query.q_goal);
+        BOOST_TEST_REQUIRE(plan.success, "window " << window << ": " << plan.failure);
+        BOOST_TEST(plan.velocity_ratio <= 1.0 + 1e-9);
+        BOOST_TEST(plan.acceleration_ratio <= 1.0 + 1e-9);
+        BOOST_TEST(plan.torque_ratio <= settings.torque_fraction + 1e-9);
+        BOOST_TEST(plan.min_clearance >= 0.0);
+    }
 }
 
 BOOST_AUTO_TEST_CASE(failures_say_why) {
