@@ -169,7 +169,6 @@ CollisionAvoidance::CollisionAvoidance(std::shared_ptr<const Model> model_in,
       settings(std::move(settings_in)),
       safety_margin(settings.safety_margin),
       self_collision(settings.self_collision) {
-    std::vector<std::vector<int>> columns(spheres.size());
     for (size_t s = 0; s < spheres.size(); s++) {
         if (spheres[s].name.empty()) {
             spheres[s].name = spheres[s].frame + "#" + std::to_string(s);
@@ -177,17 +176,28 @@ CollisionAvoidance::CollisionAvoidance(std::shared_ptr<const Model> model_in,
         centers.push_back(std::make_shared<ForwardKinematics>(
             model, traj, spheres[s].frame,
             Transform(Eigen::Matrix3d::Identity(), spheres[s].center), true));
-        for (int joint : centers.back()->frame.dofs) {
-            const std::vector<int> deps = traj->joint_dependencies(joint);
-            columns[s].insert(columns[s].end(), deps.begin(), deps.end());
-        }
     }
+    // A row at instance i depends on its spheres' chain joints' entries at that instance.
+    std::vector<std::vector<int>> joint_columns(traj->Nact), columns(spheres.size());
+    auto instance_columns = [&](int i) {
+        for (int j = 0; j < traj->Nact; j++) {
+            joint_columns[j] = traj->instance_dependencies(i, j);
+        }
+        for (size_t s = 0; s < spheres.size(); s++) {
+            columns[s].clear();
+            for (int joint : centers[s]->frame.dofs) {
+                columns[s].insert(columns[s].end(), joint_columns[joint].begin(),
+                                  joint_columns[joint].end());
+            }
+        }
+    };
     const auto reachable = reachable_pairs(*model, spheres, obstacles, safety_margin,
                                            settings.allowed, settings.allowed_spheres);
     const auto pairs =
         self_collision ? self_pairs(*model, spheres, settings) : std::vector<std::pair<int, int>>();
     const auto& keep = settings.keep_row;
     for (int i = 0; i < traj->N; i++) {
+        instance_columns(i);
         const double s_i = span_fraction(*traj, i);
         for (const auto& [s, o] : reachable) {
             if (keep && !keep(s_i, s, o, -1)) {
@@ -273,14 +283,17 @@ void CollisionAvoidance::evaluate(const VecX& z, bool compute_derivatives, bool 
             continue;
         }
         const ForwardKinematics& A = *centers[row.a];
+        pg_pz.row(k).noalias() = n.transpose() * A.pp_pz(i);
+        if (row.obstacle < 0) {
+            pg_pz.row(k).noalias() -= n.transpose() * centers[row.b]->pp_pz(i);
+        }
+        if (!compute_hessian) {
+            continue;
+        }
         if (row.obstacle < 0) {
             D_ = A.pp_pz(i) - centers[row.b]->pp_pz(i);
         } else {
             D_ = A.pp_pz(i);
-        }
-        pg_pz.row(k).noalias() = n.transpose() * D_;
-        if (!compute_hessian) {
-            continue;
         }
         WD_.noalias() = Hd * D_;
         pg_pz_pz(k).noalias() = D_.transpose() * WD_;

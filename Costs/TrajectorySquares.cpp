@@ -25,10 +25,31 @@ TrajectorySquares::TrajectorySquares(std::string name_in, std::shared_ptr<Trajec
         }
     }
     row_ = VecX::Zero(varLength);
+    if (traj->hessian_is_zero()) {
+        constant_hessian_ = MatX::Zero(varLength, varLength);
+    }
+}
+
+void TrajectorySquares::fill_row(const Residual& residual) {
+    row_.setZero();
+    for (const Sample& s : residual.samples) {
+        const auto& J = s.kind == 0 ? traj->pq_pz : s.kind == 1 ? traj->pq_d_pz : traj->pq_dd_pz;
+        row_ += s.coefficient * J(s.instance).row(s.joint).transpose();
+    }
 }
 
 void TrajectorySquares::evaluate(const VecX& z, bool compute_derivatives, bool compute_hessian) {
     const bool traj_hessian = compute_hessian && !traj->hessian_is_zero();
+    // Affine trajectory: the Hessian does not depend on z (one copy, filled once).
+    const bool traj_affine = traj->hessian_is_zero();
+    if (compute_hessian && traj_affine && !constant_hessian_ready_) {
+        traj->compute(z, true, false);
+        for (const Residual& residual : residuals) {
+            fill_row(residual);
+            constant_hessian_.noalias() += 2.0 * residual.weight * row_ * row_.transpose();
+        }
+        constant_hessian_ready_ = true;
+    }
     traj->compute(z, compute_derivatives, traj_hessian);
     f = 0.0;
     if (compute_derivatives) {
@@ -44,15 +65,9 @@ void TrajectorySquares::evaluate(const VecX& z, bool compute_derivatives, bool c
         if (!compute_derivatives) {
             continue;
         }
-        row_.setZero();
-        for (const Sample& s : residual.samples) {
-            const auto& J = s.kind == 0   ? traj->pq_pz
-                            : s.kind == 1 ? traj->pq_d_pz
-                                          : traj->pq_dd_pz;
-            row_ += s.coefficient * J(s.instance).row(s.joint).transpose();
-        }
+        fill_row(residual);
         grad_f += 2.0 * residual.weight * r * row_;
-        if (compute_hessian) {
+        if (compute_hessian && !traj_affine) {
             hess_f.noalias() += 2.0 * residual.weight * row_ * row_.transpose();
             if (traj_hessian) {
                 for (const Sample& s : residual.samples) {
@@ -63,6 +78,9 @@ void TrajectorySquares::evaluate(const VecX& z, bool compute_derivatives, bool c
                 }
             }
         }
+    }
+    if (compute_hessian && traj_affine) {
+        hess_f += constant_hessian_;
     }
 }
 

@@ -14,6 +14,9 @@ namespace RAPTOR {
 /// common form of the trajectory-shaping costs (jerk, path length, initial velocity and
 /// acceleration, target configuration): gradient 2 sum w r J_r, Hessian
 /// 2 sum w (J_r^T J_r + r H_r), with H_r from the trajectory (zero when it is linear in z).
+/// On a trajectory whose hessian_is_zero() (affine in z: constant Jacobians) the Hessian is
+/// the constant 2 sum w J_r^T J_r: it is computed at the first call that asks for it and added
+/// from that copy afterwards.
 class TrajectorySquares : public Costs {
   public:
     struct Sample {
@@ -38,7 +41,12 @@ class TrajectorySquares : public Costs {
     void evaluate(const VecX& z, bool compute_derivatives, bool compute_hessian) override;
 
   private:
+    /// row_ = the residual's gradient (its samples' Jacobian rows, weighted).
+    void fill_row(const Residual& residual);
+
     VecX row_;
+    MatX constant_hessian_;  // 2 sum w J_r^T J_r, for a trajectory affine in z
+    bool constant_hessian_ready_ = false;
 };
 
 }  // namespace RAPTOR

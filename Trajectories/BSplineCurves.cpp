@@ -115,6 +115,12 @@ BSplineCurves::BSplineCurves(const VecX& tspan, int Nact, int degree_in, int con
     }
 }
 
+std::vector<int> BSplineCurves::instance_dependencies(int i, int j) const {
+    BasisVector b, b_s, b_ss;
+    const int first = bspline_basis(degree, knots, tspan(i) / T, b, b_s, b_ss);  // as evaluate
+    return z_range(j * control_points + first, degree + 1);
+}
+
 void BSplineCurves::evaluate(const VecX& z, double t, VecX& q_out, VecX& q_d_out, VecX& q_dd_out,
                              MatX* pq, MatX* pq_d, MatX* pq_dd, MatX*, MatX*, MatX*) const {
     BasisVector b, b_s, b_ss;

@@ -45,6 +45,8 @@ class BSplineCurves : public Trajectories {
     std::vector<int> joint_dependencies(int j) const override {
         return z_range(j * control_points, control_points);
     }
+    /// The degree + 1 control points of joint j whose basis functions act at tspan(i).
+    std::vector<int> instance_dependencies(int i, int j) const override;
 
     /// The control points of the order-th time derivative (order 1: q_d, 2: q_dd), Nact x
     /// (control_points - order): the derivative is a B-spline of degree - order on the inner

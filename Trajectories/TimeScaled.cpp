@@ -47,6 +47,12 @@ std::vector<int> TimeScaled::joint_dependencies(int j) const {
     return out;
 }
 
+std::vector<int> TimeScaled::instance_dependencies(int i, int j) const {
+    std::vector<int> out = path->instance_dependencies(i, j);
+    out.push_back(path->varLength);
+    return out;
+}
+
 double TimeScaled::duration(const VecX& z) const {
     check_decision_vector(z, "compute");
     return positive_duration(z);

@@ -39,6 +39,8 @@ class TimeScaled : public Trajectories {
     /// q = p(s) does not depend on T: its Hessian is the path's.
     bool position_hessian_is_zero() const override { return path->position_hessian_is_zero(); }
     std::vector<int> joint_dependencies(int j) const override;
+    /// The path's at the same instance, and T.
+    std::vector<int> instance_dependencies(int i, int j) const override;
     int duration_index() const override { return path->varLength; }
 
     /// T = z(duration_index()); RaptorError unless z has the right size and T > 0 is finite.

@@ -156,6 +156,8 @@ void Trajectories::set_grid(const VecX& tspan_in) {
     pq_dd_pz_pz.resize(0, 0);
     hessians_allocated_ = false;
     cache_ = EvaluationCache();
+    instance_dependencies_.clear();
+    instance_offsets_.clear();
 }
 
 std::vector<int> Trajectories::joint_dependencies(int) const {
@@ -164,6 +166,10 @@ std::vector<int> Trajectories::joint_dependencies(int) const {
         all[k] = k;
     }
     return all;
+}
+
+std::vector<int> Trajectories::instance_dependencies(int, int j) const {
+    return joint_dependencies(j);
 }
 
 /// The contiguous range [first, first + count) of z.
@@ -201,19 +207,38 @@ void Trajectories::compute(const VecX& z, bool compute_derivatives, bool compute
             max_dependencies_ = std::max(max_dependencies_, count);
         }
     }
+    if (instance_dependencies_.empty()) {
+        instance_offsets_.clear();
+        for (int i = 0; i < N; i++) {
+            instance_offsets_.push_back(0);
+            for (int j = 0; j < Nact; j++) {
+                instance_dependencies_.push_back(instance_dependencies(i, j));
+                const std::vector<int>& deps = instance_dependencies_.back();
+                if (deps.size() > dependencies_[j].size()) {
+                    throw RaptorError(name() + "::instance_dependencies(" + std::to_string(i) +
+                                      ", " + std::to_string(j) + ") lists " +
+                                      std::to_string(deps.size()) + " entries, more than the " +
+                                      std::to_string(dependencies_[j].size()) +
+                                      " of joint_dependencies");
+                }
+                instance_offsets_.push_back(instance_offsets_.back() +
+                                            static_cast<int>(deps.size()));
+            }
+        }
+    }
     compute_grid(z, compute_derivatives, compute_hessian);
     cache_.store(z, level);
 }
 
 void Trajectories::chain_rule(int i, const MatX& dy_dq, const MatX* dy_dv, const MatX* dy_da,
                               MatX& out) const {
-    if (dependencies_.empty()) {
+    if (instance_dependencies_.empty()) {
         throw RaptorError(name() + "::chain_rule: call compute() with derivatives first");
     }
     out.setZero();
     const MatX &Jq = pq_pz(i), &Jv = pq_d_pz(i), &Ja = pq_dd_pz(i);
     for (int m = 0; m < Nact; m++) {
-        for (const int c : dependencies_[m]) {
+        for (const int c : instance_dependencies_[static_cast<size_t>(i) * Nact + m]) {
             out.col(c) += Jq(m, c) * dy_dq.col(m);
             if (dy_dv != nullptr) {
                 out.col(c) += Jv(m, c) * dy_dv->col(m);
@@ -236,26 +261,28 @@ Trajectories::MatX Trajectories::hessian_chain_rule_scratch() const {
 }
 
 void Trajectories::hessian_chain_rule(int i, const MatX& Hx, MatX& out, MatX& scratch) const {
-    if (dependencies_.empty()) {
+    if (instance_dependencies_.empty()) {
         throw RaptorError(name() + "::hessian_chain_rule: call compute() with derivatives first");
     }
     const int kinds = static_cast<int>(Hx.rows()) / Nact;  // 1: q only; 3: q, q_d, q_dd
     const MatX* P[3] = {&pq_pz(i), &pq_d_pz(i), &pq_dd_pz(i)};
     // Gather each joint's Jacobian entries: G(kind, offset_m + t) = P_kind(m, deps_m[t]), and
     // keep room for one 3 x max_m |deps_m| product after them.
+    // (The instance's lists are subsets of the joints': the joints' sizes always suffice.)
     scratch.resize(3, dependency_offsets_[Nact] + max_dependencies_);
+    const std::vector<int>* dependencies = &instance_dependencies_[static_cast<size_t>(i) * Nact];
+    const int* offsets = &instance_offsets_[static_cast<size_t>(i) * (Nact + 1)];
     for (int m = 0; m < Nact; m++) {
-        const std::vector<int>& deps = dependencies_[m];
+        const std::vector<int>& deps = dependencies[m];
         for (size_t t = 0; t < deps.size(); t++) {
             for (int kind = 0; kind < 3; kind++) {
                 // Rows past `kinds` are zeros: the products below always read three.
-                scratch(kind, dependency_offsets_[m] + t) =
-                    kind < kinds ? (*P[kind])(m, deps[t]) : 0.0;
+                scratch(kind, offsets[m] + t) = kind < kinds ? (*P[kind])(m, deps[t]) : 0.0;
             }
         }
     }
     const double* G = scratch.data();
-    double* u = scratch.data() + 3 * dependency_offsets_[Nact];
+    double* u = scratch.data() + 3 * offsets[Nact];
     out.setZero();
     // Block (m1, m2) of P^T Hx P lives on deps_m1 x deps_m2:
     //   sum_k1 G_k1,m1^T u_k1 with u_k1 = sum_k2 Hx(k1 nq + m1, k2 nq + m2) G_k2,m2.
@@ -263,8 +290,8 @@ void Trajectories::hessian_chain_rule(int i, const MatX& Hx, MatX& out, MatX& sc
     double* data = out.data();
     const Eigen::Index ld = out.rows();
     for (int m2 = 0; m2 < Nact; m2++) {
-        const std::vector<int>& deps2 = dependencies_[m2];
-        const int d2 = static_cast<int>(deps2.size()), o2 = dependency_offsets_[m2];
+        const std::vector<int>& deps2 = dependencies[m2];
+        const int d2 = static_cast<int>(deps2.size()), o2 = offsets[m2];
         for (int m1 = 0; m1 <= m2; m1++) {
             double h[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
             bool any = false;
@@ -283,8 +310,8 @@ void Trajectories::hessian_chain_rule(int i, const MatX& Hx, MatX& out, MatX& sc
                     u[3 * t + k1] = h[k1][0] * g[0] + h[k1][1] * g[1] + h[k1][2] * g[2];
                 }
             }
-            const std::vector<int>& deps1 = dependencies_[m1];
-            const int d1 = static_cast<int>(deps1.size()), o1 = dependency_offsets_[m1];
+            const std::vector<int>& deps1 = dependencies[m1];
+            const int d1 = static_cast<int>(deps1.size()), o1 = offsets[m1];
             for (int t = 0; t < d2; t++) {
                 const int c2 = deps2[t];
                 const double* ut = u + 3 * t;

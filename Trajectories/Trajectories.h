@@ -74,6 +74,13 @@ class Trajectories {
     /// order: the structural nonzeros of row j of every Jacobian. Derived from the class's
     /// layout, never from values; constraints build their sparsity patterns from it.
     virtual std::vector<int> joint_dependencies(int j) const;
+    /// The entries of z that joint j's q, q_d, q_dd can depend on at instance i (0 .. N-1), in
+    /// increasing order: a subset of joint_dependencies(j), all of it by default. A class with
+    /// local support narrows it (BSplineCurves: degree + 1 control points per joint at any
+    /// time). Derived from the layout and the grid, never from values; blocks evaluated at one
+    /// instance declare their rows' patterns from it, and chain_rule and hessian_chain_rule
+    /// skip the rest. Read after set_grid, so a regridded copy answers for its own instants.
+    virtual std::vector<int> instance_dependencies(int i, int j) const;
     /// The entry of z that is the duration T when T is a decision variable (TimeScaled), -1
     /// when T is fixed. Blocks whose values depend on T other than through q, q_d, q_dd (a time
     /// step fixed at construction) check it.
@@ -155,6 +162,10 @@ class Trajectories {
     std::vector<std::vector<int>> dependencies_;
     std::vector<int> dependency_offsets_;  // running sums of their sizes (Nact + 1 entries)
     int max_dependencies_ = 0;
+    /// instance_dependencies(i, j) at index i * Nact + j, with the running sums of their sizes
+    /// per instance at i * (Nact + 1) + j; filled with dependencies_, cleared by set_grid.
+    std::vector<std::vector<int>> instance_dependencies_;
+    std::vector<int> instance_offsets_;
 };
 
 /// Throws RaptorError "<who>: ..." unless traj is non-null and moves nv joints (a kinematics or

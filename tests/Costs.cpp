@@ -63,6 +63,26 @@ BOOST_AUTO_TEST_CASE(trajectory_costs) {
     }
 }
 
+BOOST_AUTO_TEST_CASE(an_affine_trajectorys_hessian_is_kept_from_the_first_call) {
+    // On a Polynomial (affine in z) TrajectorySquares keeps its Hessian from the first call that
+    // asks for it: later points get the same matrix, which is still the finite-difference one.
+    std::mt19937 rng(9);
+    auto poly = std::make_shared<Polynomial>(1.0, 5, 7, Chebyshev, 3);
+    const VecX z1 = test::random_state(poly->varLength, rng, 0.8);
+    const VecX z2 = test::random_state(poly->varLength, rng, 0.8);
+    MinimizeJerk jerk(poly);
+    TargetConfiguration target(poly, VecX::Constant(7, 1.0), {1, poly->N - 1},
+                               VecX::LinSpaced(7, 0.5, 2.0));
+    for (Costs* cost : {static_cast<Costs*>(&jerk), static_cast<Costs*>(&target)}) {
+        cost->compute(z1, true, true);
+        const MatX first = cost->hess_f;
+        BOOST_TEST(first.cwiseAbs().maxCoeff() > 0.0);
+        cost->compute(z2, true, true);
+        BOOST_TEST((cost->hess_f - first).cwiseAbs().maxCoeff() == 0.0);
+        test::check_cost(*cost, z2);
+    }
+}
+
 BOOST_AUTO_TEST_CASE(pose_cost) {
     const auto model = test::kinova();
     for (unsigned seed : {1u, 2u}) {

@@ -224,6 +224,19 @@ BOOST_AUTO_TEST_CASE(every_trajectory_class_moves_to_other_instants) {
         for (int j = 0; j < n; j++) {
             BOOST_TEST(moved->joint_dependencies(j) == traj->joint_dependencies(j));
         }
+        // Instance by instance the copy answers for its own instants: the B-spline's active
+        // control points at the new time.
+        if (traj->name() == "BSplineCurves") {
+            const auto& spline = static_cast<const BSplineCurves&>(*moved);
+            for (int k = 0; k < moved->N; k++) {
+                BasisVector b, b_s, b_ss;
+                const int first = bspline_basis(spline.degree, spline.knots,
+                                                moved->tspan(k) / moved->T, b, b_s, b_ss);
+                BOOST_TEST(moved->instance_dependencies(k, 0).front() == first);
+                BOOST_TEST(static_cast<int>(moved->instance_dependencies(k, 0).size()) ==
+                           spline.degree + 1);
+            }
+        }
         test::check_trajectory(*moved, z);
         // The original is untouched: its own grid and results.
         BOOST_TEST(traj->N != 38);

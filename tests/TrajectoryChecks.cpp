@@ -2,6 +2,8 @@
 // raptor_test_checks), not in each test file that uses it.
 #include "TrajectoryChecks.h"
 
+#include <algorithm>
+
 namespace RAPTOR {
 namespace test {
 
@@ -63,6 +65,30 @@ void check_trajectory(Trajectories& traj, const Eigen::VectorXd& z, double tol) 
                     BOOST_CHECK_SMALL(J_fd(r * Nact + j, k), 1e-9);
                     BOOST_CHECK_EQUAL(
                         H.middleRows((r * Nact + j) * n, n).col(k).cwiseAbs().maxCoeff(), 0.0);
+                }
+            }
+        }
+    }
+
+    // The same at each instance for instance_dependencies, a subset of the joint's.
+    for (int i = 0; i < N; i++) {
+        for (int j = 0; j < Nact; j++) {
+            const std::vector<int> deps = traj.instance_dependencies(i, j);
+            const std::vector<int> all = traj.joint_dependencies(j);
+            BOOST_CHECK(std::is_sorted(deps.begin(), deps.end()));
+            BOOST_CHECK(std::includes(all.begin(), all.end(), deps.begin(), deps.end()));
+            std::vector<bool> declared(n, false);
+            for (int k : deps) {
+                declared[k] = true;
+            }
+            for (int kind = 0; kind < 3; kind++) {
+                const int r = (kind * N + i) * Nact + j;
+                for (int k = 0; k < n; k++) {
+                    if (!declared[k]) {
+                        BOOST_CHECK_EQUAL(J(r, k), 0.0);
+                        BOOST_CHECK_SMALL(J_fd(r, k), 1e-9);
+                        BOOST_CHECK_EQUAL(H.middleRows(r * n, n).col(k).cwiseAbs().maxCoeff(), 0.0);
+                    }
                 }
             }
         }
