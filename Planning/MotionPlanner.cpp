@@ -174,6 +174,12 @@ class NearPairs {
                 static_cast<int>(checker.obstacle_pairs.size() + k);
         }
     }
+    /// The same places with another window.
+    NearPairs with_window(double window) const {
+        NearPairs copy = *this;
+        copy.window_ = window;
+        return copy;
+    }
     /// The pairs near at `count` uniform samples (near_configurations' answer for them).
     void add(const std::vector<std::vector<int>>& near, int count) {
         for (size_t k = 0; k < near.size(); k++) {
@@ -909,7 +915,7 @@ MotionPlan MotionPlanner::plan(const Obstacles& obstacles, const AllowedCollisio
             // every pair at the check samples; a failing check is repaired (repair_rows) for the
             // next of duration_rounds.
             VecX time_grid = grid;
-            NearPairs time_near = near;
+            NearPairs time_near = near.with_window(settings.duration_activation_window);
             std::vector<CollisionSphere> time_spheres = row_spheres;
             VecX guess = VecX(n * C + 1);
             guess << z, T;

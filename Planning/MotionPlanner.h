@@ -55,6 +55,11 @@ struct MotionPlannerSettings {
     /// of the places where it came near (along the seed, and at the checks that failed):
     /// infinity gives it rows at every instance.
     double activation_window = 0.1;
+    /// The same for the minimum-time stage, whose faster paths move further from the places
+    /// where pairs came near. Wider trades plan time for motion time (MotionBenchMaker, full
+    /// runs: 0.25 gave mean motion 1.758 s against 1.776-1.778 s, plan median 0.501 s against
+    /// 0.482-0.487 s, mean 0.721 s against 0.681-0.687 s); the default keeps the path's.
+    double duration_activation_window = 0.1;
     /// Self-collision rows between spheres of different links that neither the robot's nor
     /// the scene's allowed collisions exempt (an SRDF lists the adjacent links it exempts).
     bool self_collision = true;

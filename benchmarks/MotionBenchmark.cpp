@@ -8,6 +8,7 @@
 //       [--duration-cost-weight W] [--duration-max-iterations N] [--time-sampled-paths-first]
 //       [--coarse-check-samples N] [--instances N]
 //       [--control-points N] [--activation-distance M] [--activation-window S]
+//       [--duration-activation-window S]
 //       [--quiet] [--verbose]
 //
 // DIR holds sceneNNNN.yaml / requestNNNN.yaml pairs or folders of them (one per family). For
@@ -333,6 +334,8 @@ int main(int argc, char** argv) {
             settings.activation_distance = std::atof(argv[++k]);
         } else if (arg == "--activation-window" && has_value) {
             settings.activation_window = std::atof(argv[++k]);
+        } else if (arg == "--duration-activation-window" && has_value) {
+            settings.duration_activation_window = std::atof(argv[++k]);
         } else if (arg == "--hull-duration") {
             settings.minimize_duration = false;
         } else if (arg == "--verbose") {
@@ -353,7 +356,7 @@ int main(int argc, char** argv) {
                      "[--duration-max-iterations N] [--time-sampled-paths-first] "
                      "[--coarse-check-samples N] "
                      "[--instances N] [--control-points N] [--activation-distance M] "
-                     "[--activation-window S] [--quiet] "
+                     "[--activation-window S] [--duration-activation-window S] [--quiet] "
                      "[--verbose]\n";
         return 2;
     }

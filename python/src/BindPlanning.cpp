@@ -103,6 +103,8 @@ void bind_planning(py::module_& m) {
         .def_readwrite("safety_margin", &MotionPlannerSettings::safety_margin)
         .def_readwrite("activation_distance", &MotionPlannerSettings::activation_distance)
         .def_readwrite("activation_window", &MotionPlannerSettings::activation_window)
+        .def_readwrite("duration_activation_window",
+                       &MotionPlannerSettings::duration_activation_window)
         .def_readwrite("self_collision", &MotionPlannerSettings::self_collision)
         .def_readwrite("max_seeds", &MotionPlannerSettings::max_seeds)
         .def_readwrite("threads", &MotionPlannerSettings::threads)

@@ -139,6 +139,14 @@ def test_motion_planner_on_dicts_and_failures(motion_planner):
                                        os.path.join(MBM, "panda.srdf"), duration_cost_weight=1.0,
                                        coarse_check_samples=0).planner
     assert tuned.settings.duration_cost_weight == 1.0 and tuned.settings.coarse_check_samples == 0
+    # Rows near where pairs came near: the windows, as in C++ (infinity: every instance).
+    assert settings.activation_window == 0.1 and settings.duration_activation_window == 0.1
+    wide = raptor.make_motion_planner(os.path.join(MBM, "panda_spherized.urdf"),
+                                      os.path.join(MBM, "panda.srdf"),
+                                      activation_window=float("inf"),
+                                      duration_activation_window=0.5).planner
+    assert wide.settings.activation_window == float("inf")
+    assert wide.settings.duration_activation_window == 0.5
 
 
 def test_motion_planner_reaches_a_pose_goal_from_a_dict(motion_planner):
