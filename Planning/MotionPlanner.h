@@ -47,7 +47,7 @@ struct MotionPlannerSettings {
     /// the goal is nearer than that); the returned trajectory is checked at margin 0.
     double safety_margin = 0.01;
     /// m: sphere pairs (sphere-obstacle and sphere-sphere) that stay farther apart than this
-    /// along a seed get no rows in its optimization (CollisionSettings::allowed_spheres); the
+    /// along a seed get no rows in its optimization (CollisionSettings::keep_row); the
     /// check after each solve looks at every pair, and the pairs that came near get rows in
     /// the re-solve, with the failing instants added to the grid.
     double activation_distance = 0.05;

@@ -554,25 +554,41 @@ BOOST_AUTO_TEST_CASE(sample_checks_find_what_measuring_every_sample_finds) {
     }
 }
 
-BOOST_AUTO_TEST_CASE(far_pairs_leave_out_exactly_the_pairs_that_stay_far) {
-    auto model = spherized_panda();
-    const std::vector<CollisionSphere> spheres = panda_spheres(*model);
+namespace {
+
+/// A thin shelf in front of the Panda.
+BoxObstacle shelf() {
     BoxObstacle box;
     box.center = Eigen::Vector3d(0.5, 0.0, 0.3);
     box.half_sizes = Eigen::Vector3d(0.1, 0.3, 0.02);
     box.name = "shelf";
-    CollisionSettings settings;
-    settings.self_collision = true;
-    SphereCollisionChecker checker(model, spheres, Obstacles({box}), settings);
+    return box;
+}
+
+/// `count` configurations within +-spread of the middle of the joint ranges (fixed seed).
+std::vector<VecX> around_the_middle(const Model& model, int count, double spread, unsigned seed) {
     std::vector<VecX> qs;
-    std::mt19937 rng(3);
-    for (int k = 0; k < 5; k++) {
-        VecX q = 0.5 * (model->position_lower() + model->position_upper());
-        q += 0.3 * VecX::NullaryExpr(model->nv(), [&]() {
+    std::mt19937 rng(seed);
+    for (int k = 0; k < count; k++) {
+        VecX q = 0.5 * (model.position_lower() + model.position_upper());
+        q += spread * VecX::NullaryExpr(model.nv(), [&]() {
                  return std::uniform_real_distribution<double>(-1, 1)(rng);
              });
         qs.push_back(q);
     }
+    return qs;
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(far_pairs_leave_out_exactly_the_pairs_that_stay_far) {
+    auto model = spherized_panda();
+    const std::vector<CollisionSphere> spheres = panda_spheres(*model);
+    const BoxObstacle box = shelf();
+    CollisionSettings settings;
+    settings.self_collision = true;
+    SphereCollisionChecker checker(model, spheres, Obstacles({box}), settings);
+    const std::vector<VecX> qs = around_the_middle(*model, 5, 0.3, 3);
     const double distance = 0.05;
     const AllowedCollisions far = checker.far_pairs(qs, distance);
     // A checker without the far pairs sees the same closest pair wherever it is within the
@@ -607,22 +623,11 @@ BOOST_AUTO_TEST_CASE(near_configurations_list_where_each_pair_comes_near) {
     // the distance; far_pairs are the pairs with an empty list.
     auto model = spherized_panda();
     const std::vector<CollisionSphere> spheres = panda_spheres(*model);
-    BoxObstacle box;
-    box.center = Eigen::Vector3d(0.5, 0.0, 0.3);
-    box.half_sizes = Eigen::Vector3d(0.1, 0.3, 0.02);
-    box.name = "shelf";
+    const BoxObstacle box = shelf();
     CollisionSettings settings;
     settings.self_collision = true;
     SphereCollisionChecker checker(model, spheres, Obstacles({box}), settings);
-    std::vector<VecX> qs;
-    std::mt19937 rng(5);
-    for (int k = 0; k < 6; k++) {
-        VecX q = 0.5 * (model->position_lower() + model->position_upper());
-        q += 0.6 * VecX::NullaryExpr(model->nv(), [&]() {
-                 return std::uniform_real_distribution<double>(-1, 1)(rng);
-             });
-        qs.push_back(q);
-    }
+    const std::vector<VecX> qs = around_the_middle(*model, 6, 0.6, 5);
     const double distance = 0.05;
     const auto near = checker.near_configurations(qs, distance);
     BOOST_TEST_REQUIRE(near.size() == checker.obstacle_pairs.size() + checker.self_pairs.size());
