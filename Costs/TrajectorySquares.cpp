@@ -27,6 +27,12 @@ TrajectorySquares::TrajectorySquares(std::string name_in, std::shared_ptr<Trajec
     row_ = VecX::Zero(varLength);
     if (traj->hessian_is_zero()) {
         constant_hessian_ = MatX::Zero(varLength, varLength);
+        size_t entries = 0;
+        for (const Residual& residual : residuals) {
+            entries += 2 + 4 * residual.samples.size();
+        }
+        signature_.reserve(entries);
+        signature_now_.reserve(entries);
     }
 }
 
@@ -38,17 +44,38 @@ void TrajectorySquares::fill_row(const Residual& residual) {
     }
 }
 
+bool TrajectorySquares::constant_hessian_matches() {
+    // What the Hessian depends on: the weights and the samples (not the targets). A user may
+    // edit `residuals` between calls; the kept Hessian is rebuilt then.
+    signature_now_.clear();
+    for (const Residual& residual : residuals) {
+        signature_now_.push_back(residual.weight);
+        for (const Sample& s : residual.samples) {
+            signature_now_.insert(signature_now_.end(),
+                                  {static_cast<double>(s.kind), static_cast<double>(s.instance),
+                                   static_cast<double>(s.joint), s.coefficient});
+        }
+        signature_now_.push_back(-1.0);  // the end of a residual
+    }
+    if (signature_ready_ && signature_now_ == signature_) {
+        return true;
+    }
+    signature_.swap(signature_now_);
+    signature_ready_ = true;
+    return false;
+}
+
 void TrajectorySquares::evaluate(const VecX& z, bool compute_derivatives, bool compute_hessian) {
     const bool traj_hessian = compute_hessian && !traj->hessian_is_zero();
     // Affine trajectory: the Hessian does not depend on z (one copy, filled once).
     const bool traj_affine = traj->hessian_is_zero();
-    if (compute_hessian && traj_affine && !constant_hessian_ready_) {
+    if (compute_hessian && traj_affine && !constant_hessian_matches()) {
+        constant_hessian_.setZero();
         traj->compute(z, true, false);
         for (const Residual& residual : residuals) {
             fill_row(residual);
             constant_hessian_.noalias() += 2.0 * residual.weight * row_ * row_.transpose();
         }
-        constant_hessian_ready_ = true;
     }
     traj->compute(z, compute_derivatives, traj_hessian);
     f = 0.0;

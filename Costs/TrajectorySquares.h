@@ -16,7 +16,7 @@ namespace RAPTOR {
 /// 2 sum w (J_r^T J_r + r H_r), with H_r from the trajectory (zero when it is linear in z).
 /// On a trajectory whose hessian_is_zero() (affine in z: constant Jacobians) the Hessian is
 /// the constant 2 sum w J_r^T J_r: it is computed at the first call that asks for it and added
-/// from that copy afterwards.
+/// from that copy afterwards, rebuilt when the residuals' weights or samples have changed.
 class TrajectorySquares : public Costs {
   public:
     struct Sample {
@@ -45,8 +45,12 @@ class TrajectorySquares : public Costs {
     void fill_row(const Residual& residual);
 
     VecX row_;
+    /// Whether constant_hessian_ was built for the residuals' current weights and samples.
+    bool constant_hessian_matches();
+
     MatX constant_hessian_;  // 2 sum w J_r^T J_r, for a trajectory affine in z
-    bool constant_hessian_ready_ = false;
+    std::vector<double> signature_, signature_now_;  // weights and samples it was built for
+    bool signature_ready_ = false;
 };
 
 }  // namespace RAPTOR

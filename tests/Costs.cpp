@@ -81,6 +81,17 @@ BOOST_AUTO_TEST_CASE(an_affine_trajectorys_hessian_is_kept_from_the_first_call) 
         BOOST_TEST((cost->hess_f - first).cwiseAbs().maxCoeff() == 0.0);
         test::check_cost(*cost, z2);
     }
+    // A user editing the residuals between calls: the kept Hessian follows the new weights.
+    for (auto& residual : jerk.residuals) {
+        residual.weight *= 3.0;
+    }
+    jerk.compute(z1, true, true);
+    const MatX tripled = jerk.hess_f;
+    test::check_cost(jerk, z2);
+    MinimizeJerk fresh(poly);
+    fresh.compute(z1, true, true);
+    BOOST_TEST((tripled - 3.0 * fresh.hess_f).cwiseAbs().maxCoeff() <=
+               1e-12 * fresh.hess_f.cwiseAbs().maxCoeff());
 }
 
 BOOST_AUTO_TEST_CASE(pose_cost) {
