@@ -474,6 +474,12 @@ MotionPlanner::MotionPlanner(std::shared_ptr<const Model> model_in,
                           ": instances >= 2, threads >= 1, max_seeds >= 1, check_samples "
                           ">= 2 and time_limit > 0 are needed");
     }
+    if (!(settings.activation_window > 0.0) || !(settings.duration_activation_window > 0.0)) {
+        throw RaptorError(
+            who + ": activation_window = " + to_string(settings.activation_window) +
+            " and duration_activation_window = " + to_string(settings.duration_activation_window) +
+            " must be > 0 (infinity: rows at every instance)");
+    }
     if (dynamics) {
         for (const std::string& joint : model->joint_names()) {
             int dof = -1;

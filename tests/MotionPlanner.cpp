@@ -880,6 +880,17 @@ BOOST_AUTO_TEST_CASE(rows_at_every_instance_still_plan) {
     }
 }
 
+BOOST_AUTO_TEST_CASE(activation_windows_must_be_positive) {
+    for (double bad : {0.0, -0.1, std::numeric_limits<double>::quiet_NaN()}) {
+        MotionPlannerSettings settings;
+        settings.activation_window = bad;
+        check_message([&] { benchmark_planner(settings); }, {"activation_window", "> 0"});
+        settings = MotionPlannerSettings();
+        settings.duration_activation_window = bad;
+        check_message([&] { benchmark_planner(settings); }, {"duration_activation_window", "> 0"});
+    }
+}
+
 BOOST_AUTO_TEST_CASE(failures_say_why) {
     MotionPlannerSettings settings;
     settings.time_limit = 2.0;
