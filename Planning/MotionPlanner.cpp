@@ -202,24 +202,14 @@ class NearPairs {
         if (k < 0) {
             return true;
         }
-        const std::vector<double>& at = at_[k];
-        if (at.empty()) {
-            return false;
-        }
-        if (!std::isfinite(window_)) {
-            return true;
-        }
-        const auto next = std::lower_bound(at.begin(), at.end(), s - window_);
-        return next != at.end() && *next <= s + window_;
+        return near(k, s);
     }
     /// How many (pair, instant) rows the grid gets: a repair changed the rows when this grows.
     long rows_on(const VecX& grid) const {
         long rows = 0;
         for (size_t k = 0; k < at_.size(); k++) {
             for (Eigen::Index i = 0; i < grid.size(); i++) {
-                const double s = grid(i) / grid(grid.size() - 1);
-                const auto next = std::lower_bound(at_[k].begin(), at_[k].end(), s - window_);
-                rows += next != at_[k].end() && *next <= s + window_;
+                rows += near(static_cast<int>(k), grid(i) / grid(grid.size() - 1));
             }
         }
         return rows;
@@ -233,6 +223,12 @@ class NearPairs {
     }
 
   private:
+    /// Whether pair k came near within the window of s (an infinite window: anywhere).
+    bool near(int k, double s) const {
+        const std::vector<double>& at = at_[k];
+        const auto next = std::lower_bound(at.begin(), at.end(), s - window_);
+        return next != at.end() && *next <= s + window_;
+    }
     int index(int sphere, int obstacle, int other) const {
         if (sphere < 0 || sphere >= spheres_) {
             return -1;
