@@ -217,10 +217,22 @@ CollisionAvoidance::CollisionAvoidance(std::shared_ptr<const Model> model_in,
     }
     finish_pattern();
     sphere_has_rows_.assign(spheres.size(), false);
+    // Each centre only at the instances of its rows (rows come in instance order).
+    std::vector<std::vector<int>> row_instances(spheres.size());
     for (const Row& row : rows) {
-        sphere_has_rows_[row.a] = true;
-        if (row.b >= 0) {
-            sphere_has_rows_[row.b] = true;
+        for (int s : {row.a, row.b}) {
+            if (s < 0) {
+                continue;
+            }
+            sphere_has_rows_[s] = true;
+            if (row_instances[s].empty() || row_instances[s].back() != row.instance) {
+                row_instances[s].push_back(row.instance);
+            }
+        }
+    }
+    for (size_t s = 0; s < spheres.size(); s++) {
+        if (static_cast<int>(row_instances[s].size()) < traj->N) {
+            centers[s]->set_instances(std::move(row_instances[s]));
         }
     }
     D_ = MatX::Zero(3, varLength);

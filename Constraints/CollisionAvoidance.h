@@ -127,7 +127,9 @@ class CollisionAvoidance : public Constraints {
     double safety_margin;  // settings.safety_margin
     bool self_collision;   // settings.self_collision
     std::vector<Row> rows;
-    /// Sphere centres along the trajectory, one ForwardKinematics per sphere.
+    /// Sphere centres along the trajectory, one ForwardKinematics per sphere, computed at the
+    /// instances where the sphere has rows (ForwardKinematics::instances(); a sphere without
+    /// rows is not computed): the values at other instances are not this block's.
     std::vector<std::shared_ptr<ForwardKinematics>> centers;
 
   protected:

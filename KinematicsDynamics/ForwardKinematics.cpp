@@ -59,7 +59,9 @@ void ForwardKinematics::compute(const VecX& z, bool compute_derivatives, bool co
             }
         }
     }
-    for (int i = 0; i < N; i++) {
+    const int count = instances_.empty() ? N : static_cast<int>(instances_.size());
+    for (int index = 0; index < count; index++) {
+        const int i = instances_.empty() ? index : instances_[index];
         frame.compute(traj->q(i), compute_derivatives, compute_hessian);
         position(i) = frame.position;
         rotation(i) = frame.rotation;
@@ -93,6 +95,20 @@ void ForwardKinematics::compute(const VecX& z, bool compute_derivatives, bool co
         chain_hessians(i, 12);
     }
     cache_.store(z, level);
+}
+
+void ForwardKinematics::set_instances(std::vector<int> instances) {
+    for (size_t k = 0; k < instances.size(); k++) {
+        if (instances[k] < 0 || instances[k] >= traj->N ||
+            (k > 0 && instances[k] <= instances[k - 1])) {
+            throw RaptorError("ForwardKinematics::set_instances (frame '" +
+                              model->frames()[frame.frame_id].name + "'): entry " +
+                              std::to_string(k) + " is " + std::to_string(instances[k]) +
+                              "; instances must ascend in [0, " + std::to_string(traj->N) + ")");
+        }
+    }
+    instances_ = std::move(instances);
+    cache_ = EvaluationCache();
 }
 
 void ForwardKinematics::chain_hessians(int i, int count) {

@@ -2,6 +2,7 @@
 #define RAPTOR_FORWARD_KINEMATICS_H
 
 #include <memory>
+#include <vector>
 
 #include "EvaluationCache.h"
 
@@ -37,6 +38,13 @@ class ForwardKinematics {
 
     /// Computes the trajectory, then the kinematics; same caching rules as Trajectories.
     void compute(const VecX& z, bool compute_derivatives = true, bool compute_hessian = false);
+    /// Computes only at these instances (ascending, each in [0, N)) from now on: the results at
+    /// the others keep what they held (zero before any compute). Empty, the default: every
+    /// instance. A collision block whose sphere has rows at a few instances asks for those.
+    /// Forgets the cached evaluation; RaptorError naming the frame for a bad list.
+    void set_instances(std::vector<int> instances);
+    /// The instances compute() fills (empty: all of them).
+    const std::vector<int>& instances() const { return instances_; }
 
     std::shared_ptr<const Model> model;
     std::shared_ptr<Trajectories> traj;
@@ -66,6 +74,7 @@ class ForwardKinematics {
     void chain_hessians(int i, int count);
 
     EvaluationCache cache_;
+    std::vector<int> instances_;                                     // empty: all
     Eigen::Array<MatX, 1, Eigen::Dynamic> body_pp_pq_, body_pw_pq_;  // with mimic joints only
     MatX jacobian_entries_;                                          // 9 x nv
     MatX scratch_;  // for the block-structured chain rule

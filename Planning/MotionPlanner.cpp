@@ -819,8 +819,9 @@ MotionPlan MotionPlanner::plan(const Obstacles& obstacles, const AllowedCollisio
                 [&](const VecX& q) { return mine.is_clear(q, seed_margin); }, limits.q_lower,
                 limits.q_upper, q_start, q_goal, seeding, &stop);
             if (settings.verbose) {
-                std::cerr << "seed " << k << ": " << seed.status << " " << seed.planning_time
-                          << " s, " << seed.states_checked << " checks, " << seed.waypoints.size()
+                std::cerr << "[" << fixed(seconds_since(started), 3) << " s] seed " << k << ": "
+                          << seed.status << " " << seed.planning_time << " s, "
+                          << seed.states_checked << " checks, " << seed.waypoints.size()
                           << " waypoints\n";
             }
             if (!seed.found) {
@@ -945,7 +946,8 @@ MotionPlan MotionPlanner::plan(const Obstacles& obstacles, const AllowedCollisio
                     },
                     lower, upper, guess, out, settings.duration_max_iterations);
                 if (settings.verbose) {
-                    std::cerr << "seed " << k << " duration round " << round << ": rows "
+                    std::cerr << "[" << fixed(seconds_since(started), 3) << " s] seed " << k
+                              << " duration round " << round << ": rows "
                               << problem->num_constraints() << ", solve " << seconds_since(t_solve)
                               << " s (" << problem->iterations << " it) "
                               << describe_status(problem->solve_status) << ", T " << T << " -> "
@@ -966,10 +968,10 @@ MotionPlan MotionPlanner::plan(const Obstacles& obstacles, const AllowedCollisio
                     check_path(mine, BSplineCurves(time_grid, n, p, C), z_fast,
                                settings.check_samples, settings.coarse_check_samples);
                 if (settings.verbose) {
-                    std::cerr << "seed " << k << " duration round " << round
-                              << " check: " << check.failing.size() << " failing, "
-                              << check.measured << " samples measured, " << seconds_since(t_check)
-                              << " s\n";
+                    std::cerr << "[" << fixed(seconds_since(started), 3) << " s] seed " << k
+                              << " duration round " << round << " check: " << check.failing.size()
+                              << " failing, " << check.measured << " samples measured, "
+                              << seconds_since(t_check) << " s\n";
                 }
                 if (check.failing.empty()) {
                     z = z_fast;  // its duration: the exact rule below
@@ -1002,10 +1004,11 @@ MotionPlan MotionPlanner::plan(const Obstacles& obstacles, const AllowedCollisio
                     },
                     z_lower, z_upper, z, out, settings.solver.max_iter);
                 if (settings.verbose) {
-                    std::cerr << "seed " << k << " round " << round << ": rows "
-                              << problem->num_constraints() << ", solve " << seconds_since(t_solve)
-                              << " s (ipopt " << problem->solve_time << " s, "
-                              << problem->iterations << " it, grid " << grid.size() << ") "
+                    std::cerr << "[" << fixed(seconds_since(started), 3) << " s] seed " << k
+                              << " round " << round << ": rows " << problem->num_constraints()
+                              << ", solve " << seconds_since(t_solve) << " s (ipopt "
+                              << problem->solve_time << " s, " << problem->iterations
+                              << " it, grid " << grid.size() << ") "
                               << describe_status(problem->solve_status) << "\n";
                 }
                 if (problem->solution.size() != n * C || !problem->ifFeasible) {
@@ -1019,9 +1022,9 @@ MotionPlan MotionPlanner::plan(const Obstacles& obstacles, const AllowedCollisio
                 const PathCheck check = check_path(mine, *path_curve, z, settings.check_samples,
                                                    settings.coarse_check_samples);
                 if (settings.verbose) {
-                    std::cerr << "seed " << k << " round " << round
-                              << " check: " << check.failing.size() << " failing ("
-                              << check.self_failing << " self), " << check.measured
+                    std::cerr << "[" << fixed(seconds_since(started), 3) << " s] seed " << k
+                              << " round " << round << " check: " << check.failing.size()
+                              << " failing (" << check.self_failing << " self), " << check.measured
                               << " samples measured, " << seconds_since(t_check) << " s\n";
                 }
                 out.closest = check.closest;
@@ -1082,8 +1085,8 @@ MotionPlan MotionPlanner::plan(const Obstacles& obstacles, const AllowedCollisio
         out.z = z;
         out.passed = true;
         if (settings.verbose) {
-            std::cerr << "seed " << k << ": timed (exact rule, torques) in "
-                      << seconds_since(t_timing) << " s\n";
+            std::cerr << "[" << fixed(seconds_since(started), 3) << " s] seed " << k
+                      << ": timed (exact rule, torques) in " << seconds_since(t_timing) << " s\n";
         }
         return out;
     };
@@ -1119,6 +1122,9 @@ MotionPlan MotionPlanner::plan(const Obstacles& obstacles, const AllowedCollisio
     worker();
     for (std::thread& thread : pool) {
         thread.join();
+    }
+    if (settings.verbose) {
+        std::cerr << "[" << fixed(seconds_since(started), 3) << " s] seeds joined\n";
     }
 
     result.seeds_tried = std::min(started_seeds.load(), settings.max_seeds);

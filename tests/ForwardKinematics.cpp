@@ -92,4 +92,41 @@ BOOST_AUTO_TEST_CASE(bad_input_raises) {
     BOOST_CHECK_THROW(fk.compute(VecX::Zero(3)), RaptorError);
 }
 
+BOOST_AUTO_TEST_CASE(set_instances_fills_those_instances_only) {
+    auto traj = std::make_shared<Polynomial>(1.0, 5, 7, Uniform, 3);
+    std::mt19937 rng(4);
+    const VecX z = test::random_state(traj->varLength, rng, 1.0);
+    ForwardKinematics all(test::kinova(), traj, "end_effector_link");
+    ForwardKinematics some(test::kinova(), traj, "end_effector_link");
+    some.set_instances({1, 3});
+    all.compute(z, true, true);
+    some.compute(z, true, true);
+    for (int i = 0; i < traj->N; i++) {
+        const bool listed = i == 1 || i == 3;
+        // Listed instances: the full computation's values; the others untouched (zero).
+        BOOST_TEST(
+            (some.position(i) - (listed ? all.position(i) : Eigen::Vector3d::Zero())).norm() ==
+            0.0);
+        BOOST_TEST(
+            (some.pp_pz(i) - (listed ? all.pp_pz(i) : MatX::Zero(3, traj->varLength))).norm() ==
+            0.0);
+        BOOST_TEST((some.pp_pz_pz(2, i) -
+                    (listed ? all.pp_pz_pz(2, i) : MatX::Zero(traj->varLength, traj->varLength)))
+                       .norm() == 0.0);
+    }
+    // A new list forgets the cached evaluation: the same z fills the new instances.
+    some.set_instances({0});
+    some.compute(z, true, false);
+    BOOST_TEST((some.position(0) - all.position(0)).norm() == 0.0);
+    some.set_instances({});
+    some.compute(z, true, false);
+    BOOST_TEST((some.pp_pz(4) - all.pp_pz(4)).norm() == 0.0);
+    for (const std::vector<int>& bad : {std::vector<int>{-1}, std::vector<int>{5},
+                                        std::vector<int>{2, 2}, std::vector<int>{3, 1}}) {
+        BOOST_CHECK_EXCEPTION(some.set_instances(bad), RaptorError, [](const RaptorError& e) {
+            return std::string(e.what()).find("end_effector_link") != std::string::npos;
+        });
+    }
+}
+
 BOOST_AUTO_TEST_SUITE_END()
