@@ -20,6 +20,8 @@ ForwardKinematics::ForwardKinematics(std::shared_ptr<const Model> model_in,
     pp_pq.resize(N);
     pw_pq.resize(N);
     for (int i = 0; i < N; i++) {
+        position(i).setZero();
+        rotation(i).setIdentity();
         pp_pq(i) = MatX::Zero(3, n);
         pw_pq(i) = MatX::Zero(3, n);
         pp_pz(i) = MatX::Zero(3, L);

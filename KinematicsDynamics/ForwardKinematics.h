@@ -39,9 +39,10 @@ class ForwardKinematics {
     /// Computes the trajectory, then the kinematics; same caching rules as Trajectories.
     void compute(const VecX& z, bool compute_derivatives = true, bool compute_hessian = false);
     /// Computes only at these instances (ascending, each in [0, N)) from now on: the results at
-    /// the others keep what they held (zero before any compute). Empty, the default: every
-    /// instance. A collision block whose sphere has rows at a few instances asks for those.
-    /// Forgets the cached evaluation; RaptorError naming the frame for a bad list.
+    /// the others keep what they held (before any compute: position and derivatives zero,
+    /// rotation the identity). Empty, the default: every instance. A collision block whose
+    /// sphere has rows at a few instances asks for those. Forgets the cached evaluation;
+    /// RaptorError naming the frame for a bad list.
     void set_instances(std::vector<int> instances);
     /// The instances compute() fills (empty: all of them).
     const std::vector<int>& instances() const { return instances_; }

@@ -151,10 +151,27 @@ bool Optimizer::get_bounds_info(Index n, Number* x_l, Number* x_u, Index m, Numb
     return true;
 }
 
-bool Optimizer::get_starting_point(Index n, bool init_x, Number* x, bool init_z, Number*, Number*,
-                                   Index, bool init_lambda, Number*) {
+bool Optimizer::get_starting_point(Index n, bool init_x, Number* x, bool init_z, Number* z_L_out,
+                                   Number* z_U_out, Index m, bool init_lambda, Number* lambda_out) {
     start_ = std::chrono::steady_clock::now();
-    if (!init_x || init_z || init_lambda) {
+    if (!init_x) {
+        return false;
+    }
+    // A warm start (Ipopt's warm_start_init_point): the multipliers given, zeros where none are.
+    auto fill = [](const char* what, const VecX& given, Index size, Number* out) {
+        if (given.size() != 0 && given.size() != size) {
+            std::cerr << "Optimizer: " << what << " has size " << given.size() << ", expected "
+                      << size << "\n";
+            return false;
+        }
+        Eigen::Map<VecX>(out, size) = given.size() == 0 ? VecX::Zero(size) : given;
+        return true;
+    };
+    if (init_z && (!fill("initial_z_L", initial_z_L, n, z_L_out) ||
+                   !fill("initial_z_U", initial_z_U, n, z_U_out))) {
+        return false;
+    }
+    if (init_lambda && !fill("initial_lambda", initial_lambda, m, lambda_out)) {
         return false;
     }
     if (initial_guess.size() == 0) {
@@ -365,12 +382,16 @@ bool Optimizer::intermediate_callback(Ipopt::AlgorithmMode, Index, Number, Numbe
 }
 
 void Optimizer::finalize_solution(Ipopt::SolverReturn status_in, Index n, const Number* x,
-                                  const Number*, const Number*, Index, const Number*, const Number*,
-                                  Number obj, const Ipopt::IpoptData* ip_data,
+                                  const Number* z_L_in, const Number* z_U_in, Index m,
+                                  const Number*, const Number* lambda_in, Number obj,
+                                  const Ipopt::IpoptData* ip_data,
                                   Ipopt::IpoptCalculatedQuantities*) {
     solve_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
     status = status_in;
     solution = Eigen::Map<const VecX>(x, n);
+    z_L = z_L_in != nullptr ? VecX(Eigen::Map<const VecX>(z_L_in, n)) : VecX();
+    z_U = z_U_in != nullptr ? VecX(Eigen::Map<const VecX>(z_U_in, n)) : VecX();
+    lambda = lambda_in != nullptr ? VecX(Eigen::Map<const VecX>(lambda_in, m)) : VecX();
     obj_value = obj;
     iterations = ip_data != nullptr ? static_cast<int>(ip_data->iter_count()) : 0;
     max_violation = 0.0;

@@ -180,9 +180,16 @@ class Optimizer : public Ipopt::TNLP {
     std::vector<WeightedCost> costs;
     VecX initial_guess;     // default: zeros
     VecX z_lower, z_upper;  // default: unbounded
+    /// A warm start's multipliers, read only when Ipopt asks for them (its option
+    /// warm_start_init_point yes): the constraints' (dim num_constraints(), in row order) and the
+    /// bounds' (dim n each); empty: zeros. A previous solve's lambda, z_L and z_U fit here.
+    VecX initial_lambda, initial_z_L, initial_z_U;
 
     // After a solve.
     VecX solution;
+    /// Ipopt's final multipliers: lambda by constraint row (dim num_constraints()), z_L and z_U
+    /// by variable (dim n; zero for unbounded sides).
+    VecX lambda, z_L, z_U;
     double obj_value = 0.0;
     Ipopt::SolverReturn status = Ipopt::UNASSIGNED;
     int iterations = 0;

@@ -253,6 +253,61 @@ class NearPairs {
     std::vector<int> self_index_;          // a * spheres_ + b -> pair
 };
 
+/// A solve's multipliers by what their rows measure, to warm-start the next round of the same
+/// stage: its grid may have grown, its rows changed (a row new to it starts at zero).
+struct WarmStart {
+    std::map<std::tuple<double, int, int, int>, double> collision;  // (s, sphere, obstacle, other)
+    VecX other;                                                     // the later blocks' rows
+    VecX z_L, z_U;
+    bool empty() const { return z_L.size() == 0; }
+};
+
+/// The key of a collision row: its instance's fraction of the span (a regrid keeps it), its pair.
+std::tuple<double, int, int, int> row_key(const CollisionAvoidance& block, int k) {
+    const CollisionAvoidance::Row& row = block.rows[k];
+    const Trajectories& traj = *block.traj;
+    const double span = traj.tspan(traj.N - 1) - traj.tspan(0);
+    const double s =
+        traj.N > 1 && span > 0.0 ? (traj.tspan(row.instance) - traj.tspan(0)) / span : 0.0;
+    return {s, row.a, row.obstacle, row.b};
+}
+
+WarmStart warm_start_of(const Optimizer& problem, const CollisionAvoidance* collision) {
+    WarmStart warm;
+    if (problem.lambda.size() != problem.num_constraints() || problem.z_L.size() == 0) {
+        return warm;
+    }
+    const int rows = collision != nullptr ? collision->m : 0;
+    for (int k = 0; k < rows; k++) {
+        warm.collision[row_key(*collision, k)] = problem.lambda(k);
+    }
+    warm.other = problem.lambda.tail(problem.lambda.size() - rows);
+    warm.z_L = problem.z_L;
+    warm.z_U = problem.z_U;
+    return warm;
+}
+
+/// Fills the problem's initial multipliers from warm (true when they fit it).
+bool apply_warm_start(const WarmStart& warm, Optimizer& problem,
+                      const CollisionAvoidance* collision) {
+    const int m = problem.num_constraints(), rows = collision != nullptr ? collision->m : 0;
+    if (warm.empty() || warm.other.size() != m - rows ||
+        warm.z_L.size() != problem.initial_guess.size()) {
+        return false;
+    }
+    problem.initial_lambda = VecX::Zero(m);
+    for (int k = 0; k < rows; k++) {
+        const auto found = warm.collision.find(row_key(*collision, k));
+        if (found != warm.collision.end()) {
+            problem.initial_lambda(k) = found->second;
+        }
+    }
+    problem.initial_lambda.tail(m - rows) = warm.other;
+    problem.initial_z_L = warm.z_L;
+    problem.initial_z_U = warm.z_U;
+    return true;
+}
+
 /// What one seed's optimization produced.
 struct Outcome {
     bool passed = false;
@@ -761,14 +816,16 @@ MotionPlan MotionPlanner::plan(const Obstacles& obstacles, const AllowedCollisio
                            const std::vector<CollisionSphere>& row_spheres,
                            const CollisionSettings& rows, const NearPairs& near,
                            const std::function<void(Optimizer&)>& add_blocks, const VecX& lower,
-                           const VecX& upper, const VecX& guess, Outcome& out, int max_iterations) {
+                           const VecX& upper, const VecX& guess, Outcome& out, int max_iterations,
+                           WarmStart* warm) {
         CollisionSettings optimized = rows;
         optimized.keep_row = near.keep_row();
         Ipopt::SmartPtr<Optimizer> problem = new Optimizer();
         problem->traj = traj;
         auto collision =
             std::make_shared<CollisionAvoidance>(model, traj, row_spheres, obstacles, optimized);
-        if (collision->m > 0) {
+        const CollisionAvoidance* with_rows = collision->m > 0 ? collision.get() : nullptr;
+        if (with_rows != nullptr) {
             problem->add_constraint(collision);
         }
         add_blocks(*problem);
@@ -781,7 +838,20 @@ MotionPlan MotionPlanner::plan(const Obstacles& obstacles, const AllowedCollisio
         solver.max_cpu_time = std::max(
             0.01, std::min(solver.max_cpu_time,
                            std::chrono::duration<double>(out.deadline - Clock::now()).count()));
+        // A warm start keeps the iterate where the last round left it (pushed 1e-6 inside its
+        // bounds), with that round's multipliers.
+        if (warm != nullptr && apply_warm_start(*warm, *problem, with_rows)) {
+            solver.string_options["warm_start_init_point"] = "yes";
+            for (const char* option :
+                 {"warm_start_bound_push", "warm_start_bound_frac", "warm_start_slack_bound_push",
+                  "warm_start_slack_bound_frac", "warm_start_mult_bound_push"}) {
+                solver.numeric_options[option] = 1e-6;
+            }
+        }
         problem->solve(solver, no_repair);
+        if (warm != nullptr) {
+            *warm = warm_start_of(*problem, with_rows);
+        }
         out.optimization_time += problem->solve_time;
         return problem;
     };
@@ -916,7 +986,9 @@ MotionPlan MotionPlanner::plan(const Obstacles& obstacles, const AllowedCollisio
             // It starts from (z, T), which is feasible after the path optimization (a sampled
             // seed timed first need not be), and replaces z only when it passes the check of
             // every pair at the check samples; a failing check is repaired (repair_rows) for the
-            // next of duration_rounds.
+            // next of duration_rounds, which starts from (z, T) again: from the failing solution
+            // (a faster path through obstacles) the solve mostly ran out of iterations before it
+            // was feasible again, and the seed fell back to the slower path.
             VecX time_grid = grid;
             NearPairs time_near = near.with_window(settings.duration_activation_window);
             std::vector<CollisionSphere> time_spheres = row_spheres;
@@ -944,7 +1016,7 @@ MotionPlan MotionPlanner::plan(const Obstacles& obstacles, const AllowedCollisio
                         o.add_cost(std::make_shared<MinimizeDuration>(timed),
                                    settings.duration_cost_weight);
                     },
-                    lower, upper, guess, out, settings.duration_max_iterations);
+                    lower, upper, guess, out, settings.duration_max_iterations, nullptr);
                 if (settings.verbose) {
                     std::cerr << "[" << fixed(seconds_since(started), 3) << " s] seed " << k
                               << " duration round " << round << ": rows "
@@ -981,7 +1053,6 @@ MotionPlan MotionPlanner::plan(const Obstacles& obstacles, const AllowedCollisio
                 if (!repair_rows(check, time_grid, time_near, time_spheres)) {
                     break;
                 }
-                guess = problem->solution;
             }
             return false;
         };
@@ -990,6 +1061,7 @@ MotionPlan MotionPlanner::plan(const Obstacles& obstacles, const AllowedCollisio
         const bool timed_first = k > 0 && settings.minimize_duration &&
                                  settings.time_sampled_paths_first && minimize_time();
         if (!timed_first) {
+            WarmStart path_warm;
             for (int round = 0;; round++) {
                 if (stop.load() || Clock::now() > out.deadline) {
                     return out_of_time();
@@ -1002,7 +1074,8 @@ MotionPlan MotionPlanner::plan(const Obstacles& obstacles, const AllowedCollisio
                         o.add_cost(std::make_shared<MinimizePathLength>(path_curve), 1.0);
                         o.add_cost(std::make_shared<MinimizeJerk>(path_curve), 1e-7);
                     },
-                    z_lower, z_upper, z, out, settings.solver.max_iter);
+                    z_lower, z_upper, z, out, settings.solver.max_iter,
+                    settings.warm_start_repairs ? &path_warm : nullptr);
                 if (settings.verbose) {
                     std::cerr << "[" << fixed(seconds_since(started), 3) << " s] seed " << k
                               << " round " << round << ": rows " << problem->num_constraints()

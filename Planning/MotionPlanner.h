@@ -118,6 +118,12 @@ struct MotionPlannerSettings {
     /// 1.23-1.26 s, 3.29-3.51 s and 1.71-1.73 s in two runs without, but 417 solved against 419.
     bool time_sampled_paths_first = false;
     int duration_rounds = 3;
+    /// A repair round of the path stage starts where the last round ended, with its multipliers
+    /// (Ipopt's warm start: a kept row's multiplier found by its pair and place, zero for a new
+    /// row, the bounds'), instead of Ipopt's cold start that pushes the iterate 0.1 into its
+    /// bounds. MotionBenchMaker, first 8 problems per family, 2 threads: mean motion 1.87 s ->
+    /// 1.75 s (16 problems faster, 7 slower) at the same solve time.
+    bool warm_start_repairs = true;
     double torque_fraction = 0.98;
     /// Samples of the final check (uniform over [0, T], both ends included).
     int check_samples = 1000;

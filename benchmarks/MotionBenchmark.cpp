@@ -8,7 +8,7 @@
 //       [--duration-cost-weight W] [--duration-max-iterations N] [--time-sampled-paths-first]
 //       [--coarse-check-samples N] [--instances N]
 //       [--control-points N] [--activation-distance M] [--activation-window S]
-//       [--duration-activation-window S]
+//       [--duration-activation-window S] [--cold-repairs]
 //       [--quiet] [--verbose]
 //
 // DIR holds sceneNNNN.yaml / requestNNNN.yaml pairs or folders of them (one per family). For
@@ -336,6 +336,8 @@ int main(int argc, char** argv) {
             settings.activation_window = std::atof(argv[++k]);
         } else if (arg == "--duration-activation-window" && has_value) {
             settings.duration_activation_window = std::atof(argv[++k]);
+        } else if (arg == "--cold-repairs") {
+            settings.warm_start_repairs = false;
         } else if (arg == "--hull-duration") {
             settings.minimize_duration = false;
         } else if (arg == "--verbose") {
@@ -356,8 +358,8 @@ int main(int argc, char** argv) {
                      "[--duration-max-iterations N] [--time-sampled-paths-first] "
                      "[--coarse-check-samples N] "
                      "[--instances N] [--control-points N] [--activation-distance M] "
-                     "[--activation-window S] [--duration-activation-window S] [--quiet] "
-                     "[--verbose]\n";
+                     "[--activation-window S] [--duration-activation-window S] "
+                     "[--cold-repairs] [--quiet] [--verbose]\n";
         return 2;
     }
     try {

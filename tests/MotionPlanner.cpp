@@ -855,24 +855,30 @@ BOOST_AUTO_TEST_CASE(the_minimum_time_stage_goes_on_to_its_minimum) {
     BOOST_TEST(first.min_clearance >= 0.0);
 }
 
-BOOST_AUTO_TEST_CASE(rows_at_every_instance_still_plan) {
+BOOST_AUTO_TEST_CASE(rows_at_every_instance_and_cold_repairs_still_plan) {
     // activation_window = infinity: a pair that came near gets rows at every instance (the rule
-    // before windows); the plan is held to the same limits and clearance as with the window.
+    // before windows); warm_start_repairs = false: every repair round starts cold. The plan is
+    // held to the same limits and clearance as with the defaults.
     const PlanningScene scene = read_planning_scene(kProblems + "/box_panda/scene0002.yaml");
     const MotionPlanner probe = benchmark_planner();
     const PlanningQuery query =
         resolve_request(read_motion_plan_request(kProblems + "/box_panda/request0002.yaml"),
                         *probe.model, scene.robot_state, false);
-    for (double window :
-         {MotionPlannerSettings().activation_window, std::numeric_limits<double>::infinity()}) {
+    const double inf = std::numeric_limits<double>::infinity();
+    for (const auto& [window, warm] :
+         {std::make_pair(MotionPlannerSettings().activation_window, true),
+          std::make_pair(inf, true),
+          std::make_pair(MotionPlannerSettings().activation_window, false)}) {
         MotionPlannerSettings settings;
         settings.threads = 2;
         settings.time_limit = 120.0;
-        settings.seed_time_limit = std::numeric_limits<double>::infinity();
+        settings.seed_time_limit = inf;
         settings.activation_window = window;
+        settings.warm_start_repairs = warm;
         const MotionPlan plan = benchmark_planner(settings).plan(scene.obstacles, scene.allowed,
                                                                  query.q_start, query.q_goal);
-        BOOST_TEST_REQUIRE(plan.success, "window " << window << ": " << plan.failure);
+        BOOST_TEST_REQUIRE(plan.success,
+                           "window " << window << ", warm " << warm << ": " << plan.failure);
         BOOST_TEST(plan.velocity_ratio <= 1.0 + 1e-9);
         BOOST_TEST(plan.acceleration_ratio <= 1.0 + 1e-9);
         BOOST_TEST(plan.torque_ratio <= settings.torque_fraction + 1e-9);

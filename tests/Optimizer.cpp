@@ -213,6 +213,59 @@ BOOST_AUTO_TEST_CASE(infeasible_task_ends_with_a_clear_status) {
     BOOST_TEST(table.str().find(nlp->max_violation_where) != std::string::npos, table.str());
 }
 
+BOOST_AUTO_TEST_CASE(a_warm_start_resumes_from_the_last_multipliers) {
+    // Solved once, then again from its own solution and multipliers (Ipopt's warm start): the
+    // second solve starts at the optimum and needs only a few iterations; a cold start from the
+    // same point re-centres and takes more.
+    const auto model = test::kinova();
+    Ipopt::SmartPtr<Kinova::TrajectoryOptimizer> nlp = new Kinova::TrajectoryOptimizer();
+    nlp->set_parameters(model, small_task(true));
+    SolverSettings settings;
+    settings.quiet = true;
+    settings.tol = 1e-8;
+    RepairSettings no_repair;
+    no_repair.enabled = false;
+    no_repair.warn_unverified = false;
+    BOOST_REQUIRE(nlp->solve(settings, no_repair) == Ipopt::Solve_Succeeded);
+    const int first = nlp->iterations;
+    const VecX solution = nlp->solution;
+    BOOST_TEST(nlp->lambda.size() == nlp->num_constraints());
+    BOOST_TEST(nlp->z_L.size() == solution.size());
+    BOOST_TEST(nlp->z_U.size() == solution.size());
+    BOOST_TEST(nlp->lambda.cwiseAbs().maxCoeff() > 0.0);  // some row is active
+
+    nlp->initial_guess = solution;
+    BOOST_REQUIRE(nlp->solve(settings, no_repair) == Ipopt::Solve_Succeeded);
+    const int cold = nlp->iterations;
+
+    SolverSettings warm = settings;
+    warm.string_options["warm_start_init_point"] = "yes";
+    for (const char* option :
+         {"warm_start_bound_push", "warm_start_bound_frac", "warm_start_slack_bound_push",
+          "warm_start_slack_bound_frac", "warm_start_mult_bound_push"}) {
+        warm.numeric_options[option] = 1e-9;
+    }
+    warm.numeric_options["mu_init"] = 1e-9;
+    nlp->initial_guess = solution;
+    nlp->initial_lambda = nlp->lambda;
+    nlp->initial_z_L = nlp->z_L;
+    nlp->initial_z_U = nlp->z_U;
+    BOOST_REQUIRE(nlp->solve(warm, no_repair) == Ipopt::Solve_Succeeded);
+    BOOST_TEST_MESSAGE("iterations: first " << first << ", cold from the solution " << cold
+                                            << ", warm " << nlp->iterations);
+    BOOST_TEST(nlp->iterations < cold);
+    BOOST_TEST((nlp->solution - solution).cwiseAbs().maxCoeff() < 1e-4);
+
+    // Multipliers of the wrong size: the solve does not start, and the message says which.
+    nlp->initial_lambda = VecX::Zero(nlp->num_constraints() + 1);
+    std::stringstream err;
+    std::streambuf* old = std::cerr.rdbuf(err.rdbuf());
+    const Ipopt::ApplicationReturnStatus status = nlp->solve(warm, no_repair);
+    std::cerr.rdbuf(old);
+    BOOST_TEST(status != Ipopt::Solve_Succeeded);
+    BOOST_TEST(err.str().find("initial_lambda has size") != std::string::npos, err.str());
+}
+
 BOOST_AUTO_TEST_CASE(limited_memory_hessian_still_works) {
     // With hessian_approximation = limited-memory Ipopt never calls eval_h; the same problem
     // still solves.

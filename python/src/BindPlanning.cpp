@@ -105,6 +105,7 @@ void bind_planning(py::module_& m) {
         .def_readwrite("activation_window", &MotionPlannerSettings::activation_window)
         .def_readwrite("duration_activation_window",
                        &MotionPlannerSettings::duration_activation_window)
+        .def_readwrite("warm_start_repairs", &MotionPlannerSettings::warm_start_repairs)
         .def_readwrite("self_collision", &MotionPlannerSettings::self_collision)
         .def_readwrite("max_seeds", &MotionPlannerSettings::max_seeds)
         .def_readwrite("threads", &MotionPlannerSettings::threads)

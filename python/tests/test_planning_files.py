@@ -147,6 +147,12 @@ def test_motion_planner_on_dicts_and_failures(motion_planner):
                                       duration_activation_window=0.5).planner
     assert wide.settings.activation_window == float("inf")
     assert wide.settings.duration_activation_window == 0.5
+    # Repair rounds warm-started from the last round's multipliers, unless turned off.
+    assert settings.warm_start_repairs
+    cold = raptor.make_motion_planner(os.path.join(MBM, "panda_spherized.urdf"),
+                                      os.path.join(MBM, "panda.srdf"),
+                                      warm_start_repairs=False).planner
+    assert not cold.settings.warm_start_repairs
 
 
 def test_motion_planner_reaches_a_pose_goal_from_a_dict(motion_planner):
