@@ -176,6 +176,7 @@ CollisionAvoidance::CollisionAvoidance(std::shared_ptr<const Model> model_in,
         centers.push_back(std::make_shared<ForwardKinematics>(
             model, traj, spheres[s].frame,
             Transform(Eigen::Matrix3d::Identity(), spheres[s].center), true));
+        centers.back()->z_jacobians = false;  // rows are chained one by one (evaluate)
     }
     // A row at instance i depends on its spheres' chain joints' entries at that instance.
     std::vector<std::vector<int>> joint_columns(traj->Nact), columns(spheres.size());
@@ -235,6 +236,7 @@ CollisionAvoidance::CollisionAvoidance(std::shared_ptr<const Model> model_in,
             centers[s]->set_instances(std::move(row_instances[s]));
         }
     }
+    gq_ = VecX::Zero(model->nv());
     D_ = MatX::Zero(3, varLength);
     WD_ = MatX::Zero(3, varLength);
     // Rows are ordered by instance: the first row of each, and one past the last.
@@ -294,11 +296,14 @@ void CollisionAvoidance::evaluate(const VecX& z, bool compute_derivatives, bool 
         if (!compute_derivatives) {
             continue;
         }
+        // In joint space, then one row of the chain rule (pg_pz is zeroed): nv products and
+        // the row's pattern entries, instead of a 3 x varLength Jacobian per sphere centre.
         const ForwardKinematics& A = *centers[row.a];
-        pg_pz.row(k).noalias() = n.transpose() * A.pp_pz(i);
+        gq_.noalias() = A.pp_pq(i).transpose() * n;
         if (row.obstacle < 0) {
-            pg_pz.row(k).noalias() -= n.transpose() * centers[row.b]->pp_pz(i);
+            gq_.noalias() -= centers[row.b]->pp_pq(i).transpose() * n;
         }
+        traj->chain_rule_add_row(i, gq_, pg_pz, k);
         if (!compute_hessian) {
             continue;
         }

@@ -129,7 +129,9 @@ class CollisionAvoidance : public Constraints {
     std::vector<Row> rows;
     /// Sphere centres along the trajectory, one ForwardKinematics per sphere, computed at the
     /// instances where the sphere has rows (ForwardKinematics::instances(); a sphere without
-    /// rows is not computed): the values at other instances are not this block's.
+    /// rows is not computed): the values at other instances are not this block's. Their
+    /// z-Jacobians pp_pz are not formed (z_jacobians = false; the rows chain pp_pq themselves)
+    /// except when the block is evaluated with Hessians.
     std::vector<std::shared_ptr<ForwardKinematics>> centers;
 
   protected:
@@ -161,6 +163,7 @@ class CollisionAvoidance : public Constraints {
     std::vector<int> spheres_with_rows_;
     std::vector<int> instance_rows_;  // first row of each instance; N + 1 entries
     MatX D_, WD_;                     // 3 x L scratch
+    VecX gq_;                         // nv: a row's gradient in q
     std::unique_ptr<ParallelFor> pool_;
     std::vector<Workspace> workspaces_;  // one per thread
     std::vector<MatX> contributions_;    // N matrices L x L, allocated on the first call

@@ -45,9 +45,12 @@ void ForwardKinematics::compute(const VecX& z, bool compute_derivatives, bool co
     const int level = EvaluationCache::order(compute_derivatives, compute_hessian);
     // Linear trajectories have zero Hessians: never ask for (or store) them.
     traj->compute(z, compute_derivatives, compute_hessian && !traj->position_hessian_is_zero());
-    if (cache_.up_to_date(z, level)) {
+    // A cached evaluation without the z-Jacobians does not serve a call that wants them.
+    const bool wants_chained = z_jacobians && compute_derivatives;
+    if (cache_.up_to_date(z, level) && (cached_chained_ || !wants_chained)) {
         return;
     }
+    cache_.invalidate();  // until this evaluation is stored
     const int N = traj->N, L = traj->varLength, n = model->nv();
     if (compute_hessian && pp_pz_pz.size() == 0) {
         pp_pz_pz.resize(3, N);
@@ -76,6 +79,9 @@ void ForwardKinematics::compute(const VecX& z, bool compute_derivatives, bool co
             body_pp_pq_(i) = frame.body_jacobian_position();
             body_pw_pq_(i) = frame.body_jacobian_rotation();
         }
+        if (!z_jacobians && !compute_hessian) {
+            continue;
+        }
         traj->chain_rule(i, frame.jacobian_position, nullptr, nullptr, pp_pz(i));
         if (position_only) {
             if (compute_hessian) {
@@ -97,6 +103,7 @@ void ForwardKinematics::compute(const VecX& z, bool compute_derivatives, bool co
         chain_hessians(i, 12);
     }
     cache_.store(z, level);
+    cached_chained_ = z_jacobians || compute_hessian;
 }
 
 void ForwardKinematics::set_instances(std::vector<int> instances) {
@@ -110,7 +117,7 @@ void ForwardKinematics::set_instances(std::vector<int> instances) {
         }
     }
     instances_ = std::move(instances);
-    cache_ = EvaluationCache();
+    cache_.invalidate();
 }
 
 void ForwardKinematics::chain_hessians(int i, int count) {

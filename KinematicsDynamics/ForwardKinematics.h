@@ -53,6 +53,10 @@ class ForwardKinematics {
     /// Only the position and its derivatives (pw_pz, pR_pz, pR_pz_pz stay zero): for points
     /// such as collision-sphere centres, a quarter of the Hessian work.
     bool position_only = false;
+    /// compute() with derivatives chains the joint-space Jacobians to z (pp_pz, pw_pz, pR_pz).
+    /// False: only pp_pq, pw_pq (and the body-level ones) are filled, for a block that chains
+    /// its own rows (Trajectories::chain_rule_add_row); Hessians are chained either way.
+    bool z_jacobians = true;
 
     Eigen::Array<Eigen::Vector3d, 1, Eigen::Dynamic> position;
     Eigen::Array<Eigen::Matrix3d, 1, Eigen::Dynamic> rotation;
@@ -75,7 +79,8 @@ class ForwardKinematics {
     void chain_hessians(int i, int count);
 
     EvaluationCache cache_;
-    std::vector<int> instances_;                                     // empty: all
+    std::vector<int> instances_;  // empty: all
+    bool cached_chained_ = true;  // the cached evaluation chained its Jacobians to z
     Eigen::Array<MatX, 1, Eigen::Dynamic> body_pp_pq_, body_pw_pq_;  // with mimic joints only
     MatX jacobian_entries_;                                          // 9 x nv
     MatX scratch_;  // for the block-structured chain rule

@@ -186,7 +186,23 @@ bool Optimizer::get_starting_point(Index n, bool init_x, Number* x, bool init_z,
     return true;
 }
 
+namespace {
+
+/// Every entry finite: 0 x is 0 for a finite x and NaN for NaN and infinities, so the sum of
+/// 0 x is 0 exactly when all are finite. Eigen vectorizes the sum (its allFinite took about 16
+/// instructions an entry on a collision block's Jacobian).
+bool all_finite(const double* x, Eigen::Index size) {
+    return (Eigen::Map<const Eigen::ArrayXd>(x, size) * 0.0).sum() == 0.0;
+}
+
+}  // namespace
+
 bool Optimizer::check_finite_block(const Constraints& block, bool derivatives) const {
+    // The whole arrays first (contiguous); the row is looked for only when one is not finite.
+    if (all_finite(block.g.data(), block.g.size()) &&
+        (!derivatives || all_finite(block.pg_pz.data(), block.pg_pz.size()))) {
+        return true;
+    }
     for (int k = 0; k < block.m; k++) {
         if (!std::isfinite(block.g(k)) || (derivatives && !block.pg_pz.row(k).allFinite())) {
             std::cerr << "Optimizer: block " << block.name << " row " << k << " ("

@@ -237,15 +237,44 @@ void Trajectories::chain_rule(int i, const MatX& dy_dq, const MatX* dy_dv, const
     }
     out.setZero();
     const MatX &Jq = pq_pz(i), &Jv = pq_d_pz(i), &Ja = pq_dd_pz(i);
+    // Raw columns: a few rows (3 for a position) where Eigen's dynamic-size expressions cost
+    // more than the arithmetic. The same operations in the same order as out.col(c) += ....
+    const Eigen::Index rows = out.rows();
+    double* o = out.data();
+    auto add = [rows](double* column, double w, const double* y) {
+        for (Eigen::Index r = 0; r < rows; r++) {
+            column[r] += w * y[r];
+        }
+    };
     for (int m = 0; m < Nact; m++) {
+        const double* yq = dy_dq.data() + m * dy_dq.rows();
+        const double* yv = dy_dv != nullptr ? dy_dv->data() + m * dy_dv->rows() : nullptr;
+        const double* ya = dy_da != nullptr ? dy_da->data() + m * dy_da->rows() : nullptr;
         for (const int c : instance_dependencies_[static_cast<size_t>(i) * Nact + m]) {
-            out.col(c) += Jq(m, c) * dy_dq.col(m);
-            if (dy_dv != nullptr) {
-                out.col(c) += Jv(m, c) * dy_dv->col(m);
+            double* column = o + c * rows;
+            add(column, Jq(m, c), yq);
+            if (yv != nullptr) {
+                add(column, Jv(m, c), yv);
             }
-            if (dy_da != nullptr) {
-                out.col(c) += Ja(m, c) * dy_da->col(m);
+            if (ya != nullptr) {
+                add(column, Ja(m, c), ya);
             }
+        }
+    }
+}
+
+void Trajectories::chain_rule_add_row(int i, const VecX& dy_dq, MatX& out, int row) const {
+    if (instance_dependencies_.empty()) {
+        throw RaptorError(name() + "::chain_rule_add_row: call compute() with derivatives first");
+    }
+    const MatX& Jq = pq_pz(i);
+    for (int m = 0; m < Nact; m++) {
+        const double w = dy_dq(m);
+        if (w == 0.0) {
+            continue;
+        }
+        for (const int c : instance_dependencies_[static_cast<size_t>(i) * Nact + m]) {
+            out(row, c) += w * Jq(m, c);
         }
     }
 }

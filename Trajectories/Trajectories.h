@@ -102,6 +102,10 @@ class Trajectories {
     /// out must have the right size; compute() with derivatives must have run.
     void chain_rule(int i, const MatX& dy_dq, const MatX* dy_dv, const MatX* dy_da,
                     MatX& out) const;
+    /// One row of chain_rule in q alone, added into row `row` of out (varLength columns):
+    /// out(row, :) += dy_dq^T pq_pz(i) for dy_dq of dim Nact, touching only instance i's
+    /// dependencies (a block with one scalar row per instance: no rows x varLength product).
+    void chain_rule_add_row(int i, const VecX& dy_dq, MatX& out, int row) const;
     /// out = P^T Hx P (varLength x varLength) for a symmetric Hx (a Hessian: only the
     /// blocks of joint pairs m1 <= m2 are read) in x = q (Nact x Nact) or
     /// x = (q, q_d, q_dd) (3 Nact x 3 Nact), P the matching stack of instance i's Jacobians,

@@ -22,6 +22,8 @@ class EvaluationCache {
         level_ = 0;
         return false;
     }
+    /// Nothing is up to date until the next store() (the storage of z is kept).
+    void invalidate() { level_ = 0; }
     void store(const Eigen::VectorXd& z, int order) {
         z_ = z;
         level_ = order;

@@ -112,6 +112,16 @@ void check_trajectory(Trajectories& traj, const Eigen::VectorXd& z, double tol) 
         BOOST_CHECK_SMALL((out - dense).cwiseAbs().maxCoeff(), 1e-12 * (1 + dense.norm()));
         BOOST_CHECK_SMALL((out_q - dq * traj.pq_pz(i)).cwiseAbs().maxCoeff(),
                           1e-12 * (1 + dense.norm()));
+        // One row added into a matrix that already holds values: only that row changes, by the
+        // row's product.
+        Eigen::MatrixXd rows = random_matrix(3, n);
+        const Eigen::MatrixXd before = rows;
+        const Eigen::VectorXd g = dq.row(1).transpose();
+        traj.chain_rule_add_row(i, g, rows, 2);
+        BOOST_CHECK_EQUAL((rows.topRows(2) - before.topRows(2)).cwiseAbs().maxCoeff(), 0.0);
+        BOOST_CHECK_SMALL(
+            (rows.row(2) - before.row(2) - g.transpose() * traj.pq_pz(i)).cwiseAbs().maxCoeff(),
+            1e-12 * (1 + dense.norm()));
         Eigen::MatrixXd P(3 * Nact, n);
         P << traj.pq_pz(i), traj.pq_d_pz(i), traj.pq_dd_pz(i);
         const Eigen::MatrixXd Ax = random_matrix(3 * Nact, 3 * Nact),
