@@ -129,4 +129,30 @@ BOOST_AUTO_TEST_CASE(set_instances_fills_those_instances_only) {
     }
 }
 
+BOOST_AUTO_TEST_CASE(without_z_jacobians_only_joint_space_ones_are_filled) {
+    auto traj = std::make_shared<Polynomial>(1.0, 4, 7, Uniform, 3);
+    std::mt19937 rng(6);
+    const VecX z = test::random_state(traj->varLength, rng, 1.0);
+    ForwardKinematics all(test::kinova(), traj, "end_effector_link");
+    ForwardKinematics joint_space(test::kinova(), traj, "end_effector_link");
+    joint_space.z_jacobians = false;
+    all.compute(z, true, false);
+    joint_space.compute(z, true, false);
+    for (int i = 0; i < traj->N; i++) {
+        BOOST_TEST((joint_space.pp_pq(i) - all.pp_pq(i)).norm() == 0.0);
+        BOOST_TEST(joint_space.pp_pz(i).norm() == 0.0);  // not chained
+    }
+    // Asked for again with z-Jacobians at the same z: the cached evaluation does not serve.
+    joint_space.z_jacobians = true;
+    joint_space.compute(z, true, false);
+    BOOST_TEST((joint_space.pp_pz(2) - all.pp_pz(2)).norm() == 0.0);
+    // With Hessians they are chained either way.
+    ForwardKinematics hessians(test::kinova(), traj, "end_effector_link");
+    hessians.z_jacobians = false;
+    all.compute(z, true, true);
+    hessians.compute(z, true, true);
+    BOOST_TEST((hessians.pp_pz(1) - all.pp_pz(1)).norm() == 0.0);
+    BOOST_TEST((hessians.pp_pz_pz(0, 1) - all.pp_pz_pz(0, 1)).norm() == 0.0);
+}
+
 BOOST_AUTO_TEST_SUITE_END()
