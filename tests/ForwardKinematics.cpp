@@ -92,10 +92,19 @@ BOOST_AUTO_TEST_CASE(bad_input_raises) {
     BOOST_CHECK_THROW(fk.compute(VecX::Zero(3)), RaptorError);
 }
 
+namespace {
+
+/// A Kinova trajectory with N instances and a random point of it.
+std::pair<std::shared_ptr<Polynomial>, VecX> kinova_trajectory(int N, unsigned seed) {
+    auto traj = std::make_shared<Polynomial>(1.0, N, 7, Uniform, 3);
+    std::mt19937 rng(seed);
+    return {traj, test::random_state(traj->varLength, rng, 1.0)};
+}
+
+}  // namespace
+
 BOOST_AUTO_TEST_CASE(set_instances_fills_those_instances_only) {
-    auto traj = std::make_shared<Polynomial>(1.0, 5, 7, Uniform, 3);
-    std::mt19937 rng(4);
-    const VecX z = test::random_state(traj->varLength, rng, 1.0);
+    const auto [traj, z] = kinova_trajectory(5, 4);
     ForwardKinematics all(test::kinova(), traj, "end_effector_link");
     ForwardKinematics some(test::kinova(), traj, "end_effector_link");
     some.set_instances({1, 3});
@@ -130,9 +139,7 @@ BOOST_AUTO_TEST_CASE(set_instances_fills_those_instances_only) {
 }
 
 BOOST_AUTO_TEST_CASE(without_z_jacobians_only_joint_space_ones_are_filled) {
-    auto traj = std::make_shared<Polynomial>(1.0, 4, 7, Uniform, 3);
-    std::mt19937 rng(6);
-    const VecX z = test::random_state(traj->varLength, rng, 1.0);
+    const auto [traj, z] = kinova_trajectory(4, 6);
     ForwardKinematics all(test::kinova(), traj, "end_effector_link");
     ForwardKinematics joint_space(test::kinova(), traj, "end_effector_link");
     joint_space.z_jacobians = false;
