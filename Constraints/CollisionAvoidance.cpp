@@ -442,6 +442,10 @@ void CollisionAvoidance::fill_bounds() {
     g_ub.setConstant(std::numeric_limits<double>::infinity());
 }
 
+double CollisionAvoidance::row_fraction(int k) const {
+    return span_fraction(*traj, rows[k].instance);
+}
+
 std::string CollisionAvoidance::row_description(int k) const {
     const Row& row = rows[k];
     std::string what = "sphere " + spheres[row.a].name + " vs ";

@@ -78,6 +78,9 @@ class CollisionAvoidance : public Constraints {
 
     std::string row_description(int k) const override;
     int row_instance(int k) const override { return rows[k].instance; }
+    /// Row k's instance as a fraction of the time span: the s CollisionSettings::keep_row was
+    /// asked with (unchanged by a regrid or a time scaling, so it names the row's place).
+    double row_fraction(int k) const;
     double fine_grid_allowance(int) const override { return safety_margin; }
 
     /// The (sphere, obstacle) pairs that get rows: a pair whose obstacle lies farther from the

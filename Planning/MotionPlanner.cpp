@@ -262,14 +262,10 @@ struct WarmStart {
     bool empty() const { return z_L.size() == 0; }
 };
 
-/// The key of a collision row: its instance's fraction of the span (a regrid keeps it), its pair.
+/// The key of a collision row: its place along the motion (a regrid keeps it) and its pair.
 std::tuple<double, int, int, int> row_key(const CollisionAvoidance& block, int k) {
     const CollisionAvoidance::Row& row = block.rows[k];
-    const Trajectories& traj = *block.traj;
-    const double span = traj.tspan(traj.N - 1) - traj.tspan(0);
-    const double s =
-        traj.N > 1 && span > 0.0 ? (traj.tspan(row.instance) - traj.tspan(0)) / span : 0.0;
-    return {s, row.a, row.obstacle, row.b};
+    return {block.row_fraction(k), row.a, row.obstacle, row.b};
 }
 
 WarmStart warm_start_of(const Optimizer& problem, const CollisionAvoidance* collision) {

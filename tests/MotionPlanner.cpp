@@ -579,15 +579,24 @@ std::vector<VecX> around_the_middle(const Model& model, int count, double spread
     return qs;
 }
 
+/// The spherized Panda before the shelf, checked with self pairs.
+struct ShelfScene {
+    std::shared_ptr<const Model> model = spherized_panda();
+    std::vector<CollisionSphere> spheres = panda_spheres(*model);
+    BoxObstacle box = shelf();
+    CollisionSettings settings = [] {
+        CollisionSettings with_self;
+        with_self.self_collision = true;
+        return with_self;
+    }();
+    SphereCollisionChecker checker{model, spheres, Obstacles({box}), settings};
+};
+
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(far_pairs_leave_out_exactly_the_pairs_that_stay_far) {
-    auto model = spherized_panda();
-    const std::vector<CollisionSphere> spheres = panda_spheres(*model);
-    const BoxObstacle box = shelf();
-    CollisionSettings settings;
-    settings.self_collision = true;
-    SphereCollisionChecker checker(model, spheres, Obstacles({box}), settings);
+    ShelfScene scene;
+    auto& [model, spheres, box, settings, checker] = scene;
     const std::vector<VecX> qs = around_the_middle(*model, 5, 0.3, 3);
     const double distance = 0.05;
     const AllowedCollisions far = checker.far_pairs(qs, distance);
@@ -621,12 +630,8 @@ BOOST_AUTO_TEST_CASE(far_pairs_leave_out_exactly_the_pairs_that_stay_far) {
 BOOST_AUTO_TEST_CASE(near_configurations_list_where_each_pair_comes_near) {
     // Each pair's list holds exactly the configurations at which its own clearance is within
     // the distance; far_pairs are the pairs with an empty list.
-    auto model = spherized_panda();
-    const std::vector<CollisionSphere> spheres = panda_spheres(*model);
-    const BoxObstacle box = shelf();
-    CollisionSettings settings;
-    settings.self_collision = true;
-    SphereCollisionChecker checker(model, spheres, Obstacles({box}), settings);
+    ShelfScene scene;
+    auto& [model, spheres, box, settings, checker] = scene;
     const std::vector<VecX> qs = around_the_middle(*model, 6, 0.6, 5);
     const double distance = 0.05;
     const auto near = checker.near_configurations(qs, distance);
