@@ -173,10 +173,10 @@ CollisionAvoidance::CollisionAvoidance(std::shared_ptr<const Model> model_in,
         if (spheres[s].name.empty()) {
             spheres[s].name = spheres[s].frame + "#" + std::to_string(s);
         }
+        // Without z-Jacobians: rows are chained one by one (evaluate).
         centers.push_back(std::make_shared<ForwardKinematics>(
             model, traj, spheres[s].frame,
-            Transform(Eigen::Matrix3d::Identity(), spheres[s].center), true));
-        centers.back()->z_jacobians = false;  // rows are chained one by one (evaluate)
+            Transform(Eigen::Matrix3d::Identity(), spheres[s].center), true, false));
     }
     // A row at instance i depends on its spheres' chain joints' entries at that instance.
     std::vector<std::vector<int>> joint_columns(traj->Nact), columns(spheres.size());

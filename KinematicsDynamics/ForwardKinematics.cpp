@@ -5,18 +5,16 @@ namespace RAPTOR {
 ForwardKinematics::ForwardKinematics(std::shared_ptr<const Model> model_in,
                                      std::shared_ptr<Trajectories> traj_in,
                                      const std::string& frame_name, const Transform& offset,
-                                     bool position_only_in)
+                                     bool position_only_in, bool z_jacobians_in)
     : model(std::move(model_in)),
       traj(std::move(traj_in)),
       frame(model, frame_name, offset),
-      position_only(position_only_in) {
+      position_only(position_only_in),
+      z_jacobians(z_jacobians_in) {
     check_trajectory_joints("ForwardKinematics", traj.get(), model->nv(), model->name());
-    const int N = traj->N, L = traj->varLength, n = model->nv();
+    const int N = traj->N, n = model->nv();
     position.resize(N);
     rotation.resize(N);
-    pp_pz.resize(N);
-    pw_pz.resize(N);
-    pR_pz.resize(N);
     pp_pq.resize(N);
     pw_pq.resize(N);
     for (int i = 0; i < N; i++) {
@@ -24,9 +22,9 @@ ForwardKinematics::ForwardKinematics(std::shared_ptr<const Model> model_in,
         rotation(i).setIdentity();
         pp_pq(i) = MatX::Zero(3, n);
         pw_pq(i) = MatX::Zero(3, n);
-        pp_pz(i) = MatX::Zero(3, L);
-        pw_pz(i) = MatX::Zero(3, L);
-        pR_pz(i) = MatX::Zero(9, L);
+    }
+    if (z_jacobians) {
+        allocate_z_jacobians();
     }
     if (model->has_mimic_joints()) {
         body_pp_pq_.resize(N);
@@ -38,6 +36,18 @@ ForwardKinematics::ForwardKinematics(std::shared_ptr<const Model> model_in,
     }
     jacobian_entries_ = MatX::Zero(9, n);
     scratch_ = traj->hessian_chain_rule_scratch();
+}
+
+void ForwardKinematics::allocate_z_jacobians() {
+    const int N = traj->N, L = traj->varLength;
+    pp_pz.resize(N);
+    pw_pz.resize(N);
+    pR_pz.resize(N);
+    for (int i = 0; i < N; i++) {
+        pp_pz(i) = MatX::Zero(3, L);
+        pw_pz(i) = MatX::Zero(3, L);
+        pR_pz(i) = MatX::Zero(9, L);
+    }
 }
 
 void ForwardKinematics::compute(const VecX& z, bool compute_derivatives, bool compute_hessian) {
@@ -52,6 +62,9 @@ void ForwardKinematics::compute(const VecX& z, bool compute_derivatives, bool co
     }
     cache_.invalidate();  // until this evaluation is stored
     const int N = traj->N, L = traj->varLength, n = model->nv();
+    if ((wants_chained || compute_hessian) && pp_pz.size() == 0) {
+        allocate_z_jacobians();
+    }
     if (compute_hessian && pp_pz_pz.size() == 0) {
         pp_pz_pz.resize(3, N);
         pR_pz_pz.resize(9, N);

@@ -27,13 +27,14 @@ namespace RAPTOR {
 ///                        in joint space (see add_weighted_position_hessian)
 ///   pp_pz_pz(r, i)       L x L: Hessian of position coordinate r (3 x N array)
 ///   pR_pz_pz(e, i)       L x L: Hessian of rotation entry e = r + 3 c (9 x N array)
-/// Hessian arrays are allocated on the first call that asks for them. With position_only, the
-/// rotation's derivatives are not computed.
+/// Hessian arrays are allocated on the first call that asks for them, and so are the z-Jacobian
+/// arrays (pp_pz, pw_pz, pR_pz) when the object was built without z_jacobians (until then they
+/// are empty). With position_only, the rotation's derivatives are not computed.
 class ForwardKinematics {
   public:
     ForwardKinematics(std::shared_ptr<const Model> model, std::shared_ptr<Trajectories> traj,
                       const std::string& frame_name, const Transform& offset = Transform(),
-                      bool position_only = false);
+                      bool position_only = false, bool z_jacobians = true);
     virtual ~ForwardKinematics() = default;
 
     /// Computes the trajectory, then the kinematics; same caching rules as Trajectories.
@@ -55,7 +56,9 @@ class ForwardKinematics {
     bool position_only = false;
     /// compute() with derivatives chains the joint-space Jacobians to z (pp_pz, pw_pz, pR_pz).
     /// False: only pp_pq, pw_pq (and the body-level ones) are filled, for a block that chains
-    /// its own rows (Trajectories::chain_rule_add_row); Hessians are chained either way.
+    /// its own rows (Trajectories::chain_rule_add_row); Hessians are chained either way. Built
+    /// with false (the constructor's argument), the 15 x L z-Jacobians per instance are not
+    /// allocated (a collision block's 59 spheres at 24 instances: 19 MB of zeros per solve).
     bool z_jacobians = true;
 
     Eigen::Array<Eigen::Vector3d, 1, Eigen::Dynamic> position;
@@ -77,6 +80,8 @@ class ForwardKinematics {
   private:
     /// The Hessians of the first `count` of (p_x, p_y, p_z, R entries) at instance i.
     void chain_hessians(int i, int count);
+    /// pp_pz, pw_pz, pR_pz as zeros (the constructor, or the first call that chains to z).
+    void allocate_z_jacobians();
 
     EvaluationCache cache_;
     std::vector<int> instances_;  // empty: all

@@ -162,4 +162,34 @@ BOOST_AUTO_TEST_CASE(without_z_jacobians_only_joint_space_ones_are_filled) {
     BOOST_TEST((hessians.pp_pz_pz(0, 1) - all.pp_pz_pz(0, 1)).norm() == 0.0);
 }
 
+BOOST_AUTO_TEST_CASE(built_without_z_jacobians_allocates_them_only_when_asked) {
+    const auto [traj, z] = kinova_trajectory(4, 6);
+    ForwardKinematics all(test::kinova(), traj, "end_effector_link");
+    all.compute(z, true, true);
+    // The constructor's z_jacobians = false: no 15 x L arrays per instance until a call needs
+    // them (a collision block builds one object per sphere for every solve).
+    ForwardKinematics lean(test::kinova(), traj, "end_effector_link", Transform(), false, false);
+    BOOST_TEST(!lean.z_jacobians);
+    BOOST_TEST(lean.pp_pz.size() == 0);
+    lean.compute(z, true, false);
+    BOOST_TEST(lean.pp_pz.size() == 0);
+    BOOST_TEST((lean.pp_pq(3) - all.pp_pq(3)).norm() == 0.0);
+    // Turned on later: the next call allocates and fills them, as if built with them.
+    lean.z_jacobians = true;
+    lean.compute(z, true, false);
+    BOOST_TEST(lean.pp_pz.size() == traj->N);
+    for (int i = 0; i < traj->N; i++) {
+        BOOST_TEST((lean.pp_pz(i) - all.pp_pz(i)).norm() == 0.0);
+        BOOST_TEST((lean.pw_pz(i) - all.pw_pz(i)).norm() == 0.0);
+        BOOST_TEST((lean.pR_pz(i) - all.pR_pz(i)).norm() == 0.0);
+    }
+    // Hessians chain them whatever the flag.
+    ForwardKinematics hessians(test::kinova(), traj, "end_effector_link", Transform(), false,
+                               false);
+    hessians.compute(z, true, true);
+    BOOST_TEST(hessians.pp_pz.size() == traj->N);
+    BOOST_TEST((hessians.pR_pz(2) - all.pR_pz(2)).norm() == 0.0);
+    BOOST_TEST((hessians.pR_pz_pz(4, 2) - all.pR_pz_pz(4, 2)).norm() == 0.0);
+}
+
 BOOST_AUTO_TEST_SUITE_END()
