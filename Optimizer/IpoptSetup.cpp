@@ -2,6 +2,7 @@
 
 #include <cstdlib>
 
+#include "IpoptClock.h"
 #include "Ma27Adapter.h"
 #include "RaptorError.h"
 
@@ -60,6 +61,9 @@ void set_linear_solver(Ipopt::IpoptApplication& app, const std::string& which) {
 }
 
 Ipopt::SmartPtr<Ipopt::IpoptApplication> make_ipopt(const SolverSettings& settings) {
+    // Referenced here so that a static libraptor always links IpoptClock.cpp's definitions of
+    // Ipopt's timers (nothing else names them).
+    (void)ipopt_clock();
     Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
     Ipopt::OptionsList& options = *app->Options();
     set(options, "tol", settings.tol);

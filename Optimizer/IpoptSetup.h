@@ -11,7 +11,7 @@ namespace RAPTOR {
 struct SolverSettings {
     double tol = 1e-6;  // tol and constr_viol_tol
     int max_iter = 500;
-    double max_cpu_time = 120.0;  // 3.11 has no max_wall_time
+    double max_cpu_time = 120.0;  // wall seconds with RAPTOR's default clock (IpoptClock.h)
     bool quiet = false;
     bool timing = false;           // Ipopt's print_timing_statistics
     bool derivative_test = false;  // second-order derivative checker at the start, no iterations

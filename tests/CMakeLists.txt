@@ -300,6 +300,7 @@ raptor_add_test(ParallelFor)
 
 # RAPTOR's KKT solver inside Ipopt, against MUMPS, on every example problem; two threads.
 raptor_add_test(KktSolverInIpopt)
+raptor_add_test(IpoptClock)
 
 # The trajectory viewer in headless Chromium (Debian chromium; the browser cases pass with a
 # message where it is absent).

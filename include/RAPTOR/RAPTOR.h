@@ -46,6 +46,7 @@
 #include "TargetPose.h"
 #include "TrajectorySquares.h"
 
+#include "IpoptClock.h"
 #include "IpoptSetup.h"
 #include "KktSolver.h"
 #include "Ma27Adapter.h"

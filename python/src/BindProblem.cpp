@@ -1,6 +1,7 @@
 // raptor._Problem (an Optimizer composed from Python), the solve result, and the URDF planner.
 #include "BindBlocks.h"
 #include "Certify.h"
+#include "IpoptClock.h"
 #include "Planner.h"
 
 namespace RAPTOR {
@@ -319,6 +320,17 @@ void bind_problem(py::module_& m) {
             return certification(report);
         });
 
+    m.def(
+        "set_ipopt_clock",
+        [](const std::string& which) {
+            if (which != "wall" && which != "process") {
+                throw RaptorError("set_ipopt_clock: '" + which + "', expected wall or process");
+            }
+            set_ipopt_clock(which == "wall" ? IpoptClock::Wall : IpoptClock::Process);
+        },
+        py::arg("which"));
+    m.def("ipopt_clock",
+          [] { return std::string(ipopt_clock() == IpoptClock::Wall ? "wall" : "process"); });
     m.def(
         "_plan_file",
         [](const std::string& path, int instances, double duration, bool quiet,

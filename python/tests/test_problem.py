@@ -300,3 +300,24 @@ def test_ipopt_options_reach_ipopt():
     assert problem().solve({"linear_solver": "mumps", "tol": 1e-10}).success
     with pytest.raises(raptor.RaptorError, match="Ipopt option no_such_option = 3 was refused"):
         problem().solve({"no_such_option": 3})
+
+
+def test_ipopts_clock_is_the_wall_clock_unless_asked_for_cpu_time():
+    assert raptor.ipopt_clock() == "wall"
+    try:
+        raptor.set_ipopt_clock("process")
+        assert raptor.ipopt_clock() == "process"
+        # The same optimum with Ipopt's own CPU time (tests/IpoptClock.cpp checks the limits).
+        p = raptor.Problem()
+        p.set_trajectory(raptor.Plain(4))
+        p.add_cost(WeightedSquares(4))
+        p.add_constraint(SumAtLeast(4))
+        p.initial_guess = np.full(4, 2.0)
+        harmonic = sum(1.0 / k for k in range(1, 5))
+        np.testing.assert_allclose(p.solve().solution, 1.0 / np.arange(1, 5) / harmonic,
+                                   atol=1e-7)
+    finally:
+        raptor.set_ipopt_clock("wall")
+    assert raptor.ipopt_clock() == "wall"
+    with pytest.raises(raptor.RaptorError, match="expected wall or process"):
+        raptor.set_ipopt_clock("cpu")
