@@ -110,6 +110,37 @@ double Obstacles::signed_distance(int o, const Eigen::Vector3d& point, Eigen::Ve
     return RAPTOR::signed_distance(point, cylinders[o - nb - ns], gradient, hessian);
 }
 
+ObstacleInFrame::ObstacleInFrame(const Obstacles& obstacles, int o, const Eigen::Matrix3d& R,
+                                 const Eigen::Vector3d& p) {
+    const int nb = static_cast<int>(obstacles.boxes.size());
+    const int ns = static_cast<int>(obstacles.spheres.size());
+    if (o < 0 || o >= obstacles.size()) {
+        throw RaptorError("ObstacleInFrame: obstacle " + std::to_string(o) + " of " +
+                          std::to_string(obstacles.size()));
+    }
+    // x_obstacle = Ro^T (R x + p - c) for an obstacle at (c, Ro).
+    auto place = [&](const Eigen::Vector3d& c, const Eigen::Matrix3d& Ro) {
+        rotation_ = Ro.transpose() * R;
+        offset_ = Ro.transpose() * (p - c);
+    };
+    if (o < nb) {
+        const BoxObstacle& box = obstacles.boxes[o];
+        kind_ = Kind::Box;
+        place(box.center, box.rotation);
+        size_ = box.half_sizes;
+    } else if (o < nb + ns) {
+        const SphereObstacle& sphere = obstacles.spheres[o - nb];
+        kind_ = Kind::Sphere;
+        place(sphere.center, Eigen::Matrix3d::Identity());
+        size_ = Eigen::Vector3d(sphere.radius, 0.0, 0.0);
+    } else {
+        const CylinderObstacle& cylinder = obstacles.cylinders[o - nb - ns];
+        kind_ = Kind::Cylinder;
+        place(cylinder.center, cylinder.rotation);
+        size_ = Eigen::Vector3d(cylinder.radius, cylinder.half_length, 0.0);
+    }
+}
+
 const std::string& Obstacles::name(int o) const {
     const int nb = static_cast<int>(boxes.size()), ns = static_cast<int>(spheres.size());
     if (o < nb) {

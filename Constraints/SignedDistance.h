@@ -2,6 +2,9 @@
 #define RAPTOR_SIGNED_DISTANCE_H
 
 #include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
@@ -89,6 +92,52 @@ struct Obstacles {
     /// Throws a RaptorError naming `who` and the obstacle when one has a non-finite pose, a size
     /// that is not positive (radius >= 0 for spheres) or a rotation that is not orthonormal.
     void validate(const std::string& who) const;
+};
+
+/// Obstacle o seen from another frame, for distance-only narrow phases that measure thousands of
+/// points per pose (the planner's mesh checks): built once per pose of the frame (rotation R and
+/// origin p of the frame in the base frame), distance(x) is the signed distance of the point
+/// with frame coordinates x to the obstacle, the value of Obstacles::signed_distance(o, R x + p)
+/// to rounding, with one transform per point and no gradient or Hessian.
+class ObstacleInFrame {
+  public:
+    ObstacleInFrame(const Obstacles& obstacles, int o, const Eigen::Matrix3d& R,
+                    const Eigen::Vector3d& p);
+
+    double distance(const Eigen::Vector3d& x) const {
+        const Eigen::Vector3d local = rotation_ * x + offset_;  // in the obstacle's frame
+        switch (kind_) {
+            case Kind::Sphere:
+                return local.norm() - size_(0);
+            case Kind::Box: {
+                const Eigen::Vector3d e = local.cwiseAbs() - size_;
+                return outside_or_nearest(e(0), e(1), e(2));
+            }
+            case Kind::Cylinder:
+            default: {
+                const double e_r = std::sqrt(local(0) * local(0) + local(1) * local(1)) - size_(0);
+                return outside_or_nearest(e_r, std::abs(local(2)) - size_(1),
+                                          -std::numeric_limits<double>::infinity());
+            }
+        }
+    }
+
+  private:
+    enum class Kind { Box, Sphere, Cylinder };
+    /// The distance to a box from its excesses over the faces (a rectangle: c = -infinity).
+    static double outside_or_nearest(double a, double b, double c) {
+        const double most = std::max(a, std::max(b, c));
+        if (most <= 0.0) {
+            return most;  // inside: the nearest face
+        }
+        const double pa = std::max(a, 0.0), pb = std::max(b, 0.0), pc = std::max(c, 0.0);
+        return std::sqrt(pa * pa + pb * pb + pc * pc);
+    }
+
+    Kind kind_ = Kind::Sphere;
+    Eigen::Matrix3d rotation_;  // frame coordinates -> obstacle coordinates
+    Eigen::Vector3d offset_;
+    Eigen::Vector3d size_;  // half-sizes; sphere (radius); cylinder (radius, half length)
 };
 
 }  // namespace RAPTOR

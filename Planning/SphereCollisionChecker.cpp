@@ -323,24 +323,25 @@ SphereContact SphereCollisionChecker::obstacle_pair_contact(int s, int o, double
         return {s, o, -1, broad, false};
     }
     const int b = sphere_body_[s];
-    auto place = [&](const Eigen::Vector3d& p) {
-        return b < 0 ? p : Eigen::Vector3d(body_poses_[b].act(p));
-    };
+    // The obstacle seen from the share's body: one transform per point, distance only.
+    const ObstacleInFrame seen =
+        b < 0 ? ObstacleInFrame(obstacles, o, Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero())
+              : ObstacleInFrame(obstacles, o, body_poses_[b].R, body_poses_[b].p);
     // The least signed distance of the share's points; a block or run whose bounding sphere is
     // farther than the least so far cannot lower it. Only values below the cutoff matter.
     double d = std::isfinite(cutoff) ? cutoff + h : std::numeric_limits<double>::infinity();
     const auto& runs = shares.runs[s];
     const auto& points = shares.points[s];
     for (const MeshShares::Bound& block : shares.blocks[s]) {
-        if (obstacles.signed_distance(o, place(block.center)) - block.radius >= d) {
+        if (seen.distance(block.center) - block.radius >= d) {
             continue;
         }
         for (int r = block.begin; r < block.end; r++) {
-            if (obstacles.signed_distance(o, place(runs[r].center)) - runs[r].radius >= d) {
+            if (seen.distance(runs[r].center) - runs[r].radius >= d) {
                 continue;
             }
             for (int i = runs[r].begin; i < runs[r].end; i++) {
-                d = std::min(d, obstacles.signed_distance(o, place(points[i])));
+                d = std::min(d, seen.distance(points[i]));
             }
         }
     }

@@ -206,4 +206,52 @@ BOOST_AUTO_TEST_CASE(obstacles_index_boxes_spheres_then_cylinders) {
     BOOST_CHECK_THROW(o.validate("test"), RaptorError);
 }
 
+BOOST_AUTO_TEST_CASE(obstacle_in_frame_gives_the_signed_distances_of_placed_points) {
+    // Boxes, spheres and cylinders in any pose; points of a frame in any pose, near and inside
+    // the obstacles (faces, edges, rims, caps, deep inside), against Obstacles::signed_distance
+    // of the placed point.
+    std::mt19937 rng(17);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    Obstacles o;
+    for (int k = 0; k < 3; k++) {
+        BoxObstacle box;
+        box.center = Eigen::Vector3d(u(rng), u(rng), u(rng));
+        box.rotation = rpy_to_rotation(3 * u(rng), 3 * u(rng), 3 * u(rng));
+        box.half_sizes = Eigen::Vector3d(0.3 + 0.2 * u(rng), 0.3 + 0.2 * u(rng), 0.05);
+        o.boxes.push_back(box);
+        o.spheres.push_back(
+            SphereObstacle{Eigen::Vector3d(u(rng), u(rng), u(rng)), 0.2 + 0.1 * u(rng), "s"});
+        o.cylinders.push_back(random_cylinder(rng));
+    }
+    // A large cylinder, so that points lie more than 1 m inside it too.
+    CylinderObstacle big = random_cylinder(rng);
+    big.radius = 3.0;
+    big.half_length = 3.0;
+    o.cylinders.push_back(big);
+    double worst = 0.0, deepest = 0.0;
+    int inside = 0;
+    for (int trial = 0; trial < 200; trial++) {
+        const Eigen::Matrix3d R = rpy_to_rotation(3 * u(rng), 3 * u(rng), 3 * u(rng));
+        const Eigen::Vector3d p(u(rng), u(rng), u(rng));
+        for (int k = 0; k < o.size(); k++) {
+            const ObstacleInFrame seen(o, k, R, p);
+            for (int point = 0; point < 20; point++) {
+                const Eigen::Vector3d x = 1.5 * Eigen::Vector3d(u(rng), u(rng), u(rng));
+                const double expected = o.signed_distance(k, R * x + p);
+                inside += expected < 0.0;
+                deepest = std::min(deepest, expected);
+                worst = std::max(worst, std::abs(seen.distance(x) - expected));
+            }
+        }
+    }
+    BOOST_TEST(worst < 1e-13);
+    BOOST_TEST(inside > 2000);   // the inside branches were taken
+    BOOST_TEST(deepest < -1.0);  // and more than 1 m inside the big cylinder
+    BOOST_CHECK_EXCEPTION(
+        ObstacleInFrame(o, o.size(), Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero()),
+        RaptorError, [](const RaptorError& e) {
+            return std::string(e.what()).find("obstacle 10 of 10") != std::string::npos;
+        });
+}
+
 BOOST_AUTO_TEST_SUITE_END()
