@@ -11,6 +11,9 @@ double signed_distance(const Eigen::Vector3d& point, const BoxObstacle& box,
                        Eigen::Vector3d* gradient, Eigen::Matrix3d* hessian) {
     const Eigen::Vector3d x = box.rotation.transpose() * (point - box.center);
     const Eigen::Vector3d e = x.cwiseAbs() - box.half_sizes;
+    if (gradient == nullptr && hessian == nullptr) {  // the checks' and the sampler's case
+        return distance_from_face_excess(e(0), e(1), e(2));
+    }
     const Eigen::Vector3d s(x(0) >= 0 ? 1.0 : -1.0, x(1) >= 0 ? 1.0 : -1.0, x(2) >= 0 ? 1.0 : -1.0);
     Eigen::Vector3d n = Eigen::Vector3d::Zero();
     Eigen::Matrix3d H = Eigen::Matrix3d::Zero();
@@ -59,7 +62,13 @@ double signed_distance(const Eigen::Vector3d& point, const SphereObstacle& spher
 double signed_distance(const Eigen::Vector3d& point, const CylinderObstacle& cylinder,
                        Eigen::Vector3d* gradient, Eigen::Matrix3d* hessian) {
     const Eigen::Vector3d x = cylinder.rotation.transpose() * (point - cylinder.center);
-    const double rho = std::hypot(x(0), x(1));
+    // sqrt, not std::hypot: glibc's hypot guards against overflow at several times the cost.
+    const double rho = std::sqrt(x(0) * x(0) + x(1) * x(1));
+    if (gradient == nullptr && hessian == nullptr) {
+        return distance_from_face_excess(rho - cylinder.radius,
+                                         std::abs(x(2)) - cylinder.half_length,
+                                         -std::numeric_limits<double>::infinity());
+    }
     const Eigen::Vector3d u =
         rho > 0.0 ? Eigen::Vector3d(x(0) / rho, x(1) / rho, 0.0) : Eigen::Vector3d::UnitX();
     const Eigen::Vector3d axis(0.0, 0.0, x(2) >= 0.0 ? 1.0 : -1.0);
@@ -75,7 +84,7 @@ double signed_distance(const Eigen::Vector3d& point, const CylinderObstacle& cyl
     Eigen::Vector3d n;
     Eigen::Matrix3d H = Eigen::Matrix3d::Zero();
     if (e_r > 0.0 && e_z > 0.0) {
-        d = std::hypot(e_r, e_z);
+        d = std::sqrt(e_r * e_r + e_z * e_z);
         const double m_r = e_r / d, m_z = e_z / d;
         n = m_r * u + m_z * axis;
         // J^T (I - m m^T) J / d with J = [u^T; axis^T]: (I - m m^T) = t t^T, t = (-m_z, m_r).

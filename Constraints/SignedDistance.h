@@ -44,6 +44,7 @@ struct CylinderObstacle {
 ///   inside:  d = max_k e_k (the nearest face), gradient along that face's normal, Hessian 0.
 /// The distance is continuous everywhere and smooth except on the box surface's medial set
 /// (inside) and where the active set changes; those are measure-zero for an optimizer.
+/// Without gradient and Hessian (both null), only the distance is computed (so for cylinders).
 double signed_distance(const Eigen::Vector3d& point, const BoxObstacle& box,
                        Eigen::Vector3d* gradient = nullptr, Eigen::Matrix3d* hessian = nullptr);
 
@@ -94,6 +95,18 @@ struct Obstacles {
     void validate(const std::string& who) const;
 };
 
+/// The signed distance to a box from a point's excesses over its three pairs of faces,
+/// e = |x| - half_sizes in box coordinates: |max(e, 0)| outside, max_k e_k (the nearest face,
+/// negative) inside. A rectangle (a cylinder's (rho, z) section) passes c = -infinity.
+inline double distance_from_face_excess(double a, double b, double c) {
+    const double most = std::max(a, std::max(b, c));
+    if (most <= 0.0) {
+        return most;
+    }
+    const double pa = std::max(a, 0.0), pb = std::max(b, 0.0), pc = std::max(c, 0.0);
+    return std::sqrt(pa * pa + pb * pb + pc * pc);
+}
+
 /// Obstacle o seen from another frame, for distance-only narrow phases that measure thousands of
 /// points per pose (the planner's mesh checks): built once per pose of the frame (rotation R and
 /// origin p of the frame in the base frame), distance(x) is the signed distance of the point
@@ -111,29 +124,19 @@ class ObstacleInFrame {
                 return local.norm() - size_(0);
             case Kind::Box: {
                 const Eigen::Vector3d e = local.cwiseAbs() - size_;
-                return outside_or_nearest(e(0), e(1), e(2));
+                return distance_from_face_excess(e(0), e(1), e(2));
             }
             case Kind::Cylinder:
             default: {
                 const double e_r = std::sqrt(local(0) * local(0) + local(1) * local(1)) - size_(0);
-                return outside_or_nearest(e_r, std::abs(local(2)) - size_(1),
-                                          -std::numeric_limits<double>::infinity());
+                return distance_from_face_excess(e_r, std::abs(local(2)) - size_(1),
+                                                 -std::numeric_limits<double>::infinity());
             }
         }
     }
 
   private:
     enum class Kind { Box, Sphere, Cylinder };
-    /// The distance to a box from its excesses over the faces (a rectangle: c = -infinity).
-    static double outside_or_nearest(double a, double b, double c) {
-        const double most = std::max(a, std::max(b, c));
-        if (most <= 0.0) {
-            return most;  // inside: the nearest face
-        }
-        const double pa = std::max(a, 0.0), pb = std::max(b, 0.0), pc = std::max(c, 0.0);
-        return std::sqrt(pa * pa + pb * pb + pc * pc);
-    }
-
     Kind kind_ = Kind::Sphere;
     Eigen::Matrix3d rotation_;  // frame coordinates -> obstacle coordinates
     Eigen::Vector3d offset_;

@@ -206,6 +206,34 @@ BOOST_AUTO_TEST_CASE(obstacles_index_boxes_spheres_then_cylinders) {
     BOOST_CHECK_THROW(o.validate("test"), RaptorError);
 }
 
+BOOST_AUTO_TEST_CASE(distance_only_calls_agree_with_the_full_ones) {
+    // Without gradient and Hessian the box and cylinder functions take a short path (the
+    // checks' and the sampler's); it must give the value of the full computation.
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    double worst = 0.0;
+    int inside = 0;
+    for (int trial = 0; trial < 50; trial++) {
+        BoxObstacle box;
+        box.center = Eigen::Vector3d(u(rng), u(rng), u(rng));
+        box.rotation = rpy_to_rotation(3 * u(rng), 3 * u(rng), 3 * u(rng));
+        box.half_sizes = Eigen::Vector3d(0.4 + 0.3 * u(rng), 0.4 + 0.3 * u(rng), 0.2);
+        const CylinderObstacle cylinder = random_cylinder(rng);
+        for (int k = 0; k < 40; k++) {
+            const Eigen::Vector3d p = 1.2 * Eigen::Vector3d(u(rng), u(rng), u(rng));
+            Eigen::Vector3d g;
+            Eigen::Matrix3d H;
+            const double box_full = signed_distance(p, box, &g, &H);
+            const double cylinder_full = signed_distance(p, cylinder, &g, nullptr);
+            inside += (box_full < 0.0) + (cylinder_full < 0.0);
+            worst = std::max(worst, std::abs(signed_distance(p, box) - box_full));
+            worst = std::max(worst, std::abs(signed_distance(p, cylinder) - cylinder_full));
+        }
+    }
+    BOOST_TEST(worst < 1e-15);
+    BOOST_TEST(inside > 20);  // both sides of the short path (40 with this seed)
+}
+
 BOOST_AUTO_TEST_CASE(obstacle_in_frame_gives_the_signed_distances_of_placed_points) {
     // Boxes, spheres and cylinders in any pose; points of a frame in any pose, near and inside
     // the obstacles (faces, edges, rims, caps, deep inside), against Obstacles::signed_distance
