@@ -1,6 +1,7 @@
 #include "KktSolver.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstddef>
 
@@ -27,7 +28,23 @@ constexpr int kPairHead = -3;    // the independent unknown of a 2x2 pivot (aux 
 constexpr int kWeakLeaf = -4;    // a leaf whose 1x1 pivot failed (decided with its partner)
 
 constexpr int kHeaderInts = 16;
-constexpr int kMagic = 0x4b4b5452;       // "RTKK": the integer array holds a factorization
+constexpr int kMagic = 0x4b4b5452;  // "RTKK": the integer array holds a factorization
+// The integer array also keeps the adjacency built from the triplets (role and partner copies,
+// ptr, adj) across factorizations of one structure: header entries from kAdjacencyValid.
+constexpr int kAdjacencyMagic = 0x4a444152;  // "RADJ"
+constexpr int kAdjacencyValid = 8, kAdjacencyStamp = 9, kAdjacencyN = 10, kAdjacencyNnz = 11,
+              kAdjacencyOff = 12, kAdjacencyIgnored = 13;
+
+/// A number for each analysis (never 0), kept in keep[2n]: an adjacency in an integer array is
+/// reused only by factorizations of the analysis that built it.
+int next_structure_stamp() {
+    static std::atomic<int> counter{0};
+    int stamp = 0;
+    while (stamp == 0) {
+        stamp = ++counter;
+    }
+    return stamp;
+}
 constexpr int kDenseWorkPerColumn = 64;  // dsytrf's blocked workspace (block size)
 
 /// Where everything sits in the caller's arrays.
@@ -218,6 +235,7 @@ KktSolver::Statistics KktSolver::analyse_structure(int n, int nnz, const int* ro
         }
     }
     st.dense_size = st.dense;
+    keep[2 * n] = next_structure_stamp();  // the degrees there are no longer needed
     return st;
 }
 
@@ -227,18 +245,33 @@ KktSolver::Status KktSolver::factorize_in(int n, int nnz, const int* rows, const
                                           long* needed_real, long* needed_integer) {
     const int* role = memory.keep;
     const int* partner = memory.keep + n;
+    // The adjacency of the last factorization of this analysis, when the integer array still
+    // holds it (Ipopt keeps IW between factorizations; a reallocated array has no valid header:
+    // need() clears it before asking for more memory).
+    int* header = memory.integer_size >= kHeaderInts ? memory.integer : nullptr;
+    const bool cached = header != nullptr && header[kAdjacencyValid] == kAdjacencyMagic &&
+                        header[kAdjacencyStamp] == memory.keep[2 * n] && header[kAdjacencyN] == n &&
+                        header[kAdjacencyNnz] == nnz;
     int off = 0, ignored = 0;
-    for (int e = 0; e < nnz; e++) {
-        const int i = rows[e] - base, j = cols[e] - base;
-        if (!valid_entry(i, j, n)) {
-            ignored++;
-        } else if (i != j) {
-            off++;
+    if (cached) {
+        off = header[kAdjacencyOff];
+        ignored = header[kAdjacencyIgnored];
+    } else {
+        for (int e = 0; e < nnz; e++) {
+            const int i = rows[e] - base, j = cols[e] - base;
+            if (!valid_entry(i, j, n)) {
+                ignored++;
+            } else if (i != j) {
+                off++;
+            }
         }
     }
     const int items = 2 * off;
     const int capacity = dense_capacity(n, nnz, off, memory);
     auto need = [&](int dense_size) {
+        if (header != nullptr) {
+            header[kAdjacencyValid] = 0;  // the caller may reallocate the arrays
+        }
         // Room for a quarter more than this time, so that Ipopt reallocates rarely.
         const int want = std::min(n, dense_size + dense_size / 4 + 16);
         *needed_real = std::max(memory.real_size, required_real(n, nnz, want));
@@ -250,38 +283,48 @@ KktSolver::Status KktSolver::factorize_in(int n, int nnz, const int* rows, const
     }
     Layout L = layout_of(n, nnz, items, 0, memory);  // S and ipiv placed once nS is known
     const double* a = L.values;
-    std::copy(role, role + n, L.role);
-    std::copy(partner, partner + n, L.partner);
-    // Adjacency with the triplet index of each entry, both directions.
-    std::fill(L.ptr, L.ptr + n + 1, 0);
-    for (int e = 0; e < nnz; e++) {
-        const int i = rows[e] - base, j = cols[e] - base;
-        if (valid_entry(i, j, n) && i != j) {
-            L.ptr[i + 1]++;
-            L.ptr[j + 1]++;
+    if (!cached) {
+        std::copy(role, role + n, L.role);
+        std::copy(partner, partner + n, L.partner);
+        // Adjacency with the triplet index of each entry, both directions.
+        std::fill(L.ptr, L.ptr + n + 1, 0);
+        for (int e = 0; e < nnz; e++) {
+            const int i = rows[e] - base, j = cols[e] - base;
+            if (valid_entry(i, j, n) && i != j) {
+                L.ptr[i + 1]++;
+                L.ptr[j + 1]++;
+            }
         }
+        for (int k = 0; k < n; k++) {
+            L.ptr[k + 1] += L.ptr[k];
+        }
+        std::copy(L.ptr, L.ptr + n, L.list);  // cursors
+        for (int e = 0; e < nnz; e++) {
+            const int i = rows[e] - base, j = cols[e] - base;
+            if (valid_entry(i, j, n) && i != j) {
+                int& ci = L.list[i];
+                L.adj[2 * ci] = j;
+                L.adj[2 * ci + 1] = e;
+                ci++;
+                int& cj = L.list[j];
+                L.adj[2 * cj] = i;
+                L.adj[2 * cj + 1] = e;
+                cj++;
+            }
+        }
+        L.header[kAdjacencyValid] = kAdjacencyMagic;
+        L.header[kAdjacencyStamp] = memory.keep[2 * n];
+        L.header[kAdjacencyN] = n;
+        L.header[kAdjacencyNnz] = nnz;
+        L.header[kAdjacencyOff] = off;
+        L.header[kAdjacencyIgnored] = ignored;
     }
-    for (int k = 0; k < n; k++) {
-        L.ptr[k + 1] += L.ptr[k];
-    }
-    std::copy(L.ptr, L.ptr + n, L.list);  // cursors
+    // The diagonal, summed in triplet order (repeated entries add up).
     std::fill(L.D, L.D + n, 0.0);
     for (int e = 0; e < nnz; e++) {
-        const int i = rows[e] - base, j = cols[e] - base;
-        if (!valid_entry(i, j, n)) {
-            continue;
-        }
-        if (i == j) {
+        const int i = rows[e] - base;
+        if (i == cols[e] - base && i >= 0 && i < n) {
             L.D[i] += a[e];
-        } else {
-            int& ci = L.list[i];
-            L.adj[2 * ci] = j;
-            L.adj[2 * ci + 1] = e;
-            ci++;
-            int& cj = L.list[j];
-            L.adj[2 * cj] = i;
-            L.adj[2 * cj + 1] = e;
-            cj++;
         }
     }
     auto merged_with_partner = [&](int leaf) {

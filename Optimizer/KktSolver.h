@@ -27,6 +27,9 @@ namespace RAPTOR {
 ///
 /// All state lives in the memory a caller provides (Memory): a structure array `keep` (3n
 /// ints) written by analyse, and real and integer arrays that factorize fills and solve reads.
+/// The integer array also keeps the adjacency built from the triplets for the factorizations
+/// that follow with the same analysis (its header names the analysis by keep[2n]; the triplets
+/// must stay those analysed, as MA27 requires); NeedMoreMemory clears it first.
 /// That is how the MA27 adapter (Ma27Adapter.h) keeps it per Ipopt instance, in the arrays
 /// Ipopt owns; KktSolver itself owns its arrays. Nothing is allocated by factorize or solve:
 /// when the deferred pivots need a larger dense block than the arrays hold, factorize returns

@@ -5,7 +5,9 @@
 #include "KktSolver.h"
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <boost/test/unit_test.hpp>
+#include <numeric>
 #include <random>
 
 // One suite per file: the files are compiled together into raptor_tests (tests/CMakeLists.txt),
@@ -309,6 +311,65 @@ BOOST_AUTO_TEST_CASE(memory_protocol_of_the_adapter) {
     std::vector<int> empty(integer.size(), 0);
     memory.integer = empty.data();
     BOOST_CHECK_THROW(KktSolver::solve_in(n, memory, x.data(), work.data()), std::exception);
+}
+
+BOOST_AUTO_TEST_CASE(the_adjacency_is_kept_for_the_factorizations_of_one_analysis) {
+    // factorize_in keeps the adjacency it builds from the triplets in the integer array and
+    // reuses it while the array and the analysis stay the same (Ipopt's IW between
+    // factorizations). New values on the same structure must factorize as from scratch; a new
+    // analysis into the same arrays, with the same n and nnz but another pattern (a symmetric
+    // permutation), must not reuse the old adjacency.
+    std::mt19937 rng(11);
+    const Triplets K = kkt_matrix(8, 2, 40, 6.0, 1e-8, 1e-8, rng);
+    const int n = K.n, nnz = static_cast<int>(K.rows.size());
+    std::vector<int> keep(3 * n), scratch(n + 1 + 2 * nnz), marks(2 * n);
+    const auto analyse = [&](const Triplets& M) {
+        return KktSolver::analyse_structure(n, nnz, M.rows.data(), M.cols.data(), 0, keep.data(),
+                                            scratch.data(), marks.data());
+    };
+    const KktSolver::Statistics structure = analyse(K);
+    std::vector<double> real(KktSolver::required_real(n, nnz, n));
+    std::vector<int> integer(KktSolver::required_integer(n, structure.off_diagonal, n));
+    std::vector<double> work(n);
+    const auto factorize_and_solve = [&](const Triplets& M) {
+        std::copy(M.values.begin(), M.values.end(), real.begin());
+        KktSolver::Memory memory{keep.data(), real.data(), static_cast<long>(real.size()),
+                                 integer.data(), static_cast<long>(integer.size())};
+        long needed_real = 0, needed_integer = 0;
+        KktSolver::Statistics s;
+        BOOST_REQUIRE(
+            (KktSolver::factorize_in(n, nnz, M.rows.data(), M.cols.data(), 0, memory, 1e-8, 0.0, &s,
+                                     &needed_real, &needed_integer) == KktSolver::Status::Success));
+        BOOST_TEST(s.negative_eigenvalues == negative_eigenvalues(M.dense));
+        const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(n, -1.0, 1.0);
+        Eigen::VectorXd x = b;
+        KktSolver::solve_in(n, memory, x.data(), work.data());
+        return (M.dense * x - b).cwiseAbs().maxCoeff() /
+               (M.dense.cwiseAbs().maxCoeff() * x.cwiseAbs().maxCoeff() + 1.0);
+    };
+    BOOST_TEST(factorize_and_solve(K) < 1e-13);
+    // Same structure, other values (as at Ipopt's next iteration): the kept adjacency serves.
+    Triplets K2 = K;
+    std::uniform_real_distribution<double> u(0.5, 1.5);
+    K2.dense.setZero();
+    for (int e = 0; e < nnz; e++) {
+        K2.values[e] *= u(rng);
+        K2.dense(K2.rows[e], K2.cols[e]) += K2.values[e];
+        if (K2.rows[e] != K2.cols[e]) {
+            K2.dense(K2.cols[e], K2.rows[e]) += K2.values[e];
+        }
+    }
+    BOOST_TEST(factorize_and_solve(K2) < 1e-13);
+    // A permuted matrix: same n and nnz, another pattern, analysed into the same arrays.
+    std::vector<int> permutation(n);
+    std::iota(permutation.begin(), permutation.end(), 0);
+    std::shuffle(permutation.begin(), permutation.end(), rng);
+    Triplets P(n);
+    for (int e = 0; e < nnz; e++) {
+        P.add(permutation[K.rows[e]], permutation[K.cols[e]], K.values[e]);
+    }
+    analyse(P);
+    BOOST_TEST(factorize_and_solve(P) < 1e-13);
 }
 
 BOOST_AUTO_TEST_SUITE_END()
