@@ -1,5 +1,6 @@
 #include "CollisionAvoidance.h"
 
+#include <algorithm>
 #include <limits>
 #include <set>
 
@@ -197,8 +198,15 @@ CollisionAvoidance::CollisionAvoidance(std::shared_ptr<const Model> model_in,
     const auto pairs =
         self_collision ? self_pairs(*model, spheres, settings) : std::vector<std::pair<int, int>>();
     const auto& keep = settings.keep_row;
+    instance_union_.resize(traj->N);
     for (int i = 0; i < traj->N; i++) {
         instance_columns(i);
+        std::vector<int>& all = instance_union_[i];
+        for (const std::vector<int>& joint : joint_columns) {
+            all.insert(all.end(), joint.begin(), joint.end());
+        }
+        std::sort(all.begin(), all.end());
+        all.erase(std::unique(all.begin(), all.end()), all.end());
         const double s_i = span_fraction(*traj, i);
         for (const auto& [s, o] : reachable) {
             if (keep && !keep(s_i, s, o, -1)) {
@@ -411,10 +419,17 @@ void CollisionAvoidance::weighted_hessian(const VecX& z, const VecX& lambda, Mat
         contributions_.assign(N, MatX::Zero(varLength, varLength));
     }
     pool_->run(N, [&](int i, int worker) { weighted_instance(i, lambda, workspaces_[worker]); });
-    // Summed in instance order whatever the number of threads: identical results.
+    // Summed in instance order whatever the number of threads: identical results. Each
+    // contribution on its instance's columns only (zero elsewhere: the chain rule's pattern).
     for (int i = 0; i < N; i++) {
-        if (instance_active_[i]) {
-            H += contributions_[i];
+        if (!instance_active_[i]) {
+            continue;
+        }
+        const MatX& C = contributions_[i];
+        for (int b : instance_union_[i]) {
+            for (int a : instance_union_[i]) {
+                H(a, b) += C(a, b);
+            }
         }
     }
 }

@@ -170,6 +170,9 @@ class CollisionAvoidance : public Constraints {
     std::unique_ptr<ParallelFor> pool_;
     std::vector<Workspace> workspaces_;  // one per thread
     std::vector<MatX> contributions_;    // N matrices L x L, allocated on the first call
+    /// The z columns instance i's rows depend on (the union of its joints' dependencies):
+    /// its contribution is zero outside them, so only they are added into H.
+    std::vector<std::vector<int>> instance_union_;
     std::vector<char> instance_active_;  // char, not bool: written by several threads
 };
 
