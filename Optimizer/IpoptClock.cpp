@@ -17,7 +17,11 @@ double wall_seconds() {
         .count();
 }
 
-double seconds(const timeval& t) {
+/// Ipopt's own definitions: the process's user (or system) time from getrusage.
+double process_seconds(bool user) {
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    const timeval& t = user ? usage.ru_utime : usage.ru_stime;
     return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec);
 }
 
@@ -40,18 +44,14 @@ Number CpuTime() {
     if (RAPTOR::chosen_clock.load(std::memory_order_relaxed) == RAPTOR::IpoptClock::Wall) {
         return RAPTOR::wall_seconds();
     }
-    rusage usage{};
-    getrusage(RUSAGE_SELF, &usage);
-    return RAPTOR::seconds(usage.ru_utime);
+    return RAPTOR::process_seconds(true);
 }
 
 Number SysTime() {
     if (RAPTOR::chosen_clock.load(std::memory_order_relaxed) == RAPTOR::IpoptClock::Wall) {
         return 0.0;
     }
-    rusage usage{};
-    getrusage(RUSAGE_SELF, &usage);
-    return RAPTOR::seconds(usage.ru_stime);
+    return RAPTOR::process_seconds(false);
 }
 
 }  // namespace Ipopt

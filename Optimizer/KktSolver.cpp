@@ -28,7 +28,8 @@ constexpr int kPairHead = -3;    // the independent unknown of a 2x2 pivot (aux 
 constexpr int kWeakLeaf = -4;    // a leaf whose 1x1 pivot failed (decided with its partner)
 
 constexpr int kHeaderInts = 16;
-constexpr int kMagic = 0x4b4b5452;  // "RTKK": the integer array holds a factorization
+constexpr int kMagic = 0x4b4b5452;       // "RTKK": the integer array holds a factorization
+constexpr int kDenseWorkPerColumn = 64;  // dsytrf's blocked workspace (block size)
 // The integer array also keeps the adjacency built from the triplets (role and partner copies,
 // ptr, adj) across factorizations of one structure: header entries from kAdjacencyValid.
 constexpr int kAdjacencyMagic = 0x4a444152;  // "RADJ"
@@ -45,7 +46,6 @@ int next_structure_stamp() {
     }
     return stamp;
 }
-constexpr int kDenseWorkPerColumn = 64;  // dsytrf's blocked workspace (block size)
 
 /// Where everything sits in the caller's arrays.
 struct Layout {
