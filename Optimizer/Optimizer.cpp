@@ -154,6 +154,7 @@ bool Optimizer::get_bounds_info(Index n, Number* x_l, Number* x_u, Index m, Numb
 bool Optimizer::get_starting_point(Index n, bool init_x, Number* x, bool init_z, Number* z_L_out,
                                    Number* z_U_out, Index m, bool init_lambda, Number* lambda_out) {
     start_ = std::chrono::steady_clock::now();
+    restoration_iterations = 0;
     if (!init_x) {
         return false;
     }
@@ -391,9 +392,12 @@ bool Optimizer::eval_h(Index n, const Number* x, bool new_x, Number obj_factor, 
     return true;
 }
 
-bool Optimizer::intermediate_callback(Ipopt::AlgorithmMode, Index, Number, Number, Number, Number,
-                                      Number, Number, Number, Number, Index,
+bool Optimizer::intermediate_callback(Ipopt::AlgorithmMode mode, Index, Number, Number, Number,
+                                      Number, Number, Number, Number, Number, Index,
                                       const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) {
+    if (mode == Ipopt::RestorationPhaseMode) {
+        restoration_iterations++;
+    }
     return stop_request == nullptr || !stop_request->load();
 }
 
@@ -667,7 +671,7 @@ struct Optimizer::Candidate {
     Ipopt::ApplicationReturnStatus app_status = Ipopt::Internal_Error;
     Ipopt::SolverReturn status = Ipopt::UNASSIGNED;
     double obj_value = 0.0, solve_time = 0.0, max_violation = 0.0;
-    int iterations = 0;
+    int iterations = 0, restoration_iterations = 0;
     std::string max_violation_block, max_violation_where;
     bool feasible = false;
     FineGridVerdict verdict;
@@ -700,6 +704,7 @@ Optimizer::Candidate Optimizer::candidate(int round) const {
     c.obj_value = obj_value;
     c.solve_time = solve_time;
     c.iterations = iterations;
+    c.restoration_iterations = restoration_iterations;
     c.max_violation = max_violation;
     c.max_violation_block = max_violation_block;
     c.max_violation_where = max_violation_where;
@@ -721,6 +726,7 @@ void Optimizer::return_to(const Candidate& c) {
     obj_value = c.obj_value;
     solve_time = c.solve_time;
     iterations = c.iterations;
+    restoration_iterations = c.restoration_iterations;
     max_violation = c.max_violation;
     max_violation_block = c.max_violation_block;
     max_violation_where = c.max_violation_where;

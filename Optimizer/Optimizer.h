@@ -193,6 +193,8 @@ class Optimizer : public Ipopt::TNLP {
     double obj_value = 0.0;
     Ipopt::SolverReturn status = Ipopt::UNASSIGNED;
     int iterations = 0;
+    /// Of them, the iterations of Ipopt's restoration phase (counted by intermediate_callback).
+    int restoration_iterations = 0;
     double solve_time = 0.0;  // seconds, from get_starting_point to finalize_solution
     double max_violation = 0.0;
     std::string max_violation_block;

@@ -86,13 +86,15 @@ struct PathCheck {
     std::vector<double> mesh_contact_at;       // their parameters in [0, 1]
     int measured = 0;                          // samples whose pairs were measured
     int self_failing = 0;                      // failing samples whose contact is a self pair
+    bool stopped = false;                      // the stop request came first: nothing checked
 };
 
 PathCheck check_samples_of(SphereCollisionChecker& checker, const BSplineCurves& curve,
-                           const VecX& z, int count) {
+                           const VecX& z, int count, const std::atomic<bool>* stop) {
     PathCheck out;
     out.qs = curve_samples(curve, z, count);
-    const SampleCheck check = checker.check_samples(out.qs);
+    const SampleCheck check = checker.check_samples(out.qs, stop);
+    out.stopped = check.stopped;
     out.closest = check.closest;
     out.measured = check.measured;
     const int samples = static_cast<int>(out.qs.size());
@@ -109,16 +111,17 @@ PathCheck check_samples_of(SphereCollisionChecker& checker, const BSplineCurves&
 }
 
 /// The check of a path: first at `coarse` samples (when 0 < coarse < count), whose failures
-/// are enough to repair from; only a path that passes them is checked at all `count`.
+/// are enough to repair from; only a path that passes them is checked at all `count`. It
+/// returns `stopped` as soon as *stop is true (another seed won).
 PathCheck check_path(SphereCollisionChecker& checker, const BSplineCurves& curve, const VecX& z,
-                     int count, int coarse) {
+                     int count, int coarse, const std::atomic<bool>* stop) {
     if (coarse > 1 && coarse < count) {
-        PathCheck first = check_samples_of(checker, curve, z, coarse);
-        if (!first.failing.empty()) {
+        PathCheck first = check_samples_of(checker, curve, z, coarse, stop);
+        if (!first.failing.empty() || first.stopped) {
             return first;
         }
     }
-    return check_samples_of(checker, curve, z, count);
+    return check_samples_of(checker, curve, z, count, stop);
 }
 
 /// The repair of a path grid: the worst sample of each failing stretch joins it (at most
@@ -552,6 +555,11 @@ MotionPlanner::MotionPlanner(std::shared_ptr<const Model> model_in,
 }
 
 std::vector<VecX> MotionPlanner::torques(const Trajectories& traj, const VecX& z) const {
+    return torques(traj, traj.tspan, z);
+}
+
+std::vector<VecX> MotionPlanner::torques(const Trajectories& traj, const VecX& times,
+                                         const VecX& z) const {
     std::vector<VecX> out;
     const std::shared_ptr<const Model> source = dynamics ? dynamics : model;
     if (source->total_mass() <= 0.0) {
@@ -561,8 +569,8 @@ std::vector<VecX> MotionPlanner::torques(const Trajectories& traj, const VecX& z
     VecX q, q_d, q_dd;
     const int n = model->nv();
     VecX dq(n), dv(n), da(n);
-    for (int i = 0; i < traj.N; i++) {
-        traj.compute(z, traj.tspan(i), q, q_d, q_dd);
+    for (Eigen::Index i = 0; i < times.size(); i++) {
+        traj.compute(z, times(i), q, q_d, q_dd);
         if (dynamics) {
             for (int j = 0; j < n; j++) {
                 dq(dynamics_dofs_[j]) = q(j);
@@ -1017,7 +1025,8 @@ MotionPlan MotionPlanner::plan(const Obstacles& obstacles, const AllowedCollisio
                     std::cerr << "[" << fixed(seconds_since(started), 3) << " s] seed " << k
                               << " duration round " << round << ": rows "
                               << problem->num_constraints() << ", solve " << seconds_since(t_solve)
-                              << " s (" << problem->iterations << " it) "
+                              << " s (" << problem->iterations << " it, "
+                              << problem->restoration_iterations << " restoration) "
                               << describe_status(problem->solve_status) << ", T " << T << " -> "
                               << (problem->solution.size() == n * C + 1 ? problem->solution(n * C)
                                                                         : NAN)
@@ -1034,7 +1043,10 @@ MotionPlan MotionPlanner::plan(const Obstacles& obstacles, const AllowedCollisio
                 const auto t_check = Clock::now();
                 const PathCheck check =
                     check_path(mine, BSplineCurves(time_grid, n, p, C), z_fast,
-                               settings.check_samples, settings.coarse_check_samples);
+                               settings.check_samples, settings.coarse_check_samples, &stop);
+                if (check.stopped) {
+                    return false;  // another seed won: the caller stops too
+                }
                 if (settings.verbose) {
                     std::cerr << "[" << fixed(seconds_since(started), 3) << " s] seed " << k
                               << " duration round " << round << " check: " << check.failing.size()
@@ -1076,9 +1088,10 @@ MotionPlan MotionPlanner::plan(const Obstacles& obstacles, const AllowedCollisio
                     std::cerr << "[" << fixed(seconds_since(started), 3) << " s] seed " << k
                               << " round " << round << ": rows " << problem->num_constraints()
                               << ", solve " << seconds_since(t_solve) << " s (ipopt "
-                              << problem->solve_time << " s, " << problem->iterations
-                              << " it, grid " << grid.size() << ") "
-                              << describe_status(problem->solve_status) << "\n";
+                              << problem->solve_time << " s, " << problem->iterations << " it, "
+                              << problem->restoration_iterations << " restoration, grid "
+                              << grid.size() << ") " << describe_status(problem->solve_status)
+                              << "\n";
                 }
                 if (problem->solution.size() != n * C || !problem->ifFeasible) {
                     out.why = "path optimization: " + describe_status(problem->solve_status) +
@@ -1089,7 +1102,10 @@ MotionPlan MotionPlanner::plan(const Obstacles& obstacles, const AllowedCollisio
                 // Every pair, at the check samples.
                 const auto t_check = Clock::now();
                 const PathCheck check = check_path(mine, *path_curve, z, settings.check_samples,
-                                                   settings.coarse_check_samples);
+                                                   settings.coarse_check_samples, &stop);
+                if (check.stopped) {
+                    return out_of_time();  // "stopped": another seed won
+                }
                 if (settings.verbose) {
                     std::cerr << "[" << fixed(seconds_since(started), 3) << " s] seed " << k
                               << " round " << round << " check: " << check.failing.size()
@@ -1114,6 +1130,9 @@ MotionPlan MotionPlanner::plan(const Obstacles& obstacles, const AllowedCollisio
                 minimize_time();
             }
         }
+        if (stop.load()) {
+            return out_of_time();  // another seed won while this one checked or solved
+        }
 
         // The path's exact extremes set T (at most the hull's, which the minimum-time rows used:
         // the same path, scaled a little faster); the torques are checked at the samples and T
@@ -1121,8 +1140,10 @@ MotionPlan MotionPlanner::plan(const Obstacles& obstacles, const AllowedCollisio
         const auto t_timing = Clock::now();
         double T = exact_duration(z) * (1.0 + 1e-9);
         for (int raise = 0; raise < 60; raise++) {
-            BSplineCurves timed(T, settings.check_samples, n, Uniform, p, C);
-            const std::vector<VecX> tau = torques(timed, z);
+            // Evaluated per sample: a curve on the check grid would zero 3 x 1000 z-Jacobians.
+            const BSplineCurves timed(make_time_grid(T, 2, Uniform), n, p, C);
+            const std::vector<VecX> tau =
+                torques(timed, make_time_grid(T, settings.check_samples, Uniform), z);
             double ratio = 0.0;
             if (limits.torque.size() > 0) {
                 for (const VecX& t : tau) {
@@ -1222,20 +1243,25 @@ MotionPlan MotionPlanner::plan(const Obstacles& obstacles, const AllowedCollisio
     result.torque_ratio = winner.torque_ratio;
     // Path length and jerk at the check samples; the jerk is the second derivative of the
     // velocity's B-spline (degree p - 1 on the inner knots, control points D1).
-    const std::shared_ptr<BSplineCurves> timed = result.trajectory(settings.check_samples);
-    timed->compute(result.z, false);
-    for (int i = 1; i < timed->N; i++) {
-        result.path_length += (timed->q(i) - timed->q(i - 1)).norm();
-    }
-    const MatX D1 = timed->derivative_control_points(result.z, 1);
+    // Both curves on two-point grids, evaluated per sample (see the torques above).
+    const VecX ends = make_time_grid(result.duration, 2, Uniform);
+    const VecX times = make_time_grid(result.duration, settings.check_samples, Uniform);
+    const BSplineCurves timed(ends, n, p, C);
+    const MatX D1 = timed.derivative_control_points(result.z, 1);
     VecX z_velocity(n * (C - 1));
     for (int j = 0; j < n; j++) {
         z_velocity.segment(j * (C - 1), C - 1) = D1.row(j).transpose();
     }
-    BSplineCurves velocity(result.duration, settings.check_samples, n, Uniform, p - 1, C - 1);
-    velocity.compute(z_velocity, false);
-    for (int i = 0; i < velocity.N; i++) {
-        result.max_jerk = std::max(result.max_jerk, velocity.q_dd(i).cwiseAbs().maxCoeff());
+    const BSplineCurves velocity(ends, n, p - 1, C - 1);
+    VecX q, q_d, q_dd, previous;
+    for (Eigen::Index i = 0; i < times.size(); i++) {
+        timed.compute(result.z, times(i), q, q_d, q_dd);
+        if (i > 0) {
+            result.path_length += (q - previous).norm();
+        }
+        previous = q;
+        velocity.compute(z_velocity, times(i), q, q_d, q_dd);
+        result.max_jerk = std::max(result.max_jerk, q_dd.cwiseAbs().maxCoeff());
     }
     result.plan_time = seconds_since(started);
     if (settings.verbose) {

@@ -206,6 +206,9 @@ class MotionPlanner {
     /// Torques of the trajectory at its grid (dim nv per instance), from the dynamics model
     /// (or the kinematic one when there is none); empty when neither has inertias.
     std::vector<VecX> torques(const Trajectories& traj, const VecX& z) const;
+    /// The same at the given times (within traj's span), whatever its grid: a curve on a
+    /// two-point grid serves a thousand samples without its grid's derivative arrays.
+    std::vector<VecX> torques(const Trajectories& traj, const VecX& times, const VecX& z) const;
 
     /// The plan's trajectory on a uniform grid of `samples` points over [0, T]: t (dim samples)
     /// and q, q_d, q_dd, tau (samples x joints, column k the joint plan.joint_order[k]; tau NaN

@@ -234,7 +234,8 @@ void SphereCollisionChecker::use_meshes(std::shared_ptr<const MeshShares> prepar
                                                       settings.allowed, settings.allowed_spheres);
 }
 
-SampleCheck SphereCollisionChecker::check_samples(const std::vector<VecX>& qs) {
+SampleCheck SphereCollisionChecker::check_samples(const std::vector<VecX>& qs,
+                                                  const std::atomic<bool>* stop_request) {
     SampleCheck out;
     out.closest.distance = std::numeric_limits<double>::infinity();
     const auto& checked = shares_ ? mesh_pairs_ : obstacle_pairs;
@@ -250,6 +251,10 @@ SampleCheck SphereCollisionChecker::check_samples(const std::vector<VecX>& qs) {
     // Narrow phases stop at this: beyond it, an exact value only lets a pair skip a little longer.
     const double cutoff = check_resolution + 0.01;
     for (size_t i = 0; i < qs.size(); i++) {
+        if (stop_request != nullptr && stop_request->load(std::memory_order_relaxed)) {
+            out.stopped = true;
+            return out;
+        }
         if (i > 0) {
             pair_motions(qs[i - 1], qs[i], self_motion_);
             for (int p = 0; p < obstacle_count; p++) {

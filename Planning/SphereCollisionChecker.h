@@ -1,6 +1,7 @@
 #ifndef RAPTOR_SPHERE_COLLISION_CHECKER_H
 #define RAPTOR_SPHERE_COLLISION_CHECKER_H
 
+#include <atomic>
 #include <memory>
 #include <string>
 #include <vector>
@@ -38,6 +39,9 @@ struct SampleCheck {
     /// At each of them the pair closest() would name (the least of the pairs measured there).
     std::vector<SphereContact> failing_contacts;
     int measured = 0;  // configurations at which some pair was measured
+    /// check_samples' stop request came before the last configuration: the rest is unchecked,
+    /// and the check says nothing about it.
+    bool stopped = false;
 };
 
 /// Collision queries of a sphere-covered arm at single configurations: the state validity
@@ -65,8 +69,10 @@ class SphereCollisionChecker {
     /// the pair answers for); the pair is measured again where that bound falls to
     /// check_resolution. The closest pair is the least measure: exact (the least of every
     /// sample's closest()) when it is below check_resolution; every configuration clears by at
-    /// least min(closest.distance, check_resolution).
-    SampleCheck check_samples(const std::vector<VecX>& qs);
+    /// least min(closest.distance, check_resolution). A stop request (another thread's, set
+    /// true) is read before each configuration: when set, it returns at once with `stopped`.
+    SampleCheck check_samples(const std::vector<VecX>& qs,
+                              const std::atomic<bool>* stop_request = nullptr);
     /// How far any point of a checked sphere, or of its mesh share, can move between
     /// configurations qa and qb (dim nv each, within the position limits); for a self pair, how
     /// far one sphere can move relative to the other (the joints above only one of them). Along the

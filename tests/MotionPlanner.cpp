@@ -3,6 +3,7 @@
 #include <boost/test/unit_test.hpp>
 
 #include <array>
+#include <atomic>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -527,6 +528,21 @@ BOOST_AUTO_TEST_CASE(sample_checks_find_what_measuring_every_sample_finds) {
             const SampleCheck check = checker.check_samples(qs);
             BOOST_TEST(check.failing == failing, boost::test_tools::per_element());
             BOOST_TEST(check.failing_contacts.size() == failing.size());
+            BOOST_TEST(!check.stopped);
+            if (trial < 2) {
+                // A stop request read false changes nothing; set, nothing is measured.
+                std::atomic<bool> stop{false};
+                const SampleCheck same = checker.check_samples(qs, &stop);
+                BOOST_TEST(same.failing == check.failing, boost::test_tools::per_element());
+                BOOST_TEST(same.measured == check.measured);
+                BOOST_TEST(same.closest.distance == check.closest.distance);
+                BOOST_TEST(!same.stopped);
+                stop = true;
+                const SampleCheck stopped = checker.check_samples(qs, &stop);
+                BOOST_TEST(stopped.stopped);
+                BOOST_TEST(stopped.measured == 0);
+                BOOST_TEST(stopped.failing.empty());
+            }
             if (!on_meshes) {
                 // Exact below the resolution; above it, a measure, and every sample clears by
                 // the resolution.
@@ -775,6 +791,22 @@ BOOST_AUTO_TEST_CASE(benchmark_problems_are_planned_at_rest_within_every_limit) 
         }
         const std::vector<VecX> tau = planner.torques(*traj, plan.z);
         BOOST_TEST_REQUIRE(static_cast<int>(tau.size()) == traj->N);
+        // At given times on a curve with a two-point grid: the same torques.
+        const BSplineCurves ends(make_time_grid(plan.duration, 2, Uniform), traj->Nact, plan.degree,
+                                 plan.control_points);
+        const std::vector<VecX> at_times = planner.torques(ends, traj->tspan, plan.z);
+        BOOST_TEST_REQUIRE(at_times.size() == tau.size());
+        for (size_t i = 0; i < tau.size(); i++) {
+            BOOST_TEST_REQUIRE((at_times[i] - tau[i]).norm() <= 1e-12 * (1.0 + tau[i].norm()));
+        }
+        // The plan's path length: the joint-space polyline through its 1000 check samples.
+        const std::shared_ptr<BSplineCurves> checked = plan.trajectory(1000);
+        checked->compute(plan.z, false);
+        double length = 0.0;
+        for (int i = 1; i < checked->N; i++) {
+            length += (checked->q(i) - checked->q(i - 1)).norm();
+        }
+        BOOST_TEST(std::abs(plan.path_length - length) <= 1e-9 * length);
         CollisionSettings check;
         check.self_collision = true;
         check.skip_adjacent_bodies = false;

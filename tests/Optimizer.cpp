@@ -202,6 +202,11 @@ BOOST_AUTO_TEST_CASE(infeasible_task_ends_with_a_clear_status) {
     BOOST_TEST(status != Ipopt::Solve_Succeeded);
     BOOST_TEST(!nlp->ifFeasible);
     BOOST_TEST(nlp->max_violation > 1e-3);
+    // Ipopt's verdict comes from its restoration phase, whose iterations are counted apart.
+    BOOST_TEST_MESSAGE("iterations " << nlp->iterations << ", restoration "
+                                     << nlp->restoration_iterations);
+    BOOST_TEST(nlp->restoration_iterations > 0);
+    BOOST_TEST(nlp->restoration_iterations <= nlp->iterations);
     BOOST_TEST((nlp->max_violation_block == "CollisionAvoidance" ||
                 nlp->max_violation_block == "TrajectoryTerminalConstraints"));
     std::stringstream table;
