@@ -47,6 +47,199 @@ int next_structure_stamp() {
     return stamp;
 }
 
+/// Rows whose updates of the dense block are one Kronecker product, summed before they are
+/// added. A trajectory's constraint row at one instant has the Jacobian g (x) b: one run of
+/// consecutive dense slots per joint, each run's values g_r times the same basis values b
+/// (the instant's B-spline or polynomial basis). The rows of one instant then update the
+/// dense block by sum_k c_k (g_k (x) b)(g_k (x) b)^T = G (x) b b^T with G = sum_k c_k g_k g_k^T:
+/// m(m+1)/2 multiply-adds per row instead of d(d+1)/2 (d = m w entries; 28 against 903 for a
+/// wrist sphere's row on the degree-5 B-spline), and d(d+1)/2 once per instant. Nothing is
+/// assumed: a row joins only when its values are g (x) b to within kKroneckerTolerance of its
+/// largest entry, which the next rows of the same instant are (consecutive rows agreeing on
+/// w and b join one group; its runs are the union of theirs); a row that does not fit the group
+/// starts the next one, and a row not of that form is added alone.
+/// Fixed-size, on the stack: factorize allocates nothing.
+constexpr int kKroneckerRuns = 16;   // runs (joints) in a group at most
+constexpr int kKroneckerWidth = 16;  // run length (basis functions) at most
+constexpr double kKroneckerTolerance = 1e-13;
+
+class KroneckerGroup {
+  public:
+    int rows = 0;  // rows it has taken
+
+    /// Adds coefficient * v v^T for the row with dense slots list[0..d) (ascending) and values
+    /// v when it is g (x) b for this group's b, or starts a new group with it (flushing this
+    /// one into S first). False: the row is not of that form (S untouched by it).
+    bool add(const int* list, const double* v, int d, double coefficient, double* S, long nS,
+             double& flops) {
+        int row_bases[kKroneckerRuns], m = 0, w = 0;
+        if (!runs_of(list, d, row_bases, m, w)) {
+            return false;
+        }
+        if (runs_ > 0 && (w != width_ || !fits(v, m, w) || !merge(row_bases, m, w))) {
+            flush(S, nS, flops);
+        }
+        if (runs_ == 0) {
+            start(v, row_bases, m, w);
+            if (!fits(v, m, w)) {
+                runs_ = 0;
+                return false;
+            }
+        }
+        // g_r = v[r w + pivot_] (b[pivot_] is 1); G[map r1][map r2] += c g_r1 g_r2.
+        for (int r1 = 0; r1 < m; r1++) {
+            const double cg = coefficient * v[r1 * w + pivot_];
+            double* row = G_[index_[r1]];
+            for (int r2 = r1; r2 < m; r2++) {
+                row[index_[r2]] += cg * v[r2 * w + pivot_];
+            }
+        }
+        flops += 0.5 * m * (m + 1.0) + d;
+        rows++;
+        return true;
+    }
+
+    /// S (lower triangle, column-major, order nS) -= G (x) b b^T on the group's slots.
+    void flush(double* S, long nS, double& flops) {
+        for (int r1 = 0; r1 < runs_; r1++) {
+            for (int r2 = r1; r2 < runs_; r2++) {
+                const double g = G_[r1][r2];
+                if (g == 0.0) {
+                    continue;
+                }
+                for (int c1 = 0; c1 < width_; c1++) {
+                    double* column = S + static_cast<long>(bases_[r1] + c1) * nS + bases_[r2];
+                    const double gb = g * b_[c1];
+                    for (int c2 = r1 == r2 ? c1 : 0; c2 < width_; c2++) {
+                        column[c2] -= gb * b_[c2];
+                    }
+                }
+            }
+        }
+        const double d = static_cast<double>(runs_) * width_;
+        flops += 0.5 * d * (d + 1.0);
+        runs_ = 0;
+    }
+
+  private:
+    int runs_ = 0, width_ = 0, pivot_ = 0;
+    int bases_[kKroneckerRuns];                 // first slot of each run, ascending
+    int index_[kKroneckerRuns];                 // the current row's runs in bases_
+    double b_[kKroneckerWidth];                 // b_[pivot_] = 1
+    double G_[kKroneckerRuns][kKroneckerRuns];  // upper triangle used
+
+    /// Runs of consecutive slots, all of one length w >= 2, at least two of them.
+    static bool runs_of(const int* list, int d, int* bases, int& m, int& w) {
+        m = 0;
+        w = 0;
+        int length = 0;
+        for (int t = 0; t <= d; t++) {
+            if (t < d && t > 0 && list[t] == list[t - 1] + 1) {
+                length++;
+                continue;
+            }
+            if (t > 0) {
+                if (length < 2 || length > kKroneckerWidth || (w != 0 && length != w)) {
+                    return false;
+                }
+                w = length;
+            }
+            if (t < d) {
+                if (m == kKroneckerRuns) {
+                    return false;
+                }
+                bases[m++] = list[t];
+                length = 1;
+            }
+        }
+        return m >= 2;
+    }
+
+    /// b from the row's largest entry's run, normalized at that entry.
+    void start(const double* v, const int* row_bases, int m, int w) {
+        int at = 0;
+        for (int t = 1; t < m * w; t++) {
+            if (std::abs(v[t]) > std::abs(v[at])) {
+                at = t;
+            }
+        }
+        const int r = at / w;
+        pivot_ = at % w;
+        for (int c = 0; c < w; c++) {
+            b_[c] = v[r * w + c] / v[at];
+        }
+        b_[pivot_] = 1.0;
+        width_ = w;
+        runs_ = m;
+        for (int i = 0; i < m; i++) {
+            bases_[i] = row_bases[i];
+            index_[i] = i;
+            std::fill(G_[i], G_[i] + kKroneckerRuns, 0.0);
+        }
+    }
+
+    /// Every run of v is v[pivot] b to within the tolerance of v's largest entry.
+    bool fits(const double* v, int m, int w) const {
+        double largest = 0.0;
+        for (int t = 0; t < m * w; t++) {
+            largest = std::max(largest, std::abs(v[t]));
+        }
+        if (largest == 0.0) {
+            return false;
+        }
+        const double tolerance = kKroneckerTolerance * largest;
+        for (int r = 0; r < m; r++) {
+            const double g = v[r * w + pivot_];
+            for (int c = 0; c < w; c++) {
+                if (std::abs(v[r * w + c] - g * b_[c]) > tolerance) {
+                    return false;
+                }
+            }
+        }
+        return true;
+    }
+
+    /// The row's runs into bases_ (index_ says where): a run the group lacks is inserted when
+    /// it overlaps none (its G rows and columns zero). False when there is no room.
+    bool merge(const int* row_bases, int m, int w) {
+        for (int r = 0; r < m; r++) {
+            int at = 0;
+            while (at < runs_ && bases_[at] < row_bases[r]) {
+                at++;
+            }
+            if (at < runs_ && bases_[at] == row_bases[r]) {
+                index_[r] = at;
+                continue;
+            }
+            const bool overlaps = (at > 0 && bases_[at - 1] + w > row_bases[r]) ||
+                                  (at < runs_ && row_bases[r] + w > bases_[at]);
+            if (overlaps || runs_ == kKroneckerRuns) {
+                return false;
+            }
+            // Shift runs at..runs_-1 up by one (their G rows and columns with them).
+            for (int i = runs_; i > at; i--) {
+                bases_[i] = bases_[i - 1];
+                for (int j = 0; j <= runs_; j++) {
+                    G_[i][j] = G_[i - 1][j];
+                }
+            }
+            for (int j = runs_; j > at; j--) {
+                for (int i = 0; i <= runs_; i++) {
+                    G_[i][j] = G_[i][j - 1];
+                }
+            }
+            for (int j = 0; j <= runs_; j++) {
+                G_[at][j] = 0.0;
+                G_[j][at] = 0.0;
+            }
+            bases_[at] = row_bases[r];
+            runs_++;
+            index_[r] = at;  // the row's earlier runs lie below it: their places stand
+        }
+        return true;
+    }
+};
+
 /// Where everything sits in the caller's arrays.
 struct Layout {
     // integer
@@ -461,6 +654,7 @@ KktSolver::Status KktSolver::factorize_in(int n, int nnz, const int* rows, const
             }
         }
     }
+    KroneckerGroup kronecker;
     for (int k = 0; k < n; k++) {
         if (role[k] != kIndependent || L.slot[k] >= 0) {
             continue;
@@ -489,6 +683,9 @@ KktSolver::Status KktSolver::factorize_in(int n, int nnz, const int* rows, const
                 L.G[nb] = 0.0;
             }
         }
+        if (kronecker.add(L.list, L.V, d, coefficient, S, nS, flops)) {
+            continue;
+        }
         for (int t1 = 0; t1 < d; t1++) {
             double* column = S + static_cast<long>(L.list[t1]) * nS;
             const double w = coefficient * L.V[t1];
@@ -498,6 +695,8 @@ KktSolver::Status KktSolver::factorize_in(int n, int nnz, const int* rows, const
         }
         flops += 0.5 * d * (d + 1.0);
     }
+    kronecker.flush(S, nS, flops);
+    st.kronecker_rows = kronecker.rows;
     // 4. Bunch-Kaufman on the dense block; its D gives the rest of the inertia.
     bool singular = false;
     if (nS > 0) {

@@ -48,6 +48,9 @@ class KktSolver {
         int dense_size = 0;         // order of the dense block at the last factorization
         int deferred = 0;           // unknowns deferred to it there
         int two_by_two_pivots = 0;  // leaf + row pairs eliminated together there
+        /// Rows whose updates were summed as Kronecker products there (g (x) b per row: a
+        /// trajectory's rows at one instant; KktSolver.cpp, KroneckerGroup).
+        int kronecker_rows = 0;
         int negative_eigenvalues = 0;
         double flops = 0.0;  // multiply-adds of the last factorization (approximate)
     };

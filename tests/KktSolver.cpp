@@ -153,6 +153,100 @@ BOOST_AUTO_TEST_CASE(kkt_matrices_of_raptors_shape) {
     BOOST_TEST(deferred > 0);
 }
 
+BOOST_AUTO_TEST_CASE(rows_of_one_instant_are_summed_as_kronecker_products) {
+    // Trajectory rows: x holds `joints` runs of `points` control points; a row at instant i
+    // touches the `width` control points active there on a prefix of the joints (a sphere on
+    // link m), with values g_r b_c (b the instant's basis). Rows of one instant are summed as
+    // G (x) b b^T (KroneckerGroup); a row off that form by 1e-9 and a row on one joint are added
+    // alone, and rows of instants taken in turn start new groups. The factorization must solve
+    // as accurately as adding every row alone.
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    for (int trial = 0; trial < 12; trial++) {
+        const int joints = 3 + trial % 5, points = 9 + trial % 3, width = 2 + trial % 5;
+        const int nx = joints * points, instants = 6 + trial;
+        struct Row {
+            std::vector<int> columns;
+            std::vector<double> values;
+        };
+        std::vector<Row> rows;
+        int expected = 0;
+        auto add_instant_rows = [&](int first, const std::vector<double>& b, int count,
+                                    bool perturb) {
+            for (int k = 0; k < count; k++) {
+                // Mostly a prefix of the joints (a sphere on link m); every third row a subset
+                // (a gradient without some joints), so that the group gains runs in between.
+                const int m = 1 + static_cast<int>(std::floor((0.5 + 0.5 * u(rng)) * joints));
+                const bool subset = k % 3 == 2;
+                Row row;
+                int runs = 0;
+                std::vector<bool> on(joints, false);
+                for (int r = 0; r < joints; r++) {
+                    on[r] = subset ? u(rng) > -0.3 : r < m;
+                }
+                on[subset ? joints - 1 : 0] = true;
+                for (int r = 0; r < joints; r++) {
+                    if (!on[r]) {
+                        continue;
+                    }
+                    runs++;
+                    const double g = u(rng);
+                    for (int c = 0; c < width; c++) {
+                        row.columns.push_back(r * points + first + c);
+                        row.values.push_back(g * b[c]);
+                    }
+                }
+                const bool off = perturb && k == count / 2;
+                if (off) {
+                    row.values[1] *= 1.0 + 1e-9;
+                }
+                expected += !off && runs >= 2;
+                rows.push_back(row);
+            }
+        };
+        for (int i = 0; i < instants; i++) {
+            const int first = i * (points - width) / (instants - 1);
+            std::vector<double> b(width);
+            for (double& v : b) {
+                v = 0.1 + 0.9 * (0.5 + 0.5 * u(rng));
+            }
+            add_instant_rows(first, b, 4 + i % 7, i % 3 == 1);
+            if (i % 4 == 3) {
+                // The next instant's rows, then this one's again: three groups.
+                std::vector<double> other(width);
+                for (double& v : other) {
+                    v = 0.1 + 0.9 * (0.5 + 0.5 * u(rng));
+                }
+                add_instant_rows(std::min(first + 1, points - width), other, 3, false);
+                add_instant_rows(first, b, 3, false);
+            }
+        }
+        const int md = static_cast<int>(rows.size());
+        Triplets K(nx + 2 * md);
+        for (int i = 0; i < nx; i++) {
+            for (int j = 0; j <= i; j++) {
+                K.add(i, j, 0.1 * u(rng) + (i == j ? 2.0 : 0.0), true);
+            }
+        }
+        for (int k = 0; k < md; k++) {
+            K.add(nx + k, nx + k, std::pow(10.0, 4.0 * u(rng)));  // the slack's weight
+            const int row = nx + md + k;
+            K.add(row, nx + k, -1.0);
+            K.add(row, row, trial % 2 == 0 ? -1e-8 : 0.0);
+            for (size_t e = 0; e < rows[k].columns.size(); e++) {
+                K.add(row, rows[k].columns[e], rows[k].values[e], trial % 3 == 0);
+            }
+        }
+        const KktSolver::Statistics s = check_solves(K, 1e-8, 100 + trial);
+        BOOST_TEST_MESSAGE("trial " << trial << ": " << s.kronecker_rows << " of " << md
+                                    << " rows as Kronecker products (" << expected
+                                    << " of that form), " << s.deferred << " deferred");
+        BOOST_TEST(s.kronecker_rows <= expected);
+        BOOST_TEST(s.kronecker_rows + s.deferred >= expected);
+        BOOST_TEST(s.kronecker_rows > 0);
+    }
+}
+
 BOOST_AUTO_TEST_CASE(generic_sparse_symmetric_indefinite_matrices) {
     std::mt19937 rng(2);
     std::uniform_real_distribution<double> u(-1.0, 1.0);
