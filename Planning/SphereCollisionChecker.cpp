@@ -71,6 +71,55 @@ SphereCollisionChecker::SphereCollisionChecker(std::shared_ptr<const Model> mode
         }
         self_levers_.push_back(std::move(levers));
     }
+    make_self_units();
+}
+
+void SphereCollisionChecker::make_self_units() {
+    self_units_.clear();
+    const bool on_links = shares_ && mesh_self_pairs_;
+    auto has_triangles = [&](int k) { return on_links && shares_->triangles[k].size() > 0; };
+    // Two links are measured on their whole meshes only when every pair of their spheres with
+    // triangles is checked (an allowed sphere pair leaves them pair by pair): the unit's
+    // motion bound, the largest of its pairs', must cover every point of both meshes.
+    std::map<int, int> spheres_with_triangles;  // by body
+    for (size_t k = 0; k < spheres.size(); k++) {
+        spheres_with_triangles[sphere_body_[k]] += has_triangles(static_cast<int>(k));
+    }
+    std::map<std::pair<int, int>, int> checked_pairs;
+    for (const auto& [a, b] : self_pairs) {
+        if (has_triangles(a) && has_triangles(b)) {
+            checked_pairs[std::minmax(sphere_body_[a], sphere_body_[b])]++;
+        }
+    }
+    auto complete = [&](const std::pair<int, int>& bodies) {
+        return checked_pairs[bodies] ==
+               spheres_with_triangles[bodies.first] * spheres_with_triangles[bodies.second];
+    };
+    std::map<std::pair<int, int>, int> unit_of_bodies;
+    for (size_t p = 0; p < self_pairs.size(); p++) {
+        const auto [a, b] = self_pairs[p];
+        if (!has_triangles(a) || !has_triangles(b) ||
+            !complete(std::minmax(sphere_body_[a], sphere_body_[b]))) {
+            SelfUnit unit;
+            unit.pairs = {static_cast<int>(p)};
+            self_units_.push_back(unit);
+            continue;
+        }
+        const int body_a = sphere_body_[a], body_b = sphere_body_[b];
+        const auto key = std::minmax(body_a, body_b);
+        const auto found = unit_of_bodies.find(key);
+        if (found != unit_of_bodies.end()) {
+            self_units_[found->second].pairs.push_back(static_cast<int>(p));
+            continue;
+        }
+        SelfUnit unit;
+        unit.pairs = {static_cast<int>(p)};
+        unit.body_a = key.first;
+        unit.body_b = key.second;
+        unit.on_links = true;
+        unit_of_bodies[key] = static_cast<int>(self_units_.size());
+        self_units_.push_back(unit);
+    }
 }
 
 void SphereCollisionChecker::pair_motions(const VecX& qa, const VecX& qb,
@@ -160,6 +209,7 @@ std::shared_ptr<const SphereCollisionChecker::MeshShares> SphereCollisionChecker
     }
     auto out = std::make_shared<MeshShares>();
     out->samples = meshes;
+    std::vector<std::vector<Triangle>> body_triangles(model.nb() + 1);
     // The bounding sphere of items [begin, end): centre the mean, radius the farthest reach.
     auto bound = [](int begin, int end, auto center_of, auto radius_of) {
         MeshShares::Bound b;
@@ -200,10 +250,28 @@ std::shared_ptr<const SphereCollisionChecker::MeshShares> SphereCollisionChecker
                                      frame.placement.act(t[2])});
             }
         }
-        out->triangles.emplace_back(std::move(triangles));
+        out->triangles.emplace_back(triangles);
+        auto& mine = body_triangles[frame.body + 1];
+        mine.insert(mine.end(), triangles.begin(), triangles.end());
         out->points.push_back(std::move(points));
         out->runs.push_back(std::move(runs));
         out->blocks.push_back(std::move(blocks));
+    }
+    // A triangle in the shares of several spheres of one body is one triangle of its mesh.
+    for (std::vector<Triangle>& triangles : body_triangles) {
+        auto less = [](const Triangle& x, const Triangle& y) {
+            for (int c = 0; c < 3; c++) {
+                for (int i = 0; i < 3; i++) {
+                    if (x[c](i) != y[c](i)) {
+                        return x[c](i) < y[c](i);
+                    }
+                }
+            }
+            return false;
+        };
+        std::sort(triangles.begin(), triangles.end(), less);
+        triangles.erase(std::unique(triangles.begin(), triangles.end()), triangles.end());
+        out->body_triangles.emplace_back(std::move(triangles));
     }
     return out;
 }
@@ -218,6 +286,7 @@ void SphereCollisionChecker::use_meshes(std::shared_ptr<const MeshShares> prepar
     shares_ = std::move(prepared);
     mesh_self_pairs_ = self_pairs;
     mesh_pairs_.clear();
+    make_self_units();
     if (!shares_) {
         return;
     }
@@ -240,7 +309,7 @@ SampleCheck SphereCollisionChecker::check_samples(const std::vector<VecX>& qs,
     out.closest.distance = std::numeric_limits<double>::infinity();
     const auto& checked = shares_ ? mesh_pairs_ : obstacle_pairs;
     const int obstacle_count = static_cast<int>(checked.size());
-    const int pair_count = obstacle_count + static_cast<int>(self_pairs.size());
+    const int pair_count = obstacle_count + static_cast<int>(self_units_.size());
     if (pair_count == 0) {
         return out;
     }
@@ -248,6 +317,7 @@ SampleCheck SphereCollisionChecker::check_samples(const std::vector<VecX>& qs,
     // is at most check_resolution, otherwise the last measure less how far the pair's points
     // may have moved since (pair_motions' levers, step by step).
     std::vector<double> lower(pair_count, -std::numeric_limits<double>::infinity());
+    int closest_sample = -1, closest_unit = -1;  // where out.closest was measured (a self unit)
     // Narrow phases stop at this: beyond it, an exact value only lets a pair skip a little longer.
     const double cutoff = check_resolution + 0.01;
     for (size_t i = 0; i < qs.size(); i++) {
@@ -260,8 +330,12 @@ SampleCheck SphereCollisionChecker::check_samples(const std::vector<VecX>& qs,
             for (int p = 0; p < obstacle_count; p++) {
                 lower[p] -= sphere_motion_[checked[p].first];
             }
-            for (size_t p = 0; p < self_pairs.size(); p++) {
-                lower[obstacle_count + p] -= self_motion_[p];
+            for (size_t u = 0; u < self_units_.size(); u++) {
+                double motion = 0.0;
+                for (int p : self_units_[u].pairs) {
+                    motion = std::max(motion, self_motion_[p]);
+                }
+                lower[obstacle_count + u] -= motion;
             }
         } else if (qs[i].size() != model->nv()) {
             compute_centers(qs[i]);  // throws naming the sizes
@@ -269,6 +343,7 @@ SampleCheck SphereCollisionChecker::check_samples(const std::vector<VecX>& qs,
         bool measured = false;
         SphereContact least;
         least.distance = std::numeric_limits<double>::infinity();
+        int least_unit = -1;
         for (int p = 0; p < pair_count; p++) {
             if (lower[p] > check_resolution) {
                 continue;
@@ -278,23 +353,34 @@ SampleCheck SphereCollisionChecker::check_samples(const std::vector<VecX>& qs,
                 measured = true;
                 out.measured++;
             }
-            const SphereContact c =
+            SphereContact c =
                 p < obstacle_count
                     ? obstacle_pair_contact(checked[p].first, checked[p].second, cutoff)
-                    : self_pair_contact(self_pairs[p - obstacle_count].first,
-                                        self_pairs[p - obstacle_count].second, cutoff);
+                    : self_unit_contact(self_units_[p - obstacle_count], cutoff, false);
             lower[p] = c.distance;
             if (c.distance < least.distance) {
                 least = c;
+                least_unit = p - obstacle_count;
             }
+        }
+        if (least.distance < 0.0 && least_unit >= 0) {
+            name_unit(self_units_[least_unit], least);  // a failing sample's contact
         }
         if (least.distance < out.closest.distance) {
             out.closest = least;
+            closest_sample = static_cast<int>(i);
+            closest_unit = least_unit;
         }
         if (least.distance < 0.0) {
             out.failing.push_back(static_cast<int>(i));
             out.failing_contacts.push_back(least);
         }
+    }
+    // A clear closest measure on two links' meshes is named once, at its sample.
+    if (closest_unit >= 0 && out.closest.on_mesh && out.closest.distance >= 0.0 &&
+        self_units_[closest_unit].on_links) {
+        compute_centers(qs[closest_sample]);
+        name_unit(self_units_[closest_unit], out.closest);
     }
     return out;
 }
@@ -370,6 +456,60 @@ SphereContact SphereCollisionChecker::self_pair_contact(int a, int b, double cut
             false};
 }
 
+SphereContact SphereCollisionChecker::self_unit_contact(const SelfUnit& unit, double cutoff,
+                                                        bool name) {
+    if (!unit.on_links) {
+        return self_pair_contact(self_pairs[unit.pairs[0]].first, self_pairs[unit.pairs[0]].second,
+                                 cutoff);
+    }
+    // Every point of a link's mesh lies in one of its grown spheres: the least clearance of
+    // the grown sphere pairs bounds the meshes' (clear by d >= 0).
+    const std::vector<double>& grown = shares_->samples->radius;
+    SphereContact c;
+    c.distance = std::numeric_limits<double>::infinity();
+    for (int p : unit.pairs) {
+        const auto [a, b] = self_pairs[p];
+        const double d = (centers_[a] - centers_[b]).norm() - grown[a] - grown[b];
+        if (d < c.distance) {
+            c = {a, -1, b, d, false};
+        }
+    }
+    if (c.distance >= 0.0) {
+        return c;
+    }
+    const Transform pose_a = unit.body_a < 0 ? Transform() : body_poses_[unit.body_a];
+    const Transform pose_b = unit.body_b < 0 ? Transform() : body_poses_[unit.body_b];
+    const double d = shares_->body_triangles[unit.body_a + 1].distance(
+        shares_->body_triangles[unit.body_b + 1], pose_a.inverse() * pose_b,
+        std::max(cutoff, 1e-9));
+    c.distance = std::min(d > 0.0 ? d : -kMeshCrossing, cutoff);
+    c.on_mesh = true;
+    if (name) {
+        name_unit(unit, c);
+    }
+    return c;
+}
+
+void SphereCollisionChecker::name_unit(const SelfUnit& unit, SphereContact& contact) {
+    if (!unit.on_links || !contact.on_mesh) {
+        return;
+    }
+    const std::vector<double>& grown = shares_->samples->radius;
+    double least = std::numeric_limits<double>::infinity();
+    for (int p : unit.pairs) {
+        const auto [a, b] = self_pairs[p];
+        if ((centers_[a] - centers_[b]).norm() - grown[a] - grown[b] >= 0.0) {
+            continue;
+        }
+        const double d = mesh_self_clearance(a, b, least);  // below the least so far only
+        if (d < least) {
+            least = d;
+            contact.sphere = a;
+            contact.other = b;
+        }
+    }
+}
+
 SphereContact SphereCollisionChecker::closest(const VecX& q) {
     compute_centers(q);
     SphereContact best;
@@ -381,8 +521,8 @@ SphereContact SphereCollisionChecker::closest(const VecX& q) {
             best = c;
         }
     }
-    for (const auto& [a, b] : self_pairs) {
-        const SphereContact c = self_pair_contact(a, b, best.distance);
+    for (const SelfUnit& unit : self_units_) {
+        const SphereContact c = self_unit_contact(unit, best.distance, true);
         if (c.distance < best.distance) {
             best = c;
         }

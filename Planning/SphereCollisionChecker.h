@@ -95,10 +95,12 @@ class SphereCollisionChecker {
     /// clearance to within the covering radius h: min over its points of signed distance - h
     /// (on_mesh contacts). A negative value means the mesh may be within h of touching; a
     /// positive one that it is that far clear. With self_pairs, self pairs of two spheres with
-    /// shares likewise: the grown spheres first, else the exact distance between the mesh
-    /// triangles their shares lie on (MeshSamples::triangles, TriangleTree; on_mesh,
-    /// -kMeshCrossing where the meshes touch or cross); without, on the spheres. is_clear (the
-    /// sampler's check) and far_pairs stay on the spheres. nullptr turns it off.
+    /// shares likewise, link pair by link pair: the least clearance of the two links' grown
+    /// spheres first (clear by d >= 0), else the exact distance between the two links' meshes
+    /// (MeshShares::body_triangles, TriangleTree; on_mesh, -kMeshCrossing where they touch or
+    /// cross), named by the sphere pair whose shares' triangles (MeshSamples::triangles) are
+    /// the closest; without, on the spheres. is_clear (the sampler's check) and far_pairs stay
+    /// on the spheres. nullptr turns it off.
     void use_meshes(std::shared_ptr<const MeshSamples> meshes, bool self_pairs = false);
 
     /// use_meshes' form of the samples for this checker's model and spheres: each share in its
@@ -116,6 +118,9 @@ class SphereCollisionChecker {
         std::vector<std::vector<Bound>> runs, blocks;
         /// Each sphere's triangles (MeshSamples::triangles) in its body's frame.
         std::vector<TriangleTree> triangles;
+        /// Per body (index body + 1: the fixed base first), the union of its spheres'
+        /// triangles in its frame: the link's whole mesh, for self pairs measured link by link.
+        std::vector<TriangleTree> body_triangles;
     };
     static std::shared_ptr<const MeshShares> prepare_meshes(
         const Model& model, const std::vector<CollisionSphere>& spheres,
@@ -173,6 +178,23 @@ class SphereCollisionChecker {
     /// give min(their value, cutoff) (a lower bound either way).
     SphereContact obstacle_pair_contact(int sphere, int obstacle, double cutoff);
     SphereContact self_pair_contact(int a, int b, double cutoff);
+    /// The self pairs as check_samples and closest measure them: one sphere pair, or (meshes
+    /// with self pairs) every pair of two links whose spheres both have triangles, measured
+    /// together on the links' meshes when all of those pairs are checked.
+    struct SelfUnit {
+        std::vector<int> pairs;  // indices into self_pairs
+        int body_a = -1, body_b = -1;
+        bool on_links = false;
+    };
+    std::vector<SelfUnit> self_units_;
+    void make_self_units();
+    /// A unit's measure at the last compute_centers (min(value, cutoff) on the meshes); a
+    /// measure on the links' meshes is named by the closest sphere pair when `name` is set,
+    /// else by the pair whose grown spheres overlap most (name_unit names it later).
+    SphereContact self_unit_contact(const SelfUnit& unit, double cutoff, bool name);
+    /// The sphere pair of `unit` whose shares' triangles are the closest (mesh_self_clearance),
+    /// among those whose grown spheres overlap; the contact's distance stays.
+    void name_unit(const SelfUnit& unit, SphereContact& contact);
     VecX body_step_;  // scratch of pair_motions
     std::vector<double> sphere_motion_, self_motion_;
     std::vector<Eigen::Vector3d> sphere_local_;  // centre in its body's frame

@@ -230,8 +230,18 @@ BOOST_AUTO_TEST_CASE(mesh_self_checks_bound_the_meshes_distance) {
     }
     SphereCollisionChecker checker(model, spheres, Obstacles(), settings);
     BOOST_REQUIRE(!checker.self_pairs.empty());
-    checker.use_meshes(std::make_shared<const MeshSamples>(mesh_samples(spheres, mesh_model)),
-                       true);
+    const auto samples = std::make_shared<const MeshSamples>(mesh_samples(spheres, mesh_model));
+    checker.use_meshes(samples, true);
+    // With one of their sphere pairs allowed, the two links are measured pair by pair (on the
+    // shares' triangles), which the whole meshes' distance can only undercut.
+    CollisionSettings one_pair_allowed = settings;
+    for (const auto& [a, b] : checker.self_pairs) {
+        one_pair_allowed.allowed_spheres.allow(spheres[a].name, spheres[b].name);
+        break;
+    }
+    SphereCollisionChecker pairwise(model, spheres, Obstacles(), one_pair_allowed);
+    pairwise.use_meshes(samples, true);
+    BOOST_REQUIRE(pairwise.self_pairs.size() + 1 == checker.self_pairs.size());
     std::mt19937 rng(13);
     std::uniform_real_distribution<double> u(0.0, 1.0);
     std::vector<std::array<Eigen::Vector3d, 3>> link5;  // in its body's frame
@@ -294,6 +304,16 @@ BOOST_AUTO_TEST_CASE(mesh_self_checks_bound_the_meshes_distance) {
         BOOST_TEST(exact <= measured + 1e-12);
         const SphereContact contact = checker.closest(q);
         BOOST_TEST(contact.distance <= exact + 1e-9);
+        // Named by a sphere of each link.
+        BOOST_TEST_REQUIRE(contact.sphere >= 0);
+        BOOST_TEST_REQUIRE(contact.other >= 0);
+        const std::set<std::string> named = {spheres[contact.sphere].frame,
+                                             spheres[contact.other].frame};
+        BOOST_TEST((named == std::set<std::string>{"panda_link5", "panda_link7"}));
+        const SphereContact by_pairs = pairwise.closest(q);
+        if (contact.on_mesh && by_pairs.on_mesh) {
+            BOOST_TEST(contact.distance <= by_pairs.distance + 1e-12);
+        }
         if (contact.on_mesh) {
             // The triangles' distance, or a contact of kMeshCrossing where they touch or cross.
             on_mesh++;
