@@ -84,9 +84,9 @@ struct MotionPlannerSettings {
     double seed_clearance = 0.0;
 
     /// With MotionPlanner::meshes: check self pairs on the meshes too (SphereCollisionChecker::
-    /// use_meshes(..., true): the exact distance between mesh triangles where the grown spheres
-    /// overlap). Off: self pairs are checked on the model's spheres, which may leave parts of
-    /// the meshes out (the benchmark Panda's do).
+    /// use_meshes(..., true): the exact distance between two links' meshes where their grown
+    /// spheres overlap). Off: self pairs are checked on the model's spheres, which may leave
+    /// parts of the meshes out (the benchmark Panda's do).
     bool mesh_self_pairs = true;
     /// The duration: first the smallest T at which the convex hull of the path's velocity and
     /// acceleration control points lies within the limits (so they hold for every t); then,
@@ -117,7 +117,11 @@ struct MotionPlannerSettings {
     /// time median 0.75 s, mean 1.07 s, 98th 2.97 s and motion 1.73 s against 0.89-0.90 s,
     /// 1.23-1.26 s, 3.29-3.51 s and 1.71-1.73 s in two runs without, but 417 solved against 419.
     bool time_sampled_paths_first = false;
-    int duration_rounds = 3;
+    /// Minimum-time solves per seed (its first and the repairs of failing checks). A seed whose
+    /// rounds all fail keeps the path stage's slower trajectory (about 2.3 s of motion where
+    /// the stage gives 1.4 s). Full MotionBenchMaker, 2 threads: 3 rounds gave mean motion
+    /// 1.590 s and median plan 0.248 s (69 motions over 2 s), 5 rounds 1.558 s and 0.256 s (55).
+    int duration_rounds = 5;
     /// A repair round of the path stage starts where the last round ended, with its multipliers
     /// (Ipopt's warm start: a kept row's multiplier found by its pair and place, zero for a new
     /// row, the bounds'), instead of Ipopt's cold start that pushes the iterate 0.1 into its

@@ -5,7 +5,8 @@
 //       --problems DIR --output DIR [--threads N] [--time-limit S] [--seed-time-limit S]
 //       [--lock JOINT=VALUE]... [--max-problems N] [--families A,B]
 //       [--acceleration-limits a1,...,an] [--hull-duration] [--sphere-self-pairs]
-//       [--duration-cost-weight W] [--duration-max-iterations N] [--time-sampled-paths-first]
+//       [--duration-cost-weight W] [--duration-max-iterations N] [--duration-rounds N]
+//       [--time-sampled-paths-first]
 //       [--coarse-check-samples N] [--instances N]
 //       [--control-points N] [--activation-distance M] [--activation-window S]
 //       [--duration-activation-window S] [--cold-repairs]
@@ -324,6 +325,8 @@ int main(int argc, char** argv) {
             settings.time_sampled_paths_first = true;
         } else if (arg == "--duration-max-iterations" && has_value) {
             settings.duration_max_iterations = std::atoi(argv[++k]);
+        } else if (arg == "--duration-rounds" && has_value) {
+            settings.duration_rounds = std::atoi(argv[++k]);
         } else if (arg == "--coarse-check-samples" && has_value) {
             settings.coarse_check_samples = std::atoi(argv[++k]);
         } else if (arg == "--instances" && has_value) {
@@ -355,7 +358,8 @@ int main(int argc, char** argv) {
                      "[--max-problems N] "
                      "[--families A,B] [--acceleration-limits a1,...,an] [--hull-duration] "
                      "[--sphere-self-pairs] [--duration-cost-weight W] "
-                     "[--duration-max-iterations N] [--time-sampled-paths-first] "
+                     "[--duration-max-iterations N] [--duration-rounds N] "
+                     "[--time-sampled-paths-first] "
                      "[--coarse-check-samples N] "
                      "[--instances N] [--control-points N] [--activation-distance M] "
                      "[--activation-window S] [--duration-activation-window S] "
