@@ -72,6 +72,31 @@ SphereCollisionChecker::SphereCollisionChecker(std::shared_ptr<const Model> mode
         self_levers_.push_back(std::move(levers));
     }
     make_self_units();
+    // is_clear's groups: each body's spheres against one obstacle, bounded by one sphere
+    // (centred at the mean of their centres).
+    std::map<std::pair<int, int>, int> group_of;
+    for (const auto& [s, o] : obstacle_pairs) {
+        const auto key = std::make_pair(sphere_body_[s], o);
+        auto found = group_of.find(key);
+        if (found == group_of.end()) {
+            found = group_of.emplace(key, static_cast<int>(body_groups_.size())).first;
+            BodyObstacleGroup group;
+            group.body = key.first;
+            group.obstacle = o;
+            body_groups_.push_back(group);
+        }
+        body_groups_[found->second].spheres.push_back(s);
+    }
+    for (BodyObstacleGroup& group : body_groups_) {
+        for (int s : group.spheres) {
+            group.center += sphere_local_[s];
+        }
+        group.center /= static_cast<double>(group.spheres.size());
+        for (int s : group.spheres) {
+            group.radius = std::max(group.radius,
+                                    (sphere_local_[s] - group.center).norm() + spheres[s].radius);
+        }
+    }
 }
 
 void SphereCollisionChecker::make_self_units() {
@@ -181,9 +206,18 @@ void SphereCollisionChecker::compute_centers(const VecX& q) {
 
 bool SphereCollisionChecker::is_clear(const VecX& q, double margin) {
     compute_centers(q);
-    for (const auto& [s, o] : obstacle_pairs) {
-        if (obstacles.signed_distance(o, centers_[s]) - spheres[s].radius < margin) {
-            return false;
+    for (const BodyObstacleGroup& group : body_groups_) {
+        const Eigen::Vector3d center =
+            group.body < 0 ? group.center : body_poses_[group.body].act(group.center);
+        if (group.spheres.size() > 1 &&
+            obstacles.signed_distance(group.obstacle, center) - group.radius >= margin) {
+            continue;  // every sphere of the group clears by margin
+        }
+        for (int s : group.spheres) {
+            if (obstacles.signed_distance(group.obstacle, centers_[s]) - spheres[s].radius <
+                margin) {
+                return false;
+            }
         }
     }
     for (const auto& [a, b] : self_pairs) {

@@ -56,7 +56,9 @@ class SphereCollisionChecker {
                            Obstacles obstacles, CollisionSettings settings);
 
     /// True when every checked pair is at least `margin` apart at q (dim nv); stops at the
-    /// first pair that is not.
+    /// first pair that is not. A body's sphere-obstacle pairs are skipped together where the
+    /// sphere bounding all of the body's checked spheres clears the obstacle by `margin`
+    /// (signed distances are 1-Lipschitz: the same verdict, fewer distances).
     bool is_clear(const VecX& q, double margin = 0.0);
     /// The pair with the smallest clearance at q (sphere = -1 when no pair is checked).
     SphereContact closest(const VecX& q);
@@ -187,6 +189,16 @@ class SphereCollisionChecker {
         bool on_links = false;
     };
     std::vector<SelfUnit> self_units_;
+    /// is_clear's broad phase: the obstacle pairs of one body and one obstacle (in
+    /// obstacle_pairs' order of their first pair), with a sphere in the body's frame that
+    /// contains every one of their spheres.
+    struct BodyObstacleGroup {
+        int body = -1, obstacle = -1;
+        Eigen::Vector3d center = Eigen::Vector3d::Zero();  // in the body's frame
+        double radius = 0.0;
+        std::vector<int> spheres;
+    };
+    std::vector<BodyObstacleGroup> body_groups_;
     void make_self_units();
     /// A unit's measure at the last compute_centers (min(value, cutoff) on the meshes); a
     /// measure on the links' meshes is named by the closest sphere pair when `name` is set,

@@ -113,7 +113,7 @@ BOOST_AUTO_TEST_CASE(the_checker_measures_what_collision_avoidance_rows_measure)
                static_cast<int>(checker.obstacle_pairs.size() + checker.self_pairs.size()));
     std::mt19937 rng(7);
     int clear = 0, blocked = 0;
-    for (int trial = 0; trial < 40; trial++) {
+    for (int trial = 0; trial < 200; trial++) {
         VecX q(model->nv());
         for (int j = 0; j < model->nv(); j++) {
             std::uniform_real_distribution<double> u(model->position_lower()(j),
@@ -123,8 +123,12 @@ BOOST_AUTO_TEST_CASE(the_checker_measures_what_collision_avoidance_rows_measure)
         rows.compute(q, false);
         const SphereContact contact = checker.closest(q);
         BOOST_TEST(contact.distance == rows.g.minCoeff(), boost::test_tools::tolerance(1e-12));
-        for (double margin : {0.0, 0.05}) {
+        // Margins around the clearance, so that is_clear's broad phase (a body's spheres
+        // against an obstacle, skipped together) decides on both sides of its bound.
+        for (double margin : {-0.02, 0.0, 0.02, 0.05, 0.1, 0.2}) {
             BOOST_TEST(checker.is_clear(q, margin) == (rows.g.minCoeff() >= margin));
+            const double at = rows.g.minCoeff() + (trial % 2 ? 1e-9 : -1e-9);
+            BOOST_TEST(checker.is_clear(q, at) == (rows.g.minCoeff() >= at));
         }
         (contact.distance >= 0.0 ? clear : blocked)++;
         const std::string text = checker.describe(contact);
