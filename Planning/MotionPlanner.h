@@ -134,8 +134,10 @@ struct MotionPlannerSettings {
     /// A path between solves is first checked at this many samples (off at 0 or at least
     /// check_samples): a failing one is repaired from those failures (its worst instants, the
     /// pairs that came near), and only a path that passes them is checked at all check_samples
-    /// (only that check accepts one).
-    int coarse_check_samples = 125;
+    /// (only that check accepts one). Full MotionBenchMaker, 2 threads, two runs each: 64 gave
+    /// median plan 0.237 / 0.236 s and mean motion 1.541 / 1.543 s, 125 (the default before)
+    /// 0.246 / 0.241 s and 1.554 / 1.554 s.
+    int coarse_check_samples = 64;
 
     /// Ipopt's settings for the path optimizations (quiet, at most 200 iterations, tol 1e-3 with
     /// constr_viol_tol 1e-6: feasibility matters, the cost only shapes the path; the

@@ -890,6 +890,9 @@ BOOST_AUTO_TEST_CASE(the_minimum_time_stage_goes_on_to_its_minimum) {
         settings.time_limit = 120.0;  // no time pressure (the sanitizer build runs 3-5x slower)
         settings.seed_time_limit = std::numeric_limits<double>::infinity();
         settings.duration_cost_weight = weight;
+        // The path the measure above was made on (with 64 coarse samples, the default since,
+        // the path differs and T alone happens to reach the minimum too).
+        settings.coarse_check_samples = 125;
         const MotionPlanner planner = benchmark_planner(settings);
         plans[weight] = planner.plan(scene.obstacles, scene.allowed, query.q_start, query.q_goal);
         BOOST_TEST_REQUIRE(plans[weight].success, plans[weight].failure);
