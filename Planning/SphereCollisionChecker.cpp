@@ -387,7 +387,7 @@ SampleCheck SphereCollisionChecker::check_samples(const std::vector<VecX>& qs,
                 measured = true;
                 out.measured++;
             }
-            SphereContact c =
+            const SphereContact c =
                 p < obstacle_count
                     ? obstacle_pair_contact(checked[p].first, checked[p].second, cutoff)
                     : self_unit_contact(self_units_[p - obstacle_count], cutoff, false);

@@ -62,7 +62,9 @@ def problems():
     planner = batch.Planner(os.path.join(MBM, "panda_spherized.urdf"),
                             os.path.join(MBM, "panda.srdf"),
                             dynamics=os.path.join(SOURCE, "Robots", "franka-panda", "panda.urdf"),
-                            time_limit=120.0)  # no deadline in reach: deterministic
+                            # No deadline in reach, the plan's or a seed's (3 s by default,
+                            # which a loaded machine can reach): deterministic.
+                            time_limit=120.0, seed_time_limit=120.0)
     moveit = [p for p in batch.moveit_problems(PROBLEMS, planner, limit=3) if p.name in FAST]
     assert [p.name for p in moveit] == FAST
     tasks = batch.task_problems([os.path.join(SOURCE, "Examples", "URDF", "tasks",
