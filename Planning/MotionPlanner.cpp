@@ -1253,15 +1253,15 @@ MotionPlan MotionPlanner::plan(const Obstacles& obstacles, const AllowedCollisio
         z_velocity.segment(j * (C - 1), C - 1) = D1.row(j).transpose();
     }
     const BSplineCurves velocity(ends, n, p - 1, C - 1);
-    VecX q, q_d, q_dd, previous;
+    VecX q, q_d, q_dd, previous, v, v_d, v_dd;  // v_dd: the jerk
     for (Eigen::Index i = 0; i < times.size(); i++) {
         timed.compute(result.z, times(i), q, q_d, q_dd);
         if (i > 0) {
             result.path_length += (q - previous).norm();
         }
         previous = q;
-        velocity.compute(z_velocity, times(i), q, q_d, q_dd);
-        result.max_jerk = std::max(result.max_jerk, q_dd.cwiseAbs().maxCoeff());
+        velocity.compute(z_velocity, times(i), v, v_d, v_dd);
+        result.max_jerk = std::max(result.max_jerk, v_dd.cwiseAbs().maxCoeff());
     }
     result.plan_time = seconds_since(started);
     if (settings.verbose) {

@@ -103,6 +103,10 @@ void SphereCollisionChecker::make_self_units() {
     self_units_.clear();
     const bool on_links = shares_ && mesh_self_pairs_;
     auto has_triangles = [&](int k) { return on_links && shares_->triangles[k].size() > 0; };
+    // The unordered body pair of a sphere pair (by value: std::minmax returns references).
+    auto bodies_of = [&](int a, int b) {
+        return std::pair<int, int>(std::minmax(sphere_body_[a], sphere_body_[b]));
+    };
     // Two links are measured on their whole meshes only when every pair of their spheres with
     // triangles is checked (an allowed sphere pair leaves them pair by pair): the unit's
     // motion bound, the largest of its pairs', must cover every point of both meshes.
@@ -113,7 +117,7 @@ void SphereCollisionChecker::make_self_units() {
     std::map<std::pair<int, int>, int> checked_pairs;
     for (const auto& [a, b] : self_pairs) {
         if (has_triangles(a) && has_triangles(b)) {
-            checked_pairs[std::minmax(sphere_body_[a], sphere_body_[b])]++;
+            checked_pairs[bodies_of(a, b)]++;
         }
     }
     auto complete = [&](const std::pair<int, int>& bodies) {
@@ -123,15 +127,13 @@ void SphereCollisionChecker::make_self_units() {
     std::map<std::pair<int, int>, int> unit_of_bodies;
     for (size_t p = 0; p < self_pairs.size(); p++) {
         const auto [a, b] = self_pairs[p];
-        if (!has_triangles(a) || !has_triangles(b) ||
-            !complete(std::minmax(sphere_body_[a], sphere_body_[b]))) {
+        const std::pair<int, int> key = bodies_of(a, b);
+        if (!has_triangles(a) || !has_triangles(b) || !complete(key)) {
             SelfUnit unit;
             unit.pairs = {static_cast<int>(p)};
             self_units_.push_back(unit);
             continue;
         }
-        const int body_a = sphere_body_[a], body_b = sphere_body_[b];
-        const auto key = std::minmax(body_a, body_b);
         const auto found = unit_of_bodies.find(key);
         if (found != unit_of_bodies.end()) {
             self_units_[found->second].pairs.push_back(static_cast<int>(p));
