@@ -35,6 +35,13 @@ constexpr int kDenseWorkPerColumn = 64;  // dsytrf's blocked workspace (block si
 constexpr int kAdjacencyMagic = 0x4a444152;  // "RADJ"
 constexpr int kAdjacencyValid = 8, kAdjacencyStamp = 9, kAdjacencyN = 10, kAdjacencyNnz = 11,
               kAdjacencyOff = 12, kAdjacencyIgnored = 13;
+// Also structural, with the adjacency: how many diagonal triplets `diagonal` lists (-1: more
+// than 2n, not listed), and whether no unknown repeats a dense neighbour (the direct reads of
+// the dense neighbours need one triplet each).
+constexpr int kAdjacencyDiagonals = 14, kAdjacencyUnique = 15;
+// Header entries of a factorization: 0 valid (kMagic), 1 dense order, 2 items, 3 negative
+// pivots, 4 n, 5 nnz, 6 the analysis' dense unknowns (dense order = this: nothing deferred).
+constexpr int kFactorStaticDense = 6;
 
 /// A number for each analysis (never 0), kept in keep[2n]: an adjacency in an integer array is
 /// reused only by factorizations of the analysis that built it.
@@ -244,15 +251,17 @@ class KroneckerGroup {
 struct Layout {
     // integer
     int* header;
-    int* role;     // n: copy of keep's roles (MA27's solve gets no IKEEP)
-    int* partner;  // n
-    int* ptr;      // n + 1
-    int* adj;      // 2 per item: neighbour, triplet index
-    int* slot;     // n
-    int* aux;      // n
-    int* owner;    // n: the unknown in each dense row
-    int* list;     // n: compact dense rows of one column
-    int* ipiv;     // dense_size
+    int* role;       // n: copy of keep's roles (MA27's solve gets no IKEEP)
+    int* partner;    // n
+    int* ptr;        // n + 1
+    int* adj;        // 2 per item: neighbour, triplet index; an unknown's dense neighbours first
+    int* dense_end;  // n: where each unknown's dense neighbours end in adj (item index)
+    int* diagonal;   // 2n: the triplets on the diagonal (header kAdjacencyDiagonals)
+    int* slot;       // n
+    int* aux;        // n
+    int* owner;      // n: the unknown in each dense row
+    int* list;       // n: compact dense rows of one column
+    int* ipiv;       // dense_size
     // real
     double* values;  // nnz (the caller's values, kept)
     double* D;       // n: pivots (1x1) or inverse-pivot entries (2x2)
@@ -264,7 +273,7 @@ struct Layout {
 };
 
 long integer_base(int n, int off_diagonal) {
-    return kHeaderInts + (n + 1) + 4L * off_diagonal + 6L * n;
+    return kHeaderInts + (n + 1) + 4L * off_diagonal + 9L * n;
 }
 
 long real_base(int n, int nnz) {
@@ -278,7 +287,9 @@ Layout layout_of(int n, int nnz, int items, int dense_size, const KktSolver::Mem
     l.partner = l.role + n;
     l.ptr = l.partner + n;
     l.adj = l.ptr + n + 1;
-    l.slot = l.adj + 2L * items;
+    l.dense_end = l.adj + 2L * items;
+    l.diagonal = l.dense_end + n;
+    l.slot = l.diagonal + 2L * n;
     l.aux = l.slot + n;
     l.owner = l.aux + n;
     l.list = l.owner + n;
@@ -291,6 +302,36 @@ Layout layout_of(int n, int nnz, int items, int dense_size, const KktSolver::Mem
     l.S = l.V + n;
     l.work = l.S + static_cast<long>(dense_size) * dense_size;
     return l;
+}
+
+/// The entries of unknown k's column in the dense block, summed by neighbour (repeated
+/// triplets) and ordered by dense row, into L.list (rows) and L.V (values); returns how many.
+/// Zeros are left out.
+int gather_dense_column(int k, const Layout& L, const double* a) {
+    for (int t = L.ptr[k]; t < L.ptr[k + 1]; t++) {
+        const int nb = L.adj[2 * t];
+        if (L.slot[nb] >= 0) {
+            L.G[nb] += a[L.adj[2 * t + 1]];
+        }
+    }
+    int d = 0;
+    for (int t = L.ptr[k]; t < L.ptr[k + 1]; t++) {
+        const int nb = L.adj[2 * t];
+        if (L.slot[nb] >= 0 && L.G[nb] != 0.0) {
+            // Insertion by dense row, so that the update walks down each column.
+            int at = d++;
+            const int row = L.slot[nb];
+            while (at > 0 && L.list[at - 1] > row) {
+                L.list[at] = L.list[at - 1];
+                L.V[at] = L.V[at - 1];
+                at--;
+            }
+            L.list[at] = row;
+            L.V[at] = L.G[nb];
+            L.G[nb] = 0.0;
+        }
+    }
+    return d;
 }
 
 /// The largest dense order the arrays hold.
@@ -491,20 +532,64 @@ KktSolver::Status KktSolver::factorize_in(int n, int nnz, const int* rows, const
         for (int k = 0; k < n; k++) {
             L.ptr[k + 1] += L.ptr[k];
         }
+        // Each unknown's dense neighbours first, ordered by their dense row (a row's gather
+        // below reads them in place), then the others in triplet order.
         std::copy(L.ptr, L.ptr + n, L.list);  // cursors
-        for (int e = 0; e < nnz; e++) {
-            const int i = rows[e] - base, j = cols[e] - base;
-            if (valid_entry(i, j, n) && i != j) {
-                int& ci = L.list[i];
-                L.adj[2 * ci] = j;
-                L.adj[2 * ci + 1] = e;
-                ci++;
-                int& cj = L.list[j];
-                L.adj[2 * cj] = i;
-                L.adj[2 * cj + 1] = e;
-                cj++;
+        for (const bool dense_pass : {true, false}) {
+            for (int e = 0; e < nnz; e++) {
+                const int i = rows[e] - base, j = cols[e] - base;
+                if (!valid_entry(i, j, n) || i == j) {
+                    continue;
+                }
+                if ((role[j] == kDense) == dense_pass) {
+                    int& ci = L.list[i];
+                    L.adj[2 * ci] = j;
+                    L.adj[2 * ci + 1] = e;
+                    ci++;
+                }
+                if ((role[i] == kDense) == dense_pass) {
+                    int& cj = L.list[j];
+                    L.adj[2 * cj] = i;
+                    L.adj[2 * cj + 1] = e;
+                    cj++;
+                }
+            }
+            if (dense_pass) {
+                std::copy(L.list, L.list + n, L.dense_end);
             }
         }
+        int unique = 1;
+        for (int k = 0; k < n; k++) {
+            int* first = L.adj + 2L * L.ptr[k];
+            const int count = L.dense_end[k] - L.ptr[k];
+            for (int t = 1; t < count; t++) {  // insertion by dense row: mostly in order already
+                const int node = first[2 * t], entry = first[2 * t + 1];
+                int at = t;
+                while (at > 0 && partner[first[2 * (at - 1)]] > partner[node]) {
+                    first[2 * at] = first[2 * (at - 1)];
+                    first[2 * at + 1] = first[2 * (at - 1) + 1];
+                    at--;
+                }
+                first[2 * at] = node;
+                first[2 * at + 1] = entry;
+            }
+            for (int t = 1; t < count; t++) {
+                unique &= first[2 * t] != first[2 * (t - 1)];
+            }
+        }
+        int diagonals = 0;
+        for (int e = 0; e < nnz && diagonals >= 0; e++) {
+            const int i = rows[e] - base;
+            if (i == cols[e] - base && i >= 0 && i < n) {
+                if (diagonals == 2 * n) {
+                    diagonals = -1;
+                } else {
+                    L.diagonal[diagonals++] = e;
+                }
+            }
+        }
+        L.header[kAdjacencyDiagonals] = diagonals;
+        L.header[kAdjacencyUnique] = unique;
         L.header[kAdjacencyValid] = kAdjacencyMagic;
         L.header[kAdjacencyStamp] = memory.keep[2 * n];
         L.header[kAdjacencyN] = n;
@@ -512,14 +597,25 @@ KktSolver::Status KktSolver::factorize_in(int n, int nnz, const int* rows, const
         L.header[kAdjacencyOff] = off;
         L.header[kAdjacencyIgnored] = ignored;
     }
+    // The gathers' scratch starts at zero (and each gather leaves it so): the caller's array
+    // may hold anything.
+    std::fill(L.G, L.G + n, 0.0);
     // The diagonal, summed in triplet order (repeated entries add up).
     std::fill(L.D, L.D + n, 0.0);
-    for (int e = 0; e < nnz; e++) {
-        const int i = rows[e] - base;
-        if (i == cols[e] - base && i >= 0 && i < n) {
-            L.D[i] += a[e];
+    const int diagonals = L.header[kAdjacencyDiagonals];
+    if (diagonals >= 0) {
+        for (int t = 0; t < diagonals; t++) {
+            L.D[rows[L.diagonal[t]] - base] += a[L.diagonal[t]];
+        }
+    } else {
+        for (int e = 0; e < nnz; e++) {
+            const int i = rows[e] - base;
+            if (i == cols[e] - base && i >= 0 && i < n) {
+                L.D[i] += a[e];
+            }
         }
     }
+    const bool unique = L.header[kAdjacencyUnique] != 0;
     auto merged_with_partner = [&](int leaf) {
         double v = 0.0;
         for (int t = L.ptr[leaf]; t < L.ptr[leaf + 1]; t++) {
@@ -572,20 +668,20 @@ KktSolver::Status KktSolver::factorize_in(int n, int nnz, const int* rows, const
             continue;
         }
         double cmax = 0.0;
-        for (int t = L.ptr[k]; t < L.ptr[k + 1]; t++) {
-            const int nb = L.adj[2 * t];
-            if (role[nb] == kDense) {
-                L.G[nb] += a[L.adj[2 * t + 1]];
+        if (unique) {  // one triplet per dense neighbour: read in place
+            for (int t = L.ptr[k]; t < L.dense_end[k]; t++) {
+                cmax = std::max(cmax, std::abs(a[L.adj[2 * t + 1]]));
             }
-        }
-        for (int t = L.ptr[k]; t < L.ptr[k + 1]; t++) {
-            const int nb = L.adj[2 * t];
-            if (role[nb] == kDense) {
-                cmax = std::max(cmax, std::abs(L.G[nb]));
+        } else {
+            for (int t = L.ptr[k]; t < L.dense_end[k]; t++) {
+                L.G[L.adj[2 * t]] += a[L.adj[2 * t + 1]];
             }
-        }
-        for (int t = L.ptr[k]; t < L.ptr[k + 1]; t++) {
-            L.G[L.adj[2 * t]] = 0.0;
+            for (int t = L.ptr[k]; t < L.dense_end[k]; t++) {
+                cmax = std::max(cmax, std::abs(L.G[L.adj[2 * t]]));
+            }
+            for (int t = L.ptr[k]; t < L.dense_end[k]; t++) {
+                L.G[L.adj[2 * t]] = 0.0;
+            }
         }
         const int weak = L.aux[k];
         if (weak == -1) {
@@ -642,13 +738,20 @@ KktSolver::Status KktSolver::factorize_in(int n, int nnz, const int* rows, const
         }
     }
     // 3. The dense block: its own entries, then each eliminated column's update.
+    // Nothing deferred: the dense block's unknowns are the analysis' dense ones, in their
+    // order, and every other unknown is eliminated (the neighbours' dense prefixes suffice).
+    const bool static_block = nS == static_dense;
     double* S = L.S;
     std::fill(S, S + static_cast<long>(nS) * nS, 0.0);
     for (int s = 0; s < nS; s++) {
         const int k = L.owner[s];
         S[s + static_cast<long>(s) * nS] += L.D[k];
-        for (int t = L.ptr[k]; t < L.ptr[k + 1]; t++) {
+        const int end = static_block ? L.dense_end[k] : L.ptr[k + 1];
+        for (int t = L.ptr[k]; t < end; t++) {
             const int sa = L.slot[L.adj[2 * t]];
+            if (static_block && sa >= s) {
+                break;  // the dense neighbours come by dense row
+            }
             if (sa >= 0 && sa < s) {
                 S[s + static_cast<long>(sa) * nS] += a[L.adj[2 * t + 1]];
             }
@@ -660,28 +763,20 @@ KktSolver::Status KktSolver::factorize_in(int n, int nnz, const int* rows, const
             continue;
         }
         const double coefficient = L.slot[k] == kEliminated ? 1.0 / L.D[k] : L.D[k];
-        for (int t = L.ptr[k]; t < L.ptr[k + 1]; t++) {
-            const int nb = L.adj[2 * t];
-            if (L.slot[nb] >= 0) {
-                L.G[nb] += a[L.adj[2 * t + 1]];
-            }
-        }
         int d = 0;
-        for (int t = L.ptr[k]; t < L.ptr[k + 1]; t++) {
-            const int nb = L.adj[2 * t];
-            if (L.slot[nb] >= 0 && L.G[nb] != 0.0) {
-                // Insertion by dense row, so that the update walks down each column.
-                int at = d++;
-                const int row = L.slot[nb];
-                while (at > 0 && L.list[at - 1] > row) {
-                    L.list[at] = L.list[at - 1];
-                    L.V[at] = L.V[at - 1];
-                    at--;
+        if (static_block && unique) {
+            // The dense neighbours in place: by dense row, one triplet each.
+            for (int t = L.ptr[k]; t < L.dense_end[k]; t++) {
+                const double value = a[L.adj[2 * t + 1]];
+                // Zeros left out, as by the gather: a structural zero (the duration's entry
+                // in a path row) would break the Kronecker runs.
+                if (value != 0.0) {
+                    L.list[d] = L.slot[L.adj[2 * t]];
+                    L.V[d++] = value;
                 }
-                L.list[at] = row;
-                L.V[at] = L.G[nb];
-                L.G[nb] = 0.0;
             }
+        } else {
+            d = gather_dense_column(k, L, a);
         }
         if (kronecker.add(L.list, L.V, d, coefficient, S, nS, flops)) {
             continue;
@@ -729,6 +824,7 @@ KktSolver::Status KktSolver::factorize_in(int n, int nnz, const int* rows, const
     L.header[3] = negative;
     L.header[4] = n;
     L.header[5] = nnz;
+    L.header[kFactorStaticDense] = static_dense;
     st.dense_size = nS;
     st.negative_eigenvalues = negative;
     st.flops = flops;
@@ -744,6 +840,8 @@ void KktSolver::solve_in(int n, const Memory& memory, double* x, double* work) {
     }
     const int nS = memory.integer[1], items = memory.integer[2], nnz = memory.integer[5];
     const Layout L = layout_of(n, nnz, items, nS, memory);
+    // Nothing deferred: an eliminated unknown's dense neighbours are its dense prefix.
+    const bool static_block = nS == memory.integer[kFactorStaticDense];
     const int* role = L.role;
     const int* partner = L.partner;
     const double* a = L.values;
@@ -766,6 +864,12 @@ void KktSolver::solve_in(int n, const Memory& memory, double* x, double* work) {
         }
         const double t =
             L.slot[k] == kEliminated ? x[k] / L.D[k] : L.E[k] * x[L.aux[k]] + L.D[k] * x[k];
+        if (static_block) {
+            for (int i = L.ptr[k]; i < L.dense_end[k]; i++) {
+                x[L.adj[2 * i]] -= a[L.adj[2 * i + 1]] * t;
+            }
+            continue;
+        }
         for (int i = L.ptr[k]; i < L.ptr[k + 1]; i++) {
             const int nb = L.adj[2 * i];
             if (L.slot[nb] >= 0) {
@@ -790,10 +894,16 @@ void KktSolver::solve_in(int n, const Memory& memory, double* x, double* work) {
             continue;
         }
         double r = x[k];
-        for (int i = L.ptr[k]; i < L.ptr[k + 1]; i++) {
-            const int nb = L.adj[2 * i];
-            if (L.slot[nb] >= 0) {
-                r -= a[L.adj[2 * i + 1]] * x[nb];
+        if (static_block) {
+            for (int i = L.ptr[k]; i < L.dense_end[k]; i++) {
+                r -= a[L.adj[2 * i + 1]] * x[L.adj[2 * i]];
+            }
+        } else {
+            for (int i = L.ptr[k]; i < L.ptr[k + 1]; i++) {
+                const int nb = L.adj[2 * i];
+                if (L.slot[nb] >= 0) {
+                    r -= a[L.adj[2 * i + 1]] * x[nb];
+                }
             }
         }
         if (L.slot[k] == kEliminated) {

@@ -29,7 +29,11 @@ namespace RAPTOR {
 /// ints) written by analyse, and real and integer arrays that factorize fills and solve reads.
 /// The integer array also keeps the adjacency built from the triplets for the factorizations
 /// that follow with the same analysis (its header names the analysis by keep[2n]; the triplets
-/// must stay those analysed, as MA27 requires); NeedMoreMemory clears it first.
+/// must stay those analysed, as MA27 requires); NeedMoreMemory clears it first. The adjacency
+/// lists each unknown's dense neighbours first, by dense row, and the diagonal triplets apart:
+/// when nothing is deferred (the dense block is the analysis' dense unknowns), a row's column
+/// of the dense block is read in place (one triplet per neighbour; repeated triplets take the
+/// general gather, which sums them).
 /// That is how the MA27 adapter (Ma27Adapter.h) keeps it per Ipopt instance, in the arrays
 /// Ipopt owns; KktSolver itself owns its arrays. Nothing is allocated by factorize or solve:
 /// when the deferred pivots need a larger dense block than the arrays hold, factorize returns

@@ -26,6 +26,7 @@
 #include <map>
 #include <sstream>
 
+#include "Ma27Adapter.h"
 #include "MotionPlanner.h"
 
 using namespace RAPTOR;
@@ -455,6 +456,16 @@ int main(int argc, char** argv) {
                     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
             }
             entries.push_back(entry);
+            if (settings.verbose) {
+                // The problem's factorizations (the counters are process-wide; problems run one
+                // after another).
+                const KktSolverCounters kkt = kkt_solver_counters();
+                std::cerr << "KKT solver: " << kkt.factorizations << " factorizations, "
+                          << kkt.solves << " solves, dense blocks of order "
+                          << kkt.dense_size_sum / std::max(1L, kkt.factorizations)
+                          << " on average, " << kkt.dense_size_max << " at most\n";
+                reset_kkt_solver_counters();
+            }
             if (!quiet || !entry.success) {
                 std::cout << "[" << index << "/" << problems.size() << "] " << problem.family << "/"
                           << problem.id << ": ";

@@ -7,6 +7,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <boost/test/unit_test.hpp>
+#include <limits>
 #include <numeric>
 #include <random>
 
@@ -151,6 +152,50 @@ BOOST_AUTO_TEST_CASE(kkt_matrices_of_raptors_shape) {
     // (equality rows with zero pivots, rows near their bounds).
     BOOST_TEST(two_by_two > 0);
     BOOST_TEST(deferred > 0);
+}
+
+BOOST_AUTO_TEST_CASE(repeated_triplets_give_the_same_factorization) {
+    // A row's dense neighbours are read in place, one triplet each, and the diagonal from a list
+    // of at most 2n diagonal triplets (KktSolver.cpp, the adjacency). The same KKT matrices
+    // with entries split into several triplets (a row's entry of a variable in two, every
+    // diagonal in three: more than 2n of them), in random order, must solve as well, with the
+    // same inertia.
+    std::mt19937 rng(12);
+    std::uniform_real_distribution<double> part(0.2, 0.8);
+    for (int trial = 0; trial < 8; trial++) {
+        const Triplets K = kkt_matrix(6 + trial, trial % 3, 30 + 5 * trial, 4.0, 0.0, 1e-8, rng);
+        Triplets split(K.n);
+        for (size_t e = 0; e < K.rows.size(); e++) {
+            const int i = K.rows[e], j = K.cols[e];
+            const double v = K.values[e], f = part(rng);
+            if (i == j) {
+                split.add(i, j, f * v);
+                split.add(i, j, 0.5 * (1.0 - f) * v);
+                split.add(i, j, 0.5 * (1.0 - f) * v);
+            } else if (e % 5 == 0) {
+                split.add(i, j, f * v);
+                split.add(j, i, (1.0 - f) * v);  // the other triangle: still one entry
+            } else {
+                split.add(i, j, v);
+            }
+        }
+        // In random order, too: the adjacency orders a row's dense neighbours itself.
+        std::vector<int> order(split.rows.size());
+        std::iota(order.begin(), order.end(), 0);
+        std::shuffle(order.begin(), order.end(), rng);
+        Triplets shuffled = split;
+        for (size_t e = 0; e < order.size(); e++) {
+            shuffled.rows[e] = split.rows[order[e]];
+            shuffled.cols[e] = split.cols[order[e]];
+            shuffled.values[e] = split.values[order[e]];
+        }
+        split = shuffled;
+        BOOST_TEST((split.dense - K.dense).cwiseAbs().maxCoeff() < 1e-12 * K.dense.norm());
+        const KktSolver::Statistics one = check_solves(K, 1e-8, 200 + trial);
+        const KktSolver::Statistics several = check_solves(split, 1e-8, 200 + trial);
+        BOOST_TEST(several.dense == one.dense);
+        BOOST_TEST(several.negative_eigenvalues == one.negative_eigenvalues);
+    }
 }
 
 BOOST_AUTO_TEST_CASE(rows_of_one_instant_are_summed_as_kronecker_products) {
@@ -422,8 +467,10 @@ BOOST_AUTO_TEST_CASE(the_adjacency_is_kept_for_the_factorizations_of_one_analysi
                                             scratch.data(), marks.data());
     };
     const KktSolver::Statistics structure = analyse(K);
-    std::vector<double> real(KktSolver::required_real(n, nnz, n));
-    std::vector<int> integer(KktSolver::required_integer(n, structure.off_diagonal, n));
+    // The arrays hold garbage, as Ipopt's do: factorize_in must not read what it did not write.
+    std::vector<double> real(KktSolver::required_real(n, nnz, n),
+                             std::numeric_limits<double>::quiet_NaN());
+    std::vector<int> integer(KktSolver::required_integer(n, structure.off_diagonal, n), -7);
     std::vector<double> work(n);
     const auto factorize_and_solve = [&](const Triplets& M) {
         std::copy(M.values.begin(), M.values.end(), real.begin());
@@ -464,6 +511,44 @@ BOOST_AUTO_TEST_CASE(the_adjacency_is_kept_for_the_factorizations_of_one_analysi
     }
     analyse(P);
     BOOST_TEST(factorize_and_solve(P) < 1e-13);
+    // Equality rows without regularization: zero pivots, deferred to the dense block (the
+    // general gather, whose scratch must start at zero whatever the array held).
+    // One triplet per entry (kkt_matrix may repeat a row's entry), so that the rows' columns
+    // are read in place and only the deferred ones gathered.
+    const Triplets repeated = kkt_matrix(8, 3, 37, 6.0, 0.0, 1e-8, rng);
+    Triplets Q(repeated.n);
+    for (int j = 0; j < Q.n; j++) {
+        for (int i = j; i < Q.n; i++) {
+            if (repeated.dense(i, j) != 0.0) {
+                Q.add(i, j, repeated.dense(i, j));
+            }
+        }
+    }
+    const int q_nnz = static_cast<int>(Q.rows.size());
+    std::vector<int> q_keep(3 * Q.n), q_scratch(Q.n + 1 + 2 * q_nnz), q_marks(2 * Q.n);
+    const KktSolver::Statistics q_structure =
+        KktSolver::analyse_structure(Q.n, q_nnz, Q.rows.data(), Q.cols.data(), 0, q_keep.data(),
+                                     q_scratch.data(), q_marks.data());
+    std::vector<double> q_real(KktSolver::required_real(Q.n, q_nnz, Q.n),
+                               std::numeric_limits<double>::quiet_NaN());
+    std::vector<int> q_integer(KktSolver::required_integer(Q.n, q_structure.off_diagonal, Q.n), -7);
+    std::copy(Q.values.begin(), Q.values.end(), q_real.begin());
+    KktSolver::Memory q_memory{q_keep.data(), q_real.data(), static_cast<long>(q_real.size()),
+                               q_integer.data(), static_cast<long>(q_integer.size())};
+    long needed_real = 0, needed_integer = 0;
+    KktSolver::Statistics q_stats;
+    BOOST_REQUIRE((KktSolver::factorize_in(Q.n, q_nnz, Q.rows.data(), Q.cols.data(), 0, q_memory,
+                                           1e-8, 0.0, &q_stats, &needed_real,
+                                           &needed_integer) == KktSolver::Status::Success));
+    BOOST_TEST(q_stats.deferred > 0);
+    BOOST_TEST(q_stats.negative_eigenvalues == negative_eigenvalues(Q.dense));
+    const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(Q.n, -1.0, 1.0);
+    Eigen::VectorXd x = b;
+    std::vector<double> q_work(Q.n);
+    KktSolver::solve_in(Q.n, q_memory, x.data(), q_work.data());
+    BOOST_TEST((Q.dense * x - b).cwiseAbs().maxCoeff() /
+                   (Q.dense.cwiseAbs().maxCoeff() * x.cwiseAbs().maxCoeff() + 1.0) <
+               1e-13);
 }
 
 BOOST_AUTO_TEST_SUITE_END()
