@@ -395,8 +395,15 @@ void CollisionAvoidance::weighted_instance(int i, const VecX& lambda, Workspace&
     if (!active) {
         return;
     }
+    // Only the instance's columns are summed into H (weighted_hessian), and the chain rule
+    // touches no others: zeroing those is enough.
     MatX& C = contributions_[i];
-    traj->hessian_chain_rule(i, ws.Hq, C, ws.scratch);
+    for (int b : instance_union_[i]) {
+        for (int a : instance_union_[i]) {
+            C(a, b) = 0.0;
+        }
+    }
+    traj->add_hessian_chain_rule(i, ws.Hq, C, ws.scratch);
     if (!traj->position_hessian_is_zero()) {  // the centres depend on q only
         for (int j = 0; j < model->nv(); j++) {
             if (ws.gq(j) != 0.0) {

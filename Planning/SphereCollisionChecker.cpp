@@ -71,6 +71,7 @@ SphereCollisionChecker::SphereCollisionChecker(std::shared_ptr<const Model> mode
         }
         self_levers_.push_back(std::move(levers));
     }
+    motion_coefficients();
     make_self_units();
     // is_clear's groups: each body's spheres against one obstacle, bounded by one sphere
     // (centred at the mean of their centres).
@@ -158,26 +159,40 @@ void SphereCollisionChecker::pair_motions(const VecX& qa, const VecX& qb,
             ", the model has nv = " + std::to_string(model->nv()));
     }
     body_rates(*model, qb - qa, body_step_);
+    body_step_ = body_step_.cwiseAbs();
+    const auto finite = [](double motion) {
+        return std::isfinite(motion) ? motion : std::numeric_limits<double>::infinity();
+    };
+    motion_.noalias() = sphere_coefficients_ * body_step_;
+    for (size_t k = 0; k < spheres.size(); k++) {
+        sphere_motion_[k] = finite(motion_(static_cast<Eigen::Index>(k)));
+    }
+    self_motion.resize(self_levers_.size());
+    motion_.noalias() = self_coefficients_ * body_step_;
+    for (size_t p = 0; p < self_levers_.size(); p++) {
+        self_motion[p] = finite(motion_(static_cast<Eigen::Index>(p)));
+    }
+}
+
+void SphereCollisionChecker::motion_coefficients() {
     // A point of a share lies within radius[k] of the centre: its lever is that much longer.
     auto extra = [&](int k, bool on_shares) {
         return on_shares && shares_ ? std::max(0.0, shares_->samples->radius[k]) : 0.0;
     };
+    const int bodies = model->nb();
+    sphere_coefficients_ = MatX::Zero(static_cast<Eigen::Index>(spheres.size()), bodies);
     for (size_t k = 0; k < spheres.size(); k++) {
-        double motion = 0.0;
         for (const auto& [b, lever] : sphere_levers_[k]) {
-            motion += (lever < 0.0 ? 1.0 : lever + extra(k, true)) * std::abs(body_step_(b));
+            sphere_coefficients_(static_cast<Eigen::Index>(k), b) +=
+                lever < 0.0 ? 1.0 : lever + extra(static_cast<int>(k), true);
         }
-        sphere_motion_[k] =
-            std::isfinite(motion) ? motion : std::numeric_limits<double>::infinity();
     }
-    self_motion.resize(self_levers_.size());
+    self_coefficients_ = MatX::Zero(static_cast<Eigen::Index>(self_levers_.size()), bodies);
     for (size_t p = 0; p < self_levers_.size(); p++) {
-        double motion = 0.0;
         for (const SelfLever& l : self_levers_[p]) {
-            motion += (l.lever < 0.0 ? 1.0 : l.lever + extra(l.sphere, mesh_self_pairs_)) *
-                      std::abs(body_step_(l.body));
+            self_coefficients_(static_cast<Eigen::Index>(p), l.body) +=
+                l.lever < 0.0 ? 1.0 : l.lever + extra(l.sphere, mesh_self_pairs_);
         }
-        self_motion[p] = std::isfinite(motion) ? motion : std::numeric_limits<double>::infinity();
     }
 }
 
@@ -324,6 +339,7 @@ void SphereCollisionChecker::use_meshes(std::shared_ptr<const MeshShares> prepar
     mesh_pairs_.clear();
     make_self_units();
     if (!shares_) {
+        motion_coefficients();
         return;
     }
     if (shares_->points.size() != spheres.size()) {
@@ -331,6 +347,7 @@ void SphereCollisionChecker::use_meshes(std::shared_ptr<const MeshShares> prepar
                           std::to_string(shares_->points.size()) + " spheres, the checker has " +
                           std::to_string(spheres.size()));
     }
+    motion_coefficients();  // the shares' radii lengthen the levers
     std::vector<CollisionSphere> grown = spheres;
     for (size_t k = 0; k < spheres.size(); k++) {
         grown[k].radius = std::max(spheres[k].radius, shares_->samples->radius[k]);

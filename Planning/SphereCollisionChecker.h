@@ -173,6 +173,11 @@ class SphereCollisionChecker {
         double lever = 0.0;
     };
     std::vector<std::vector<SelfLever>> self_levers_;
+    /// The levers as matrices (spheres x bodies, self pairs x bodies; a body's levers in a row
+    /// added up, a share's extra radius included): pair_motions is one product each with the
+    /// bodies' |steps| (motion_coefficients builds them; use_meshes changes the shares).
+    MatX sphere_coefficients_, self_coefficients_;
+    void motion_coefficients();
     /// How far the points of each sphere (sphere_motion_, obstacle pairs) and of each self pair
     /// relative to each other (self_motion, by self_pairs) can move between qa and qb.
     void pair_motions(const VecX& qa, const VecX& qb, std::vector<double>& self_motion);
@@ -207,7 +212,7 @@ class SphereCollisionChecker {
     /// The sphere pair of `unit` whose shares' triangles are the closest (mesh_self_clearance),
     /// among those whose grown spheres overlap; the contact's distance stays.
     void name_unit(const SelfUnit& unit, SphereContact& contact);
-    VecX body_step_;  // scratch of pair_motions
+    VecX body_step_, motion_;  // scratch of pair_motions
     std::vector<double> sphere_motion_, self_motion_;
     std::vector<Eigen::Vector3d> sphere_local_;  // centre in its body's frame
     std::vector<Transform> body_poses_;

@@ -293,6 +293,15 @@ void Trajectories::hessian_chain_rule(int i, const MatX& Hx, MatX& out, MatX& sc
     if (instance_dependencies_.empty()) {
         throw RaptorError(name() + "::hessian_chain_rule: call compute() with derivatives first");
     }
+    out.setZero();
+    add_hessian_chain_rule(i, Hx, out, scratch);
+}
+
+void Trajectories::add_hessian_chain_rule(int i, const MatX& Hx, MatX& out, MatX& scratch) const {
+    if (instance_dependencies_.empty()) {
+        throw RaptorError(name() +
+                          "::add_hessian_chain_rule: call compute() with derivatives first");
+    }
     const int kinds = static_cast<int>(Hx.rows()) / Nact;  // 1: q only; 3: q, q_d, q_dd
     const MatX* P[3] = {&pq_pz(i), &pq_d_pz(i), &pq_dd_pz(i)};
     // Gather each joint's Jacobian entries: G(kind, offset_m + t) = P_kind(m, deps_m[t]), and
@@ -312,7 +321,6 @@ void Trajectories::hessian_chain_rule(int i, const MatX& Hx, MatX& out, MatX& sc
     }
     const double* G = scratch.data();
     double* u = scratch.data() + 3 * offsets[Nact];
-    out.setZero();
     // Block (m1, m2) of P^T Hx P lives on deps_m1 x deps_m2:
     //   sum_k1 G_k1,m1^T u_k1 with u_k1 = sum_k2 Hx(k1 nq + m1, k2 nq + m2) G_k2,m2.
     // Hx is symmetric, so block (m2, m1) is the transpose of block (m1, m2): m1 <= m2 only.

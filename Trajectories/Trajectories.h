@@ -112,6 +112,10 @@ class Trajectories {
     /// with the same block structure. scratch: any matrix, a per-thread workspace (resized to
     /// 3 x (sum of the joints' dependency counts + the largest); no allocation once sized).
     void hessian_chain_rule(int i, const MatX& Hx, MatX& out, MatX& scratch) const;
+    /// out += P^T Hx P, the same product added: it touches only the entries of instance i's
+    /// dependencies (instance_dependencies), so a caller that reads only those need not zero
+    /// the rest (a varLength x varLength out per instance).
+    void add_hessian_chain_rule(int i, const MatX& Hx, MatX& out, MatX& scratch) const;
     /// A scratch matrix of the size hessian_chain_rule needs, for constructors to allocate.
     MatX hessian_chain_rule_scratch() const;
 

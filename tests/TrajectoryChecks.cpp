@@ -134,6 +134,26 @@ void check_trajectory(Trajectories& traj, const Eigen::VectorXd& z, double tol) 
         const Eigen::MatrixXd dense_hq = traj.pq_pz(i).transpose() * Hq * traj.pq_pz(i);
         BOOST_CHECK_SMALL((Hz - dense_h).cwiseAbs().maxCoeff(), 1e-12 * (1 + dense_h.norm()));
         BOOST_CHECK_SMALL((Hz_q - dense_hq).cwiseAbs().maxCoeff(), 1e-12 * (1 + dense_hq.norm()));
+        // Added into a matrix that holds values: the product joins them, and entries outside
+        // the instance's dependencies are not touched at all.
+        std::vector<bool> depends(n, false);
+        for (int j = 0; j < Nact; j++) {
+            for (int c : traj.instance_dependencies(i, j)) {
+                depends[c] = true;
+            }
+        }
+        Eigen::MatrixXd added = random_matrix(n, n);
+        const Eigen::MatrixXd held = added;
+        traj.add_hessian_chain_rule(i, Hx, added, scratch);
+        BOOST_CHECK_SMALL((added - held - dense_h).cwiseAbs().maxCoeff(),
+                          1e-12 * (1 + dense_h.norm() + held.norm()));
+        for (int b = 0; b < n; b++) {
+            for (int a = 0; a < n; a++) {
+                if (!depends[a] || !depends[b]) {
+                    BOOST_CHECK_EQUAL(added(a, b), held(a, b));
+                }
+            }
+        }
     }
 
     // Consistency in time, and single-time evaluation against the grid.
