@@ -42,11 +42,6 @@ constexpr int kAdjacencyDiagonals = 14, kAdjacencyUnique = 15;
 // Header entries of a factorization: 0 valid (kMagic), 1 dense order, 2 items, 3 negative
 // pivots, 4 n, 5 nnz, 6 the analysis' dense unknowns (dense order = this: nothing deferred).
 constexpr int kFactorStaticDense = 6;
-// 7: 1 when the dense block was factorized without interchanges (dense_ldlt), 0 by dsytrf.
-constexpr int kFactorUnpivoted = 7;
-// dense_ldlt's pivots relative to their column's diagonal entry: a smaller one (a block near
-// singular, or not positive definite to rounding) goes to Bunch-Kaufman, which decides.
-constexpr double kDefinitePivot = 1e-12;
 
 /// A number for each analysis (never 0), kept in keep[2n]: an adjacency in an integer array is
 /// reused only by factorizations of the analysis that built it.
@@ -337,59 +332,6 @@ int gather_dense_column(int k, const Layout& L, const double* a) {
         }
     }
     return d;
-}
-
-/// L D L^T of the dense block (order s, column-major, lower triangle) without interchanges,
-/// in place (L unit lower below the diagonal, D on it), when every pivot is positive, above
-/// null_tolerance and above kDefinitePivot times its diagonal entry: the block is positive
-/// definite, and for such a block the factorization without interchanges is backward stable
-/// (as Cholesky's is). Otherwise false, with the block as it was: its lower triangle is kept
-/// in the strict upper one (which LAPACK's "L" routines never read) and its diagonal in
-/// work[0, s); work[s, 2s) is scratch. Right-looking, column by column.
-bool dense_ldlt(double* S, int s, double null_tolerance, double* work, double& flops) {
-    const long ld = s;
-    double* diagonal = work;
-    double* column = work + s;
-    for (int j = 0; j < s; j++) {
-        diagonal[j] = S[j + j * ld];
-        for (int i = j + 1; i < s; i++) {
-            S[j + i * ld] = S[i + j * ld];
-        }
-    }
-    bool definite = true;
-    for (int j = 0; j < s && definite; j++) {
-        double* Sj = S + j * ld;
-        const double d = Sj[j];
-        if (!(d > null_tolerance) || !(d > kDefinitePivot * diagonal[j])) {
-            definite = false;
-            break;
-        }
-        for (int i = j + 1; i < s; i++) {
-            column[i] = Sj[i];
-            Sj[i] /= d;
-        }
-        for (int k = j + 1; k < s; k++) {
-            const double c = column[k];
-            if (c == 0.0) {
-                continue;
-            }
-            double* Sk = S + k * ld;
-            for (int i = k; i < s; i++) {
-                Sk[i] -= Sj[i] * c;
-            }
-        }
-    }
-    if (!definite) {
-        for (int j = 0; j < s; j++) {
-            S[j + j * ld] = diagonal[j];
-            for (int i = j + 1; i < s; i++) {
-                S[i + j * ld] = S[j + i * ld];
-            }
-        }
-        return false;
-    }
-    flops += static_cast<double>(s) * s * s / 6.0;
-    return true;
 }
 
 /// The largest dense order the arrays hold.
@@ -850,12 +792,9 @@ KktSolver::Status KktSolver::factorize_in(int n, int nnz, const int* rows, const
     }
     kronecker.flush(S, nS, flops);
     st.kronecker_rows = kronecker.rows;
-    // 4. The dense block: L D L^T without interchanges when it is positive definite (every
-    //    pivot positive and as Bunch-Kaufman would take it; no negative eigenvalue), else
-    //    Bunch-Kaufman (dsytrf), whose D gives the rest of the inertia.
+    // 4. Bunch-Kaufman on the dense block; its D gives the rest of the inertia.
     bool singular = false;
-    const bool unpivoted = nS > 0 && dense_ldlt(S, nS, null_tolerance, L.work, flops);
-    if (nS > 0 && !unpivoted) {
+    if (nS > 0) {
         const int lwork = kDenseWorkPerColumn * nS;
         int info = 0;
         dsytrf_("L", &nS, S, &nS, L.ipiv, L.work, &lwork, &info, 1);
@@ -886,9 +825,7 @@ KktSolver::Status KktSolver::factorize_in(int n, int nnz, const int* rows, const
     L.header[4] = n;
     L.header[5] = nnz;
     L.header[kFactorStaticDense] = static_dense;
-    L.header[kFactorUnpivoted] = unpivoted ? 1 : 0;
     st.dense_size = nS;
-    st.dense_unpivoted = unpivoted;
     st.negative_eigenvalues = negative;
     st.flops = flops;
     if (statistics != nullptr) {
@@ -944,28 +881,9 @@ void KktSolver::solve_in(int n, const Memory& memory, double* x, double* work) {
         for (int s = 0; s < nS; s++) {
             work[s] = x[L.owner[s]];
         }
-        if (memory.integer[kFactorUnpivoted] == 1) {  // L D L^T, L unit lower (dense_ldlt)
-            const long ld = nS;
-            for (int j = 0; j < nS; j++) {
-                const double y = work[j];
-                const double* Lj = L.S + j * ld;
-                for (int i = j + 1; i < nS; i++) {
-                    work[i] -= Lj[i] * y;
-                }
-            }
-            for (int j = nS - 1; j >= 0; j--) {
-                const double* Lj = L.S + j * ld;
-                double y = work[j] / Lj[j];
-                for (int i = j + 1; i < nS; i++) {
-                    y -= Lj[i] * work[i];
-                }
-                work[j] = y;
-            }
-        } else {
-            const int one = 1;
-            int info = 0;
-            dsytrs_("L", &nS, &one, L.S, &nS, L.ipiv, work, &nS, &info, 1);
-        }
+        const int one = 1;
+        int info = 0;
+        dsytrs_("L", &nS, &one, L.S, &nS, L.ipiv, work, &nS, &info, 1);
         for (int s = 0; s < nS; s++) {
             x[L.owner[s]] = work[s];
         }

@@ -19,8 +19,7 @@ namespace RAPTOR {
 ///     threshold test |pivot| >= u * max|column| (MA27's test, u the pivot tolerance Ipopt
 ///     sets and raises) is deferred to the dense block. The dense block, the condensed system
 ///     W + Sigma_x + J_d^T D J_d with the equality rows and the deferred rows, is factorized by
-///     L D L^T without interchanges when it is positive definite (every pivot positive: stable
-///     without pivoting, like Cholesky), else by LAPACK's Bunch-Kaufman LDL^T (dsytrf).
+///     LAPACK's Bunch-Kaufman LDL^T (dsytrf).
 ///
 /// The inertia is exact (Sylvester): negative 1x1 pivots, 2x2 pivots by their determinant, and
 /// the dense block's D. Singular means a zero pivot in the dense block (or one whose size is
@@ -57,9 +56,6 @@ class KktSolver {
         /// trajectory's rows at one instant; KktSolver.cpp, KroneckerGroup).
         int kronecker_rows = 0;
         int negative_eigenvalues = 0;
-        /// The dense block was positive definite and factorized without interchanges (L D L^T
-        /// in place; dsytrf otherwise: KktSolver.cpp, dense_ldlt).
-        bool dense_unpivoted = false;
         double flops = 0.0;  // multiply-adds of the last factorization (approximate)
     };
 

@@ -132,7 +132,7 @@ KktSolver::Statistics check_solves(const Triplets& K, double pivot_tolerance, un
 
 BOOST_AUTO_TEST_CASE(kkt_matrices_of_raptors_shape) {
     std::mt19937 rng(1);
-    int two_by_two = 0, deferred = 0, unpivoted = 0;
+    int two_by_two = 0, deferred = 0;
     for (int trial = 0; trial < 24; trial++) {
         const int nx = 5 + trial % 9, mc = trial % 4, md = 20 + 3 * trial;
         const double spread = trial % 3 == 0 ? 12.0 : 4.0;
@@ -147,12 +147,7 @@ BOOST_AUTO_TEST_CASE(kkt_matrices_of_raptors_shape) {
         BOOST_TEST(s.dense == nx);
         two_by_two += s.two_by_two_pivots;
         deferred += s.deferred;
-        unpivoted += s.dense_unpivoted;
     }
-    // Both ways of factorizing the dense block: without interchanges where it is positive
-    // definite, Bunch-Kaufman where it is not (the deferred rows make it indefinite).
-    BOOST_TEST(unpivoted > 0);
-    BOOST_TEST(unpivoted < 24);
     // The spread weights exercise the 2x2 pivots (tiny slack weights) and the deferrals
     // (equality rows with zero pivots, rows near their bounds).
     BOOST_TEST(two_by_two > 0);
