@@ -128,6 +128,32 @@ KktSolver::Statistics check_solves(const Triplets& K, double pivot_tolerance, un
     return solver.statistics();
 }
 
+/// factorize_in and solve_in on arrays of their own filled with garbage (NaN, -7), as Ipopt's
+/// are: the exact inertia is checked; returns the residual of one solve, s the statistics.
+double factorize_in_fresh_arrays(const Triplets& M, KktSolver::Statistics& s) {
+    const int n = M.n, nnz = static_cast<int>(M.rows.size());
+    std::vector<int> keep(3 * n), scratch(n + 1 + 2 * nnz), marks(2 * n);
+    const KktSolver::Statistics structure = KktSolver::analyse_structure(
+        n, nnz, M.rows.data(), M.cols.data(), 0, keep.data(), scratch.data(), marks.data());
+    std::vector<double> real(KktSolver::required_real(n, nnz, n),
+                             std::numeric_limits<double>::quiet_NaN());
+    std::vector<int> integer(KktSolver::required_integer(n, structure.off_diagonal, n), -7);
+    std::copy(M.values.begin(), M.values.end(), real.begin());
+    KktSolver::Memory memory{keep.data(), real.data(), static_cast<long>(real.size()),
+                             integer.data(), static_cast<long>(integer.size())};
+    long needed_real = 0, needed_integer = 0;
+    BOOST_REQUIRE(
+        (KktSolver::factorize_in(n, nnz, M.rows.data(), M.cols.data(), 0, memory, 1e-8, 0.0, &s,
+                                 &needed_real, &needed_integer) == KktSolver::Status::Success));
+    BOOST_TEST(s.negative_eigenvalues == negative_eigenvalues(M.dense));
+    const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(n, -1.0, 1.0);
+    Eigen::VectorXd x = b;
+    std::vector<double> work(n);
+    KktSolver::solve_in(n, memory, x.data(), work.data());
+    return (M.dense * x - b).cwiseAbs().maxCoeff() /
+           (M.dense.cwiseAbs().maxCoeff() * x.cwiseAbs().maxCoeff() + 1.0);
+}
+
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(kkt_matrices_of_raptors_shape) {
@@ -524,31 +550,9 @@ BOOST_AUTO_TEST_CASE(the_adjacency_is_kept_for_the_factorizations_of_one_analysi
             }
         }
     }
-    const int q_nnz = static_cast<int>(Q.rows.size());
-    std::vector<int> q_keep(3 * Q.n), q_scratch(Q.n + 1 + 2 * q_nnz), q_marks(2 * Q.n);
-    const KktSolver::Statistics q_structure =
-        KktSolver::analyse_structure(Q.n, q_nnz, Q.rows.data(), Q.cols.data(), 0, q_keep.data(),
-                                     q_scratch.data(), q_marks.data());
-    std::vector<double> q_real(KktSolver::required_real(Q.n, q_nnz, Q.n),
-                               std::numeric_limits<double>::quiet_NaN());
-    std::vector<int> q_integer(KktSolver::required_integer(Q.n, q_structure.off_diagonal, Q.n), -7);
-    std::copy(Q.values.begin(), Q.values.end(), q_real.begin());
-    KktSolver::Memory q_memory{q_keep.data(), q_real.data(), static_cast<long>(q_real.size()),
-                               q_integer.data(), static_cast<long>(q_integer.size())};
-    long needed_real = 0, needed_integer = 0;
     KktSolver::Statistics q_stats;
-    BOOST_REQUIRE((KktSolver::factorize_in(Q.n, q_nnz, Q.rows.data(), Q.cols.data(), 0, q_memory,
-                                           1e-8, 0.0, &q_stats, &needed_real,
-                                           &needed_integer) == KktSolver::Status::Success));
+    BOOST_TEST(factorize_in_fresh_arrays(Q, q_stats) < 1e-13);
     BOOST_TEST(q_stats.deferred > 0);
-    BOOST_TEST(q_stats.negative_eigenvalues == negative_eigenvalues(Q.dense));
-    const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(Q.n, -1.0, 1.0);
-    Eigen::VectorXd x = b;
-    std::vector<double> q_work(Q.n);
-    KktSolver::solve_in(Q.n, q_memory, x.data(), q_work.data());
-    BOOST_TEST((Q.dense * x - b).cwiseAbs().maxCoeff() /
-                   (Q.dense.cwiseAbs().maxCoeff() * x.cwiseAbs().maxCoeff() + 1.0) <
-               1e-13);
 }
 
 BOOST_AUTO_TEST_SUITE_END()
