@@ -24,6 +24,7 @@
 #include "MinimizePathLength.h"
 #include "PlannerTask.h"
 #include "PolynomialPieces.h"
+#include "ProximityToReference.h"
 #include "Rnea.h"
 #include "SphereCollisionChecker.h"
 #include "Srdf.h"
@@ -524,6 +525,12 @@ MotionPlanner::MotionPlanner(std::shared_ptr<const Model> model_in,
                           ": instances >= 2, threads >= 1, max_seeds >= 1, check_samples "
                           ">= 2 and time_limit > 0 are needed");
     }
+    if (!(settings.duration_proximity_weight >= 0.0) ||
+        !std::isfinite(settings.duration_proximity_weight)) {
+        throw RaptorError(
+            who + ": duration_proximity_weight = " + to_string(settings.duration_proximity_weight) +
+            " must be finite and >= 0 (0: off)");
+    }
     if (!(settings.activation_window > 0.0) || !(settings.duration_activation_window > 0.0)) {
         throw RaptorError(
             who + ": activation_window = " + to_string(settings.activation_window) +
@@ -986,7 +993,8 @@ MotionPlan MotionPlanner::plan(const Obstacles& obstacles, const AllowedCollisio
             double T = hull_duration(*path_curve, z);
             // The fastest motion near this path: T free (TimeScaled around the path B-spline),
             // the same collision rows, the hull of the velocity and acceleration control points
-            // within the limits for every t (ControlPointLimits), cost duration_cost_weight T.
+            // within the limits for every t (ControlPointLimits), cost duration_cost_weight T
+            // plus duration_proximity_weight |z' - z|^2 (the checked path's control points z).
             // It starts from (z, T), which is feasible after the path optimization (a sampled
             // seed timed first need not be), and replaces z only when it passes the check of
             // every pair at the check samples; a failing check is repaired (repair_rows) for the
@@ -1019,6 +1027,13 @@ MotionPlan MotionPlanner::plan(const Obstacles& obstacles, const AllowedCollisio
                         }
                         o.add_cost(std::make_shared<MinimizeDuration>(timed),
                                    settings.duration_cost_weight);
+                        if (settings.duration_proximity_weight > 0.0) {
+                            VecX reference(n * C + 1), weights = VecX::Ones(n * C + 1);
+                            reference << z, T;
+                            weights(n * C) = 0.0;  // T is free
+                            o.add_cost(std::make_shared<ProximityToReference>(reference, weights),
+                                       settings.duration_proximity_weight);
+                        }
                     },
                     lower, upper, guess, out, settings.duration_max_iterations, nullptr);
                 if (settings.verbose) {

@@ -106,6 +106,14 @@ struct MotionPlannerSettings {
     /// it goes on to the minimum (first 8 problems of each MotionBenchMaker family, 2 threads:
     /// mean motion 2.23 s -> 1.86 s; all 420: 2.15 s -> 1.73 s; benchmarks/README.md).
     double duration_cost_weight = 100.0;
+    /// The minimum-time stage also costs this times |z' - z|^2, the squared distance of its
+    /// control points z' from those of the path that passed the check (ProximityToReference;
+    /// 0: off). The cost of T alone leaves every joint that does not set T free to wander, and
+    /// the path wandered between the rows into obstacles: the stage's checks failed more
+    /// often and its solves took more iterations. Full MotionBenchMaker, 2 threads: 0 gave
+    /// median plan 0.216 s, 98th 1.21 s, mean motion 1.542 s; 5, 15 and 40 gave 0.172, 0.165
+    /// and 0.155 s, 1.05, 1.05 and 1.11 s, 1.502, 1.508 and 1.522 s (benchmarks/README.md).
+    double duration_proximity_weight = 15.0;
     /// Ipopt iterations per minimum-time solve (at most the solver's max_iter): a solve stopped
     /// there keeps its iterate when it is feasible. Repair rounds had taken 66-150 iterations
     /// (up to 1.4 s) for paths that then failed; the same 56 problems, one run each: 40 gave

@@ -5,7 +5,8 @@
 //       --problems DIR --output DIR [--threads N] [--time-limit S] [--seed-time-limit S]
 //       [--lock JOINT=VALUE]... [--max-problems N] [--families A,B]
 //       [--acceleration-limits a1,...,an] [--hull-duration] [--sphere-self-pairs]
-//       [--duration-cost-weight W] [--duration-max-iterations N] [--duration-rounds N]
+//       [--duration-cost-weight W] [--duration-proximity-weight W]
+//       [--duration-max-iterations N] [--duration-rounds N]
 //       [--time-sampled-paths-first]
 //       [--coarse-check-samples N] [--instances N]
 //       [--control-points N] [--activation-distance M] [--activation-window S]
@@ -322,6 +323,8 @@ int main(int argc, char** argv) {
             settings.mesh_self_pairs = false;
         } else if (arg == "--duration-cost-weight" && has_value) {
             settings.duration_cost_weight = std::atof(argv[++k]);
+        } else if (arg == "--duration-proximity-weight" && has_value) {
+            settings.duration_proximity_weight = std::atof(argv[++k]);
         } else if (arg == "--time-sampled-paths-first") {
             settings.time_sampled_paths_first = true;
         } else if (arg == "--duration-max-iterations" && has_value) {
@@ -352,19 +355,20 @@ int main(int argc, char** argv) {
         }
     }
     if (robot.empty() || srdf_path.empty() || problems_dir.empty() || output_dir.empty()) {
-        std::cerr << "usage: " << argv[0]
-                  << " --robot URDF --srdf SRDF [--dynamics URDF] [--meshes URDF] --problems DIR "
-                     "--output DIR "
-                     "[--threads N] [--time-limit S] [--seed-time-limit S] [--lock JOINT=VALUE]... "
-                     "[--max-problems N] "
-                     "[--families A,B] [--acceleration-limits a1,...,an] [--hull-duration] "
-                     "[--sphere-self-pairs] [--duration-cost-weight W] "
-                     "[--duration-max-iterations N] [--duration-rounds N] "
-                     "[--time-sampled-paths-first] "
-                     "[--coarse-check-samples N] "
-                     "[--instances N] [--control-points N] [--activation-distance M] "
-                     "[--activation-window S] [--duration-activation-window S] "
-                     "[--cold-repairs] [--quiet] [--verbose]\n";
+        std::cerr
+            << "usage: " << argv[0]
+            << " --robot URDF --srdf SRDF [--dynamics URDF] [--meshes URDF] --problems DIR "
+               "--output DIR "
+               "[--threads N] [--time-limit S] [--seed-time-limit S] [--lock JOINT=VALUE]... "
+               "[--max-problems N] "
+               "[--families A,B] [--acceleration-limits a1,...,an] [--hull-duration] "
+               "[--sphere-self-pairs] [--duration-cost-weight W] [--duration-proximity-weight W] "
+               "[--duration-max-iterations N] [--duration-rounds N] "
+               "[--time-sampled-paths-first] "
+               "[--coarse-check-samples N] "
+               "[--instances N] [--control-points N] [--activation-distance M] "
+               "[--activation-window S] [--duration-activation-window S] "
+               "[--cold-repairs] [--quiet] [--verbose]\n";
         return 2;
     }
     try {

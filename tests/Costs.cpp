@@ -9,6 +9,8 @@
 #include "MinimizePower.h"
 #include "MinimizeTorque.h"
 #include "Polynomial.h"
+#include "ProximityToReference.h"
+#include "Regrid.h"
 #include "TargetConfiguration.h"
 #include "TargetPose.h"
 
@@ -125,6 +127,57 @@ BOOST_AUTO_TEST_CASE(values_by_hand) {
     BOOST_TEST(jerk.f == 0.0);
     BOOST_CHECK_THROW(TargetConfiguration(traj, Eigen::Vector3d(1, 2, 3), {2}), RaptorError);
     BOOST_CHECK_THROW(TargetConfiguration(traj, Eigen::Vector2d(1, 2), {3}), RaptorError);
+}
+
+BOOST_AUTO_TEST_CASE(proximity_to_a_reference) {
+    // f = sum_k w_k (z_k - r_k)^2 with some weights zero (free entries, like TimeScaled's T).
+    std::mt19937 rng(17);
+    const int n = 23;
+    const VecX reference = test::random_state(n, rng, 1.0);
+    VecX weights = test::random_state(n, rng, 1.0).cwiseAbs();
+    weights(3) = weights(n - 1) = 0.0;
+    ProximityToReference cost(reference, weights);
+    for (int trial = 0; trial < 3; trial++) {
+        test::check_cost(cost, test::random_state(n, rng, 2.0));
+    }
+    cost.compute(reference, true, true);
+    BOOST_TEST(cost.f == 0.0);
+    BOOST_TEST(cost.grad_f.cwiseAbs().maxCoeff() == 0.0);
+    VecX z = reference;
+    z(0) += 2.0;
+    z(3) += 5.0;  // a free entry: no cost
+    cost.compute(z, true, true);
+    BOOST_TEST(std::abs(cost.f - 4.0 * weights(0)) < 1e-14);
+    BOOST_TEST(cost.grad_f(3) == 0.0);
+    BOOST_TEST(std::abs(cost.grad_f(0) - 4.0 * weights(0)) < 1e-14);
+    // The Hessian is diag(2 w), nothing off the diagonal (hess_f is zeroed before each call).
+    BOOST_TEST((cost.hess_f - MatX(2.0 * weights.asDiagonal())).cwiseAbs().maxCoeff() == 0.0);
+    // On another grid: the same function of z.
+    Regrid regrid(make_time_grid(1.0, 9, Uniform));
+    const std::shared_ptr<Costs> moved = cost.on_grid(regrid);
+    BOOST_REQUIRE(moved != nullptr);
+    moved->compute(z, false);
+    BOOST_TEST(moved->f == cost.f);
+    // Bad input names the entry or the sizes.
+    auto message = [](const std::function<void()>& make) {
+        try {
+            make();
+        } catch (const RaptorError& e) {
+            return std::string(e.what());
+        }
+        return std::string();
+    };
+    BOOST_TEST(message([&] {
+                   ProximityToReference(reference, VecX::Ones(n - 1));
+               }).find("weights dim 22") != std::string::npos);
+    VecX negative = weights;
+    negative(5) = -1.0;
+    BOOST_TEST(message([&] { ProximityToReference(reference, negative); }).find("entry 5") !=
+               std::string::npos);
+    VecX not_finite = reference;
+    not_finite(7) = NAN;
+    BOOST_TEST(message([&] { ProximityToReference(not_finite, weights); }).find("entry 7") !=
+               std::string::npos);
 }
 
 BOOST_AUTO_TEST_SUITE_END()

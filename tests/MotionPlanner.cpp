@@ -876,7 +876,8 @@ BOOST_AUTO_TEST_CASE(the_minimum_time_stage_goes_on_to_its_minimum) {
     // table_pick 0003 on the spheres, one thread: with the cost T alone, Ipopt's tol stopped the
     // stage a few iterations from its start (its complementarity measure met by tiny
     // multipliers of many limit rows far from their bounds); weighted by duration_cost_weight
-    // it goes on (measured: 2.15 s alone, 1.41 s weighted; in free space both reach 1.35 s).
+    // it goes on (measured: 2.15 s alone, 1.41 s weighted; in free space both reach 1.35 s;
+    // with duration_proximity_weight's cost, the default since, 1.92 s and 1.35 s).
     // Both are timed by the exact rule, so both stay within the limits.
     const PlanningScene scene = read_planning_scene(kProblems + "/table_pick_panda/scene0003.yaml");
     const MotionPlanner probe = benchmark_planner();
@@ -917,6 +918,47 @@ BOOST_AUTO_TEST_CASE(the_minimum_time_stage_goes_on_to_its_minimum) {
     BOOST_TEST(first.acceleration_ratio <= 1.0 + 1e-9);
     BOOST_TEST(first.torque_ratio <= settings.torque_fraction + 1e-9);
     BOOST_TEST(first.min_clearance >= 0.0);
+}
+
+BOOST_AUTO_TEST_CASE(the_minimum_time_stage_stays_near_the_checked_path) {
+    // duration_proximity_weight: the stage costs the squared distance of its control points
+    // from the path that passed the check. One thread, no seed limit: the path stage gives the
+    // same path in every run (minimize_duration = false returns it, timed by the exact rule), so
+    // the stage's result can be measured against it. A heavy weight keeps it nearer than none.
+    const PlanningScene scene = read_planning_scene(kProblems + "/table_pick_panda/scene0003.yaml");
+    const MotionPlanner probe = benchmark_planner();
+    const PlanningQuery query =
+        resolve_request(read_motion_plan_request(kProblems + "/table_pick_panda/request0003.yaml"),
+                        *probe.model, scene.robot_state, false);
+    auto plan_with = [&](bool minimize, double weight) {
+        MotionPlannerSettings settings;
+        settings.threads = 1;
+        settings.time_limit = 120.0;  // no time pressure (the sanitizer build runs 3-5x slower)
+        settings.seed_time_limit = std::numeric_limits<double>::infinity();
+        settings.minimize_duration = minimize;
+        settings.duration_proximity_weight = weight;
+        const MotionPlan plan = benchmark_planner(settings).plan(scene.obstacles, scene.allowed,
+                                                                 query.q_start, query.q_goal);
+        BOOST_TEST_REQUIRE(plan.success, plan.failure);
+        BOOST_TEST(plan.velocity_ratio <= 1.0 + 1e-9);
+        BOOST_TEST(plan.acceleration_ratio <= 1.0 + 1e-9);
+        BOOST_TEST(plan.min_clearance >= 0.0);
+        return plan;
+    };
+    const MotionPlan checked = plan_with(false, 0.0);
+    const MotionPlan free_stage = plan_with(true, 0.0), held = plan_with(true, 1e4);
+    const double free_distance = (free_stage.z - checked.z).norm();
+    const double held_distance = (held.z - checked.z).norm();
+    BOOST_TEST_MESSAGE("table_pick 0003: control points moved " << free_distance << " without, "
+                                                                << held_distance << " with 1e4");
+    BOOST_TEST(held_distance < 0.1 * free_distance);
+    BOOST_TEST(held.duration < checked.duration);  // still faster than the exact rule's path
+    for (double bad : {-1.0, std::numeric_limits<double>::quiet_NaN(),
+                       std::numeric_limits<double>::infinity()}) {
+        MotionPlannerSettings settings;
+        settings.duration_proximity_weight = bad;
+        check_message([&] { benchmark_planner(settings); }, {"duration_proximity_weight", ">= 0"});
+    }
 }
 
 BOOST_AUTO_TEST_CASE(rows_at_every_instance_and_cold_repairs_still_plan) {

@@ -42,6 +42,7 @@
 #include "MinimizePathLength.h"
 #include "MinimizePower.h"
 #include "MinimizeTorque.h"
+#include "ProximityToReference.h"
 #include "TargetConfiguration.h"
 #include "TargetPose.h"
 #include "TrajectorySquares.h"

@@ -553,6 +553,11 @@ void bind_blocks(py::module_& m) {
         m, "MinimizeDurationAndEffort")
         .def(py::init<std::shared_ptr<InverseDynamics>, double>(), py::arg("dynamics"),
              py::arg("effort_weight"));
+    py::class_<ProximityToReference, Costs, std::shared_ptr<ProximityToReference>>(
+        m, "ProximityToReference")
+        .def(py::init<VecX, VecX>(), py::arg("reference"), py::arg("weights"))
+        .def_readonly("reference", &ProximityToReference::reference)
+        .def_readonly("weights", &ProximityToReference::weights);
     py::class_<PythonCost, Costs, std::shared_ptr<PythonCost>>(m, "_PythonCost");
 
     m.def(

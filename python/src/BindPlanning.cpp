@@ -114,6 +114,8 @@ void bind_planning(py::module_& m) {
         .def_readwrite("seed_clearance", &MotionPlannerSettings::seed_clearance)
         .def_readwrite("minimize_duration", &MotionPlannerSettings::minimize_duration)
         .def_readwrite("duration_cost_weight", &MotionPlannerSettings::duration_cost_weight)
+        .def_readwrite("duration_proximity_weight",
+                       &MotionPlannerSettings::duration_proximity_weight)
         .def_readwrite("duration_max_iterations", &MotionPlannerSettings::duration_max_iterations)
         .def_readwrite("duration_rounds", &MotionPlannerSettings::duration_rounds)
         .def_readwrite("time_sampled_paths_first", &MotionPlannerSettings::time_sampled_paths_first)

@@ -266,6 +266,8 @@ def test_every_other_block_computes_with_derivatives_that_match_finite_differenc
         raptor.TargetConfiguration(traj, np.full(7, 0.2), [3]),
         raptor.TargetPose(gen3, traj, "end_effector_link", [3], p_des=[0.3, 0.1, 0.6],
                           R_des=np.eye(3)),
+        raptor.ProximityToReference(np.linspace(-0.3, 0.3, traj.varLength),
+                                    np.linspace(0.0, 2.0, traj.varLength)),
     ]
     for cost in costs:
         cost.compute(z, True, True)
