@@ -308,6 +308,35 @@ bool apply_warm_start(const WarmStart& warm, Optimizer& problem,
     return true;
 }
 
+class PolygonLength : public Costs {
+  public:
+    PolygonLength(int n, int C) : Costs("polygon", n * C + 1), n_(n), C_(C) {}
+
+  protected:
+    void evaluate(const VecX& z, bool d, bool h) override {
+        f = 0;
+        for (int j = 0; j < n_; j++)
+            for (int k = 0; k + 1 < C_; k++) {
+                const double dz = z(j * C_ + k + 1) - z(j * C_ + k);
+                f += dz * dz;
+                if (d) {
+                    grad_f(j * C_ + k + 1) += 2 * dz;
+                    grad_f(j * C_ + k) -= 2 * dz;
+                }
+                if (h) {
+                    const int a = j * C_ + k, b = a + 1;
+                    hess_f(a, a) += 2;
+                    hess_f(b, b) += 2;
+                    hess_f(a, b) -= 2;
+                    hess_f(b, a) -= 2;
+                }
+            }
+    }
+
+  private:
+    int n_, C_;
+};
+
 /// What one seed's optimization produced.
 struct Outcome {
     bool passed = false;
@@ -988,8 +1017,10 @@ MotionPlan MotionPlanner::plan(const Obstacles& obstacles, const AllowedCollisio
             return added > 0 || grew || near.rows_on(grid) != rows_before;
         };
         // The minimum-time stage on the path z stands for (grid, near, row_spheres: its rows);
-        // true when a faster path passed the check and replaced z.
-        auto minimize_time = [&]() {
+        // true when a faster path passed the check and replaced z. With go_on, a checked solve
+        // that the iteration cap stopped while still slower than sampled_path_duration_ratio
+        // times the floor is a new start for the next round.
+        auto minimize_time = [&](bool go_on) {
             double T = hull_duration(*path_curve, z);
             // The fastest motion near this path: T free (TimeScaled around the path B-spline),
             // the same collision rows, the hull of the velocity and acceleration control points
@@ -1006,6 +1037,7 @@ MotionPlan MotionPlanner::plan(const Obstacles& obstacles, const AllowedCollisio
             std::vector<CollisionSphere> time_spheres = row_spheres;
             VecX guess = VecX(n * C + 1);
             guess << z, T;
+            bool improved = false;  // some round passed the check and replaced z
             for (int round = 0; round < settings.duration_rounds; round++) {
                 if (stop.load() || Clock::now() > out.deadline) {
                     break;
@@ -1033,6 +1065,10 @@ MotionPlan MotionPlanner::plan(const Obstacles& obstacles, const AllowedCollisio
                             weights(n * C) = 0.0;  // T is free
                             o.add_cost(std::make_shared<ProximityToReference>(reference, weights),
                                        settings.duration_proximity_weight);
+                        }
+                        if (getenv("DUR_LEN")) {
+                            o.add_cost(std::make_shared<PolygonLength>(n, C),
+                                       atof(getenv("DUR_LEN")));
                         }
                     },
                     lower, upper, guess, out, settings.duration_max_iterations, nullptr);
@@ -1071,22 +1107,56 @@ MotionPlan MotionPlanner::plan(const Obstacles& obstacles, const AllowedCollisio
                 if (check.failing.empty()) {
                     z = z_fast;  // its duration: the exact rule below
                     out.closest = check.closest;
-                    return true;
+                    improved = true;
+                    if (!go_on || problem->solve_status != Ipopt::Maximum_Iterations_Exceeded ||
+                        T_fast <= settings.sampled_path_duration_ratio * duration_floor) {
+                        return true;
+                    }
+                    // Stopped by the iteration cap on its way down and still slow, but checked:
+                    // the next round goes on from it (its start, bound and reference).
+                    T = T_fast;
+                    guess << z, T;
+                    continue;
                 }
                 if (!repair_rows(check, time_grid, time_near, time_spheres)) {
                     break;
                 }
             }
-            return false;
+            return improved;
         };
         // A sampled path may go to the minimum-time stage as it is (its rows repair it there);
         // only when that fails does it take the path optimization first.
-        const bool timed_first = k > 0 && settings.minimize_duration &&
-                                 settings.time_sampled_paths_first && minimize_time();
+        bool timed_first = k > 0 && settings.minimize_duration &&
+                           settings.time_sampled_paths_first && minimize_time(false);
+        // A sampled path timed first stays near the sampled one, detours and all: when it is
+        // slower than sampled_path_duration_ratio times the floor, the path optimization runs
+        // from it too (it starts checked), and the faster of the two stands.
+        VecX z_timed;
+        SphereContact closest_timed;
+        if (timed_first &&
+            exact_duration(z) > settings.sampled_path_duration_ratio * duration_floor) {
+            z_timed = z;
+            closest_timed = out.closest;
+            timed_first = false;
+        }
+        // The path stage failed or ran out of the seed's time: a checked timed path stands.
+        auto keep_timed = [&]() {
+            if (z_timed.size() == 0 || stop.load()) {
+                return false;
+            }
+            z = z_timed;
+            out.closest = closest_timed;
+            return true;
+        };
         if (!timed_first) {
             WarmStart path_warm;
+            bool path_failed = false;
             for (int round = 0;; round++) {
                 if (stop.load() || Clock::now() > out.deadline) {
+                    if (keep_timed()) {
+                        path_failed = true;
+                        break;
+                    }
                     return out_of_time();
                 }
                 path_curve = std::make_shared<BSplineCurves>(grid, n, p, C);
@@ -1109,6 +1179,10 @@ MotionPlan MotionPlanner::plan(const Obstacles& obstacles, const AllowedCollisio
                               << "\n";
                 }
                 if (problem->solution.size() != n * C || !problem->ifFeasible) {
+                    if (keep_timed()) {
+                        path_failed = true;
+                        break;
+                    }
                     out.why = "path optimization: " + describe_status(problem->solve_status) +
                               ", infeasible (" + problem->max_violation_where + ")";
                     return out;
@@ -1131,18 +1205,26 @@ MotionPlan MotionPlanner::plan(const Obstacles& obstacles, const AllowedCollisio
                 if (check.failing.empty()) {
                     break;
                 }
-                if (round + 1 >= settings.repair.max_rounds) {
-                    out.why = "collision at the check samples after " + std::to_string(round) +
-                              " repair rounds: " + mine.describe(out.closest);
-                    return out;
-                }
-                if (!repair_rows(check, grid, near, row_spheres)) {
-                    out.why = "collision at the check samples: " + mine.describe(out.closest);
+                const bool last = round + 1 >= settings.repair.max_rounds;
+                if (last || !repair_rows(check, grid, near, row_spheres)) {
+                    const std::string why =
+                        last ? "collision at the check samples after " + std::to_string(round) +
+                                   " repair rounds: " + mine.describe(out.closest)
+                             : "collision at the check samples: " + mine.describe(out.closest);
+                    if (keep_timed()) {
+                        path_failed = true;
+                        break;
+                    }
+                    out.why = why;
                     return out;
                 }
             }
-            if (settings.minimize_duration) {
-                minimize_time();
+            if (settings.minimize_duration && !path_failed) {
+                minimize_time(true);
+            }
+            if (!path_failed && z_timed.size() > 0 && !stop.load() &&
+                exact_duration(z_timed) < exact_duration(z)) {
+                keep_timed();
             }
         }
         if (stop.load()) {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <iomanip>
 #include <limits>
+#include <map>
 #include <sstream>
 
 #include "JointTransforms.h"
@@ -196,6 +197,80 @@ void SphereCollisionChecker::motion_coefficients() {
     }
 }
 
+namespace {
+
+/// |R1 - R0| in the 2-norm for two rotations: 2 sin(theta / 2), theta the angle of R1 R0^T
+/// (its trace is 1 + 2 cos theta and equals the sum of the entries of R1 .* R0).
+double turn_between(const Eigen::Matrix3d& R1, const Eigen::Matrix3d& R0) {
+    return std::sqrt(std::max(0.0, 3.0 - R1.cwiseProduct(R0).sum()));
+}
+
+}  // namespace
+
+void SphereCollisionChecker::prepare_exact_steps() {
+    sphere_reach_.assign(spheres.size(), 0.0);
+    if (shares_) {
+        for (size_t k = 0; k < spheres.size(); k++) {
+            sphere_reach_[k] = std::max(0.0, shares_->samples->radius[k]);
+        }
+    }
+    std::map<std::pair<int, int>, int> index;
+    self_bodies_.clear();
+    self_body_pair_.assign(self_pairs.size(), -1);
+    self_reach_.assign(self_pairs.size(), {0.0, 0.0});
+    const bool on_meshes = shares_ && mesh_self_pairs_;
+    for (size_t p = 0; p < self_pairs.size(); p++) {
+        const auto [a, b] = self_pairs[p];
+        const std::pair<int, int> bodies{sphere_body_[a], sphere_body_[b]};
+        const auto found = index.find(bodies);
+        if (found == index.end()) {
+            self_body_pair_[p] = index[bodies] = static_cast<int>(self_bodies_.size());
+            self_bodies_.push_back(bodies);
+        } else {
+            self_body_pair_[p] = found->second;
+        }
+        self_reach_[p] = {sphere_local_[a].norm() + (on_meshes ? sphere_reach_[a] : 0.0),
+                          sphere_local_[b].norm() + (on_meshes ? sphere_reach_[b] : 0.0)};
+    }
+    last_relative_.assign(self_bodies_.size(), Transform());
+    pair_turn_.assign(self_bodies_.size(), 0.0);
+    pair_shift_ab_.assign(self_bodies_.size(), 0.0);
+    pair_shift_ba_.assign(self_bodies_.size(), 0.0);
+    body_turn_.assign(body_poses_.size(), 0.0);
+}
+
+void SphereCollisionChecker::exact_step_motions() {
+    for (size_t b = 0; b < body_poses_.size(); b++) {
+        body_turn_[b] = turn_between(body_poses_[b].R, last_poses_[b].R);
+    }
+    for (size_t k = 0; k < spheres.size(); k++) {
+        const int b = sphere_body_[k];
+        const double step =
+            b < 0 ? 0.0
+                  : (centers_[k] - last_centers_[k]).norm() + body_turn_[b] * sphere_reach_[k];
+        sphere_motion_[k] = std::min(sphere_motion_[k], step);
+    }
+    auto pose = [&](int body) { return body < 0 ? Transform() : body_poses_[body]; };
+    for (size_t u = 0; u < self_bodies_.size(); u++) {
+        const auto [a, b] = self_bodies_[u];
+        const Transform relative = pose(b).inverse() * pose(a);  // a's frame seen from b's
+        const Transform& last = last_relative_[u];
+        pair_turn_[u] = turn_between(relative.R, last.R);
+        pair_shift_ab_[u] = (relative.p - last.p).norm();
+        // b's origin seen from a's frame: -R^T p.
+        pair_shift_ba_[u] =
+            (relative.R.transpose() * relative.p - last.R.transpose() * last.p).norm();
+        last_relative_[u] = relative;
+    }
+    for (size_t p = 0; p < self_pairs.size(); p++) {
+        const int u = self_body_pair_[p];
+        const auto [reach_a, reach_b] = self_reach_[p];
+        const double step = std::min(pair_shift_ab_[u] + pair_turn_[u] * reach_a,
+                                     pair_shift_ba_[u] + pair_turn_[u] * reach_b);
+        self_motion_[p] = std::min(self_motion_[p], step);
+    }
+}
+
 double SphereCollisionChecker::clearance_change_bound(const VecX& qa, const VecX& qb) {
     pair_motions(qa, qb, self_motion_);
     double bound = 0.0;
@@ -380,6 +455,12 @@ SampleCheck SphereCollisionChecker::check_samples(const std::vector<VecX>& qs,
         }
         if (i > 0) {
             pair_motions(qs[i - 1], qs[i], self_motion_);
+            // The poses at both samples give tighter steps than the levers (which bound any
+            // path between them; the check looks at the samples alone).
+            last_poses_ = body_poses_;
+            last_centers_ = centers_;
+            compute_centers(qs[i]);
+            exact_step_motions();
             for (int p = 0; p < obstacle_count; p++) {
                 lower[p] -= sphere_motion_[checked[p].first];
             }
@@ -390,8 +471,14 @@ SampleCheck SphereCollisionChecker::check_samples(const std::vector<VecX>& qs,
                 }
                 lower[obstacle_count + u] -= motion;
             }
-        } else if (qs[i].size() != model->nv()) {
+        } else {
             compute_centers(qs[i]);  // throws naming the sizes
+            prepare_exact_steps();
+            const auto pose = [&](int body) { return body < 0 ? Transform() : body_poses_[body]; };
+            for (size_t u = 0; u < self_bodies_.size(); u++) {
+                last_relative_[u] =
+                    pose(self_bodies_[u].second).inverse() * pose(self_bodies_[u].first);
+            }
         }
         bool measured = false;
         SphereContact least;
@@ -402,7 +489,6 @@ SampleCheck SphereCollisionChecker::check_samples(const std::vector<VecX>& qs,
                 continue;
             }
             if (!measured) {
-                compute_centers(qs[i]);
                 measured = true;
                 out.measured++;
             }

@@ -213,6 +213,25 @@ class SphereCollisionChecker {
     /// among those whose grown spheres overlap; the contact's distance stays.
     void name_unit(const SelfUnit& unit, SphereContact& contact);
     VecX body_step_, motion_;  // scratch of pair_motions
+    /// check_samples' step motions from the poses at two samples, at most pair_motions' levers
+    /// (which bound any path between them): a point of sphere k's share moves by at most
+    /// |its centre's step| + turn * reach_k, turn = |R' - R| (2-norm) of its body's rotation
+    /// and reach_k the share's extent about the centre (0 on the sphere: the measure is the
+    /// centre's distance); a self pair's points relative to each other by at most the step of
+    /// one body's origin seen from the other's plus that relative turn times the sphere's
+    /// distance from its body's origin and its reach. exact_step_motions lowers sphere_motion_
+    /// and self_motion_ to these; the last sample's poses are in last_poses_.
+    void exact_step_motions();
+    void prepare_exact_steps();
+    std::vector<Transform> last_poses_;
+    std::vector<Eigen::Vector3d> last_centers_;
+    std::vector<double> sphere_reach_;              // by sphere
+    std::vector<std::pair<int, int>> self_bodies_;  // the self pairs' body pairs
+    std::vector<int> self_body_pair_;               // by self pair: its index in self_bodies_
+    std::vector<std::pair<double, double>>
+        self_reach_;                        // by self pair: of a in b's frame, b in a's
+    std::vector<Transform> last_relative_;  // by body pair: the pose of a in b
+    std::vector<double> pair_turn_, pair_shift_ab_, pair_shift_ba_, body_turn_;
     std::vector<double> sphere_motion_, self_motion_;
     std::vector<Eigen::Vector3d> sphere_local_;  // centre in its body's frame
     std::vector<Transform> body_poses_;

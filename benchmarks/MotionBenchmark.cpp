@@ -325,6 +325,10 @@ int main(int argc, char** argv) {
             settings.duration_cost_weight = std::atof(argv[++k]);
         } else if (arg == "--duration-proximity-weight" && has_value) {
             settings.duration_proximity_weight = std::atof(argv[++k]);
+        } else if (arg == "--shortcut-attempts" && has_value) {
+            settings.seed_path.shortcut_attempts = std::atoi(argv[++k]);
+        } else if (arg == "--sampled-path-duration-ratio" && has_value) {
+            settings.sampled_path_duration_ratio = std::atof(argv[++k]);
         } else if (arg == "--time-sampled-paths-first") {
             settings.time_sampled_paths_first = true;
         } else if (arg == "--duration-max-iterations" && has_value) {
