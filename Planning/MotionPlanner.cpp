@@ -548,11 +548,18 @@ MotionPlanner::MotionPlanner(std::shared_ptr<const Model> model_in,
                           " control points: need degree >= 3 (rest to rest) and control_points "
                           ">= degree + 4");
     }
-    if (settings.instances < 2 || settings.threads < 1 || settings.max_seeds < 1 ||
-        settings.check_samples < 2 || !(settings.time_limit > 0.0)) {
+    if (settings.instances < 2 || settings.threads < 1 ||
+        settings.max_seeds < (settings.straight_line_seed ? 1 : 2) || settings.check_samples < 2 ||
+        !(settings.time_limit > 0.0)) {
         throw RaptorError(who +
-                          ": instances >= 2, threads >= 1, max_seeds >= 1, check_samples "
+                          ": instances >= 2, threads >= 1, max_seeds >= 1 (2 without the straight "
+                          "line), check_samples "
                           ">= 2 and time_limit > 0 are needed");
+    }
+    if (!(settings.sampled_path_duration_ratio > 0.0)) {
+        throw RaptorError(who + ": sampled_path_duration_ratio = " +
+                          to_string(settings.sampled_path_duration_ratio) +
+                          " must be > 0 (infinity: never)");
     }
     if (!(settings.duration_proximity_weight >= 0.0) ||
         !std::isfinite(settings.duration_proximity_weight)) {
@@ -774,7 +781,7 @@ MotionPlan MotionPlanner::plan(const Obstacles& obstacles, const AllowedCollisio
     }
 
     std::atomic<bool> stop{false};
-    std::atomic<int> next_seed{0}, started_seeds{0};
+    std::atomic<int> next_seed{settings.straight_line_seed ? 0 : 1}, started_seeds{0};
     std::mutex mutex;
     Outcome winner;
     std::string winner_seed;
@@ -1314,7 +1321,8 @@ MotionPlan MotionPlanner::plan(const Obstacles& obstacles, const AllowedCollisio
         std::cerr << "[" << fixed(seconds_since(started), 3) << " s] seeds joined\n";
     }
 
-    result.seeds_tried = std::min(started_seeds.load(), settings.max_seeds);
+    result.seeds_tried =
+        std::min(started_seeds.load(), settings.max_seeds - (settings.straight_line_seed ? 0 : 1));
     if (!winner.passed) {
         std::string reasons;
         for (const std::string& f : failures) {

@@ -70,6 +70,9 @@ struct MotionPlannerSettings {
     /// random seeds 1, 2, ...), at most max_seeds, over `threads` threads, until one passes
     /// the final check or the time limit (s, from the start of plan()) is reached.
     int max_seeds = 12;
+    /// Whether the straight line is seed 0; without it the seeds are the sampled paths 1 ..
+    /// max_seeds - 1.
+    bool straight_line_seed = true;
     int threads = 1;
     double time_limit = 10.0;
     /// s: the most one seed may take (from its start; +inf: up to time_limit), so that a seed
@@ -124,14 +127,14 @@ struct MotionPlannerSettings {
     /// default for now: one full MotionBenchMaker run with it (benchmarks/README.md) gave plan
     /// time median 0.75 s, mean 1.07 s, 98th 2.97 s and motion 1.73 s against 0.89-0.90 s,
     /// 1.23-1.26 s, 3.29-3.51 s and 1.71-1.73 s in two runs without, but 417 solved against 419.
-    bool time_sampled_paths_first = false;
+    bool time_sampled_paths_first = true;
     /// A sampled seed timed first whose duration (the exact rule's, before torques) is more than
     /// this times the floor (no joint faster than its own rest-to-rest move at its limits) also
     /// takes the path optimization, started from the checked timed path, and the faster of the
     /// two stands (the timed one as well when the path stage fails). The timed stage keeps its
     /// path near the sampled one, detours and all: cage_panda 0002 came out at 2.53 s against
     /// 1.29 s through the path stage.
-    double sampled_path_duration_ratio = 1.5;
+    double sampled_path_duration_ratio = 3.0;
     /// Minimum-time solves per seed (its first and the repairs of failing checks). A seed whose
     /// rounds all fail keeps the path stage's slower trajectory (about 2.3 s of motion where
     /// the stage gives 1.4 s). Full MotionBenchMaker, 2 threads: 3 rounds gave mean motion

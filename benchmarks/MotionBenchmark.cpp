@@ -7,7 +7,8 @@
 //       [--acceleration-limits a1,...,an] [--hull-duration] [--sphere-self-pairs]
 //       [--duration-cost-weight W] [--duration-proximity-weight W]
 //       [--duration-max-iterations N] [--duration-rounds N]
-//       [--time-sampled-paths-first]
+//       [--optimize-sampled-paths-first] [--sampled-path-duration-ratio R]
+//       [--shortcut-attempts N]
 //       [--coarse-check-samples N] [--instances N]
 //       [--control-points N] [--activation-distance M] [--activation-window S]
 //       [--duration-activation-window S] [--cold-repairs]
@@ -330,7 +331,9 @@ int main(int argc, char** argv) {
         } else if (arg == "--sampled-path-duration-ratio" && has_value) {
             settings.sampled_path_duration_ratio = std::atof(argv[++k]);
         } else if (arg == "--time-sampled-paths-first") {
-            settings.time_sampled_paths_first = true;
+            settings.time_sampled_paths_first = true;  // the default
+        } else if (arg == "--optimize-sampled-paths-first") {
+            settings.time_sampled_paths_first = false;
         } else if (arg == "--duration-max-iterations" && has_value) {
             settings.duration_max_iterations = std::atoi(argv[++k]);
         } else if (arg == "--duration-rounds" && has_value) {
@@ -368,7 +371,8 @@ int main(int argc, char** argv) {
                "[--families A,B] [--acceleration-limits a1,...,an] [--hull-duration] "
                "[--sphere-self-pairs] [--duration-cost-weight W] [--duration-proximity-weight W] "
                "[--duration-max-iterations N] [--duration-rounds N] "
-               "[--time-sampled-paths-first] "
+               "[--optimize-sampled-paths-first] [--sampled-path-duration-ratio R] "
+               "[--shortcut-attempts N] "
                "[--coarse-check-samples N] "
                "[--instances N] [--control-points N] [--activation-distance M] "
                "[--activation-window S] [--duration-activation-window S] "

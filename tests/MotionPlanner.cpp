@@ -961,6 +961,66 @@ BOOST_AUTO_TEST_CASE(the_minimum_time_stage_stays_near_the_checked_path) {
     }
 }
 
+BOOST_AUTO_TEST_CASE(a_slow_timed_sampled_path_also_takes_the_path_stage) {
+    // bookshelf_small 0017, sampled seeds only, one thread: the sampled path timed first stays
+    // near its detours (measured: 3.07 s); slower than sampled_path_duration_ratio times the
+    // floor, it also takes the path optimization, and that faster plan stands (1.29 s). With
+    // the ratio at infinity the timed path stands as it is.
+    const PlanningScene scene =
+        read_planning_scene(kProblems + "/bookshelf_small_panda/scene0017.yaml");
+    const MotionPlanner probe = benchmark_planner();
+    const PlanningQuery query = resolve_request(
+        read_motion_plan_request(kProblems + "/bookshelf_small_panda/request0017.yaml"),
+        *probe.model, scene.robot_state, false);
+    std::map<double, MotionPlan> plans;
+    for (double ratio : {std::numeric_limits<double>::infinity(),
+                         MotionPlannerSettings().sampled_path_duration_ratio}) {
+        MotionPlannerSettings settings;
+        settings.threads = 1;
+        settings.straight_line_seed = false;
+        settings.time_limit = 120.0;  // no time pressure (the sanitizer build runs 3-5x slower)
+        settings.seed_time_limit = std::numeric_limits<double>::infinity();
+        settings.sampled_path_duration_ratio = ratio;
+        MotionPlan& plan = plans[ratio] = benchmark_planner(settings).plan(
+            scene.obstacles, scene.allowed, query.q_start, query.q_goal);
+        BOOST_TEST_REQUIRE(plan.success, plan.failure);
+        BOOST_TEST(plan.seed == "RRTConnect #1");
+        BOOST_TEST(plan.velocity_ratio <= 1.0 + 1e-9);
+        BOOST_TEST(plan.acceleration_ratio <= 1.0 + 1e-9);
+        BOOST_TEST(plan.torque_ratio <= settings.torque_fraction + 1e-9);
+        BOOST_TEST(plan.min_clearance >= 0.0);
+    }
+    const double timed = plans.rbegin()->second.duration, retried = plans.begin()->second.duration;
+    BOOST_TEST_MESSAGE("bookshelf_small 0017: " << timed << " s timed first, " << retried
+                                                << " s with the path stage too");
+    BOOST_TEST(retried < 0.7 * timed);
+    {
+        // The path stage allowed one solve, which fails its check: the checked timed path
+        // stands (keep_timed), not a failure.
+        MotionPlannerSettings settings;
+        settings.threads = 1;
+        settings.straight_line_seed = false;
+        settings.max_seeds = 2;
+        settings.time_limit = 120.0;
+        settings.seed_time_limit = std::numeric_limits<double>::infinity();
+        settings.repair.max_rounds = 1;
+        const MotionPlan plan = benchmark_planner(settings).plan(scene.obstacles, scene.allowed,
+                                                                 query.q_start, query.q_goal);
+        BOOST_TEST_REQUIRE(plan.success, plan.failure);
+        BOOST_TEST(std::abs(plan.duration - timed) <= 1e-9 * timed);
+        BOOST_TEST(plan.min_clearance >= 0.0);
+    }
+    for (double bad : {0.0, -1.0, std::numeric_limits<double>::quiet_NaN()}) {
+        MotionPlannerSettings settings;
+        settings.sampled_path_duration_ratio = bad;
+        check_message([&] { benchmark_planner(settings); }, {"sampled_path_duration_ratio", "> 0"});
+    }
+    MotionPlannerSettings one_seed;
+    one_seed.straight_line_seed = false;
+    one_seed.max_seeds = 1;
+    check_message([&] { benchmark_planner(one_seed); }, {"max_seeds", "without the straight line"});
+}
+
 BOOST_AUTO_TEST_CASE(rows_at_every_instance_and_cold_repairs_still_plan) {
     // activation_window = infinity: a pair that came near gets rows at every instance (the rule
     // before windows); warm_start_repairs = false: every repair round starts cold. The plan is

@@ -119,6 +119,9 @@ void bind_planning(py::module_& m) {
         .def_readwrite("duration_max_iterations", &MotionPlannerSettings::duration_max_iterations)
         .def_readwrite("duration_rounds", &MotionPlannerSettings::duration_rounds)
         .def_readwrite("time_sampled_paths_first", &MotionPlannerSettings::time_sampled_paths_first)
+        .def_readwrite("sampled_path_duration_ratio",
+                       &MotionPlannerSettings::sampled_path_duration_ratio)
+        .def_readwrite("straight_line_seed", &MotionPlannerSettings::straight_line_seed)
         .def_readwrite("torque_fraction", &MotionPlannerSettings::torque_fraction)
         .def_readwrite("check_samples", &MotionPlannerSettings::check_samples)
         .def_readwrite("coarse_check_samples", &MotionPlannerSettings::coarse_check_samples)

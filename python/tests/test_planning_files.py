@@ -136,6 +136,8 @@ def test_motion_planner_on_dicts_and_failures(motion_planner):
     assert settings.duration_cost_weight == 100.0 and settings.duration_max_iterations == 40
     assert settings.coarse_check_samples == 64
     assert settings.duration_proximity_weight == 15.0
+    assert settings.time_sampled_paths_first and settings.sampled_path_duration_ratio == 3.0
+    assert settings.straight_line_seed
     tuned = raptor.make_motion_planner(os.path.join(MBM, "panda_spherized.urdf"),
                                        os.path.join(MBM, "panda.srdf"), duration_cost_weight=1.0,
                                        coarse_check_samples=0).planner
