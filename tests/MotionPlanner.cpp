@@ -70,6 +70,25 @@ MotionPlanner benchmark_planner(MotionPlannerSettings settings = MotionPlannerSe
                          settings);
 }
 
+/// Settings without time pressure (the sanitizer build runs 3-5x slower): 120 s per plan, no
+/// limit per seed, on `threads` threads.
+MotionPlannerSettings unhurried(int threads) {
+    MotionPlannerSettings settings;
+    settings.threads = threads;
+    settings.time_limit = 120.0;
+    settings.seed_time_limit = std::numeric_limits<double>::infinity();
+    return settings;
+}
+
+/// A plan within the limits (velocity and acceleration for every t by the exact extremes, the
+/// torques at the samples within torque_fraction) and clear at the check samples.
+void expect_within_limits(const MotionPlan& plan, double torque_fraction) {
+    BOOST_TEST(plan.velocity_ratio <= 1.0 + 1e-9);
+    BOOST_TEST(plan.acceleration_ratio <= 1.0 + 1e-9);
+    BOOST_TEST(plan.torque_ratio <= torque_fraction + 1e-9);
+    BOOST_TEST(plan.min_clearance >= 0.0);
+}
+
 template <class F>
 void check_message(F&& call, const std::vector<std::string>& pieces) {
     try {
@@ -798,10 +817,7 @@ BOOST_AUTO_TEST_CASE(benchmark_problems_are_planned_at_rest_within_every_limit) 
         BOOST_TEST(plan.seeds_tried >= 1);
         BOOST_TEST(!plan.seed.empty());
         BOOST_TEST(plan.duration > 0.3);
-        BOOST_TEST(plan.velocity_ratio <= 1.0 + 1e-9);
-        BOOST_TEST(plan.acceleration_ratio <= 1.0 + 1e-9);
-        BOOST_TEST(plan.torque_ratio <= settings.torque_fraction + 1e-9);
-        BOOST_TEST(plan.min_clearance >= 0.0);
+        expect_within_limits(plan, settings.torque_fraction);
         BOOST_TEST(plan.path_length >= (plan.q_goal - plan.q_start).norm() - 1e-9);
         BOOST_TEST(plan.max_jerk > 0.0);
         // Dense samples (not the planner's own grid): at rest at both ends, inside every limit.
@@ -886,10 +902,7 @@ BOOST_AUTO_TEST_CASE(the_minimum_time_stage_goes_on_to_its_minimum) {
                         *probe.model, scene.robot_state, false);
     std::map<double, MotionPlan> plans;
     for (double weight : {1.0, MotionPlannerSettings().duration_cost_weight}) {
-        MotionPlannerSettings settings;
-        settings.threads = 1;
-        settings.time_limit = 120.0;  // no time pressure (the sanitizer build runs 3-5x slower)
-        settings.seed_time_limit = std::numeric_limits<double>::infinity();
+        MotionPlannerSettings settings = unhurried(1);
         settings.duration_cost_weight = weight;
         // The path the measure above was made on (with 64 coarse samples, the default since,
         // the path differs and T alone happens to reach the minimum too).
@@ -906,18 +919,12 @@ BOOST_AUTO_TEST_CASE(the_minimum_time_stage_goes_on_to_its_minimum) {
     BOOST_TEST(weighted < 0.8 * alone);
     // A sampled seed timed first (time_sampled_paths_first), on two threads so that one runs:
     // within the limits and clear at the samples like any plan.
-    MotionPlannerSettings settings;
-    settings.threads = 2;
-    settings.time_limit = 120.0;
-    settings.seed_time_limit = std::numeric_limits<double>::infinity();
+    MotionPlannerSettings settings = unhurried(2);
     settings.time_sampled_paths_first = true;
     const MotionPlan first = benchmark_planner(settings).plan(scene.obstacles, scene.allowed,
                                                               query.q_start, query.q_goal);
     BOOST_TEST_REQUIRE(first.success, first.failure);
-    BOOST_TEST(first.velocity_ratio <= 1.0 + 1e-9);
-    BOOST_TEST(first.acceleration_ratio <= 1.0 + 1e-9);
-    BOOST_TEST(first.torque_ratio <= settings.torque_fraction + 1e-9);
-    BOOST_TEST(first.min_clearance >= 0.0);
+    expect_within_limits(first, settings.torque_fraction);
 }
 
 BOOST_AUTO_TEST_CASE(the_minimum_time_stage_stays_near_the_checked_path) {
@@ -931,18 +938,13 @@ BOOST_AUTO_TEST_CASE(the_minimum_time_stage_stays_near_the_checked_path) {
         resolve_request(read_motion_plan_request(kProblems + "/table_pick_panda/request0003.yaml"),
                         *probe.model, scene.robot_state, false);
     auto plan_with = [&](bool minimize, double weight) {
-        MotionPlannerSettings settings;
-        settings.threads = 1;
-        settings.time_limit = 120.0;  // no time pressure (the sanitizer build runs 3-5x slower)
-        settings.seed_time_limit = std::numeric_limits<double>::infinity();
+        MotionPlannerSettings settings = unhurried(1);
         settings.minimize_duration = minimize;
         settings.duration_proximity_weight = weight;
         const MotionPlan plan = benchmark_planner(settings).plan(scene.obstacles, scene.allowed,
                                                                  query.q_start, query.q_goal);
         BOOST_TEST_REQUIRE(plan.success, plan.failure);
-        BOOST_TEST(plan.velocity_ratio <= 1.0 + 1e-9);
-        BOOST_TEST(plan.acceleration_ratio <= 1.0 + 1e-9);
-        BOOST_TEST(plan.min_clearance >= 0.0);
+        expect_within_limits(plan, settings.torque_fraction);
         return plan;
     };
     const MotionPlan checked = plan_with(false, 0.0);
@@ -975,20 +977,14 @@ BOOST_AUTO_TEST_CASE(a_slow_timed_sampled_path_also_takes_the_path_stage) {
     std::map<double, MotionPlan> plans;
     for (double ratio : {std::numeric_limits<double>::infinity(),
                          MotionPlannerSettings().sampled_path_duration_ratio}) {
-        MotionPlannerSettings settings;
-        settings.threads = 1;
+        MotionPlannerSettings settings = unhurried(1);
         settings.straight_line_seed = false;
-        settings.time_limit = 120.0;  // no time pressure (the sanitizer build runs 3-5x slower)
-        settings.seed_time_limit = std::numeric_limits<double>::infinity();
         settings.sampled_path_duration_ratio = ratio;
         MotionPlan& plan = plans[ratio] = benchmark_planner(settings).plan(
             scene.obstacles, scene.allowed, query.q_start, query.q_goal);
         BOOST_TEST_REQUIRE(plan.success, plan.failure);
         BOOST_TEST(plan.seed == "RRTConnect #1");
-        BOOST_TEST(plan.velocity_ratio <= 1.0 + 1e-9);
-        BOOST_TEST(plan.acceleration_ratio <= 1.0 + 1e-9);
-        BOOST_TEST(plan.torque_ratio <= settings.torque_fraction + 1e-9);
-        BOOST_TEST(plan.min_clearance >= 0.0);
+        expect_within_limits(plan, settings.torque_fraction);
     }
     const double timed = plans.rbegin()->second.duration, retried = plans.begin()->second.duration;
     BOOST_TEST_MESSAGE("bookshelf_small 0017: " << timed << " s timed first, " << retried
@@ -997,12 +993,9 @@ BOOST_AUTO_TEST_CASE(a_slow_timed_sampled_path_also_takes_the_path_stage) {
     {
         // The path stage allowed one solve, which fails its check: the checked timed path
         // stands (keep_timed), not a failure.
-        MotionPlannerSettings settings;
-        settings.threads = 1;
+        MotionPlannerSettings settings = unhurried(1);
         settings.straight_line_seed = false;
         settings.max_seeds = 2;
-        settings.time_limit = 120.0;
-        settings.seed_time_limit = std::numeric_limits<double>::infinity();
         settings.repair.max_rounds = 1;
         const MotionPlan plan = benchmark_planner(settings).plan(scene.obstacles, scene.allowed,
                                                                  query.q_start, query.q_goal);
@@ -1045,10 +1038,7 @@ BOOST_AUTO_TEST_CASE(rows_at_every_instance_and_cold_repairs_still_plan) {
                                                                  query.q_start, query.q_goal);
         BOOST_TEST_REQUIRE(plan.success,
                            "window " << window << ", warm " << warm << ": " << plan.failure);
-        BOOST_TEST(plan.velocity_ratio <= 1.0 + 1e-9);
-        BOOST_TEST(plan.acceleration_ratio <= 1.0 + 1e-9);
-        BOOST_TEST(plan.torque_ratio <= settings.torque_fraction + 1e-9);
-        BOOST_TEST(plan.min_clearance >= 0.0);
+        expect_within_limits(plan, settings.torque_fraction);
     }
 }
 
