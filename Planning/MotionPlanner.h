@@ -123,17 +123,21 @@ struct MotionPlannerSettings {
     /// median plan 0.87 s and mean motion 1.83 s, no cap 0.98 s and 1.82 s, 25 0.78 s and 1.92 s.
     int duration_max_iterations = 40;
     /// A sampled seed goes to the minimum-time stage as it is, without the path optimization
-    /// first; only when no round of it passes does the seed take the usual two stages. Off by
-    /// default for now: one full MotionBenchMaker run with it (benchmarks/README.md) gave plan
-    /// time median 0.75 s, mean 1.07 s, 98th 2.97 s and motion 1.73 s against 0.89-0.90 s,
-    /// 1.23-1.26 s, 3.29-3.51 s and 1.71-1.73 s in two runs without, but 417 solved against 419.
+    /// first (with the proximity to its fitted control points); only when no round of it passes
+    /// does the seed take the usual two stages. On since the proximity cost: full
+    /// MotionBenchMaker, 2 threads, median plan 0.165 -> 0.095 s, 98th 1.05 -> 0.89 s, mean
+    /// motion 1.508 -> 1.564 s (with sampled_path_duration_ratio 3). Before that cost it was
+    /// slower (median 0.75 s against 0.89 s then, but 417 solved against 419, motion 1.73 s).
     bool time_sampled_paths_first = true;
     /// A sampled seed timed first whose duration (the exact rule's, before torques) is more than
-    /// this times the floor (no joint faster than its own rest-to-rest move at its limits) also
-    /// takes the path optimization, started from the checked timed path, and the faster of the
-    /// two stands (the timed one as well when the path stage fails). The timed stage keeps its
-    /// path near the sampled one, detours and all: cage_panda 0002 came out at 2.53 s against
-    /// 1.29 s through the path stage.
+    /// this times the floor (no joint faster than its own rest-to-rest move at its limits, x 0.9)
+    /// also takes the path optimization, started from the checked timed path, and the faster of
+    /// the two stands (the timed one as well when the path stage fails). The timed stage keeps
+    /// its path near the sampled one, detours and all: bookshelf_small 0017 from seed 1 came out
+    /// at 3.07 s against 1.29 s through the path stage. Full runs: never retried, median 0.098
+    /// s, 98th 0.58 s, motion 1.601 s; 3: 0.100 s, 0.88 s, 1.561 s; 2: 0.103 s, 1.14 s, 1.521 s.
+    /// The minimum-time stage also goes on from a checked solve its iteration cap stopped while
+    /// still above this ratio (infinity: never).
     double sampled_path_duration_ratio = 3.0;
     /// Minimum-time solves per seed (its first and the repairs of failing checks). A seed whose
     /// rounds all fail keeps the path stage's slower trajectory (about 2.3 s of motion where
