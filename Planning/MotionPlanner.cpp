@@ -308,35 +308,6 @@ bool apply_warm_start(const WarmStart& warm, Optimizer& problem,
     return true;
 }
 
-class PolygonLength : public Costs {
-  public:
-    PolygonLength(int n, int C) : Costs("polygon", n * C + 1), n_(n), C_(C) {}
-
-  protected:
-    void evaluate(const VecX& z, bool d, bool h) override {
-        f = 0;
-        for (int j = 0; j < n_; j++)
-            for (int k = 0; k + 1 < C_; k++) {
-                const double dz = z(j * C_ + k + 1) - z(j * C_ + k);
-                f += dz * dz;
-                if (d) {
-                    grad_f(j * C_ + k + 1) += 2 * dz;
-                    grad_f(j * C_ + k) -= 2 * dz;
-                }
-                if (h) {
-                    const int a = j * C_ + k, b = a + 1;
-                    hess_f(a, a) += 2;
-                    hess_f(b, b) += 2;
-                    hess_f(a, b) -= 2;
-                    hess_f(b, a) -= 2;
-                }
-            }
-    }
-
-  private:
-    int n_, C_;
-};
-
 /// What one seed's optimization produced.
 struct Outcome {
     bool passed = false;
@@ -1072,10 +1043,6 @@ MotionPlan MotionPlanner::plan(const Obstacles& obstacles, const AllowedCollisio
                             weights(n * C) = 0.0;  // T is free
                             o.add_cost(std::make_shared<ProximityToReference>(reference, weights),
                                        settings.duration_proximity_weight);
-                        }
-                        if (getenv("DUR_LEN")) {
-                            o.add_cost(std::make_shared<PolygonLength>(n, C),
-                                       atof(getenv("DUR_LEN")));
                         }
                     },
                     lower, upper, guess, out, settings.duration_max_iterations, nullptr);
