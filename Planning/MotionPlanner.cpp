@@ -1107,8 +1107,8 @@ MotionPlan MotionPlanner::plan(const Obstacles& obstacles, const AllowedCollisio
         // from it too (it starts checked), and the faster of the two stands.
         VecX z_timed;
         SphereContact closest_timed;
-        if (timed_first &&
-            exact_duration(z) > settings.sampled_path_duration_ratio * duration_floor) {
+        const double timed_duration = timed_first ? exact_duration(z) : 0.0;
+        if (timed_first && timed_duration > settings.sampled_path_duration_ratio * duration_floor) {
             z_timed = z;
             closest_timed = out.closest;
             timed_first = false;
@@ -1197,7 +1197,7 @@ MotionPlan MotionPlanner::plan(const Obstacles& obstacles, const AllowedCollisio
                 minimize_time(true);
             }
             if (!path_failed && z_timed.size() > 0 && !stop.load() &&
-                exact_duration(z_timed) < exact_duration(z)) {
+                timed_duration < exact_duration(z)) {
                 keep_timed();
             }
         }

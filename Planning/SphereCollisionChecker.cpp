@@ -195,6 +195,7 @@ void SphereCollisionChecker::motion_coefficients() {
                 l.lever < 0.0 ? 1.0 : l.lever + extra(l.sphere, mesh_self_pairs_);
         }
     }
+    prepare_exact_steps();  // check_samples' steps: the shares' reach changes with them
 }
 
 namespace {
@@ -236,10 +237,11 @@ void SphereCollisionChecker::prepare_exact_steps() {
     pair_turn_.assign(self_bodies_.size(), 0.0);
     pair_shift_ab_.assign(self_bodies_.size(), 0.0);
     pair_shift_ba_.assign(self_bodies_.size(), 0.0);
-    body_turn_.assign(body_poses_.size(), 0.0);
+    body_turn_.assign(static_cast<size_t>(model->nb()), 0.0);
 }
 
 void SphereCollisionChecker::exact_step_motions() {
+    body_turn_.resize(body_poses_.size());
     for (size_t b = 0; b < body_poses_.size(); b++) {
         body_turn_[b] = turn_between(body_poses_[b].R, last_poses_[b].R);
     }
@@ -473,7 +475,6 @@ SampleCheck SphereCollisionChecker::check_samples(const std::vector<VecX>& qs,
             }
         } else {
             compute_centers(qs[i]);  // throws naming the sizes
-            prepare_exact_steps();
             const auto pose = [&](int body) { return body < 0 ? Transform() : body_poses_[body]; };
             for (size_t u = 0; u < self_bodies_.size(); u++) {
                 last_relative_[u] =

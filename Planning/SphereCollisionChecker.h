@@ -221,6 +221,8 @@ class SphereCollisionChecker {
     /// one body's origin seen from the other's plus that relative turn times the sphere's
     /// distance from its body's origin and its reach. exact_step_motions lowers sphere_motion_
     /// and self_motion_ to these; the last sample's poses are in last_poses_.
+    /// prepare_exact_steps (from motion_coefficients, so rebuilt when the shares change) sizes
+    /// the scratch and finds each self pair's body pair and reaches.
     void exact_step_motions();
     void prepare_exact_steps();
     std::vector<Transform> last_poses_;

@@ -128,16 +128,12 @@ KktSolver::Statistics check_solves(const Triplets& K, double pivot_tolerance, un
     return solver.statistics();
 }
 
-/// factorize_in and solve_in on arrays of their own filled with garbage (NaN, -7), as Ipopt's
-/// are: the exact inertia is checked; returns the residual of one solve, s the statistics.
-double factorize_in_fresh_arrays(const Triplets& M, KktSolver::Statistics& s) {
+/// factorize_in on M's values copied into `real` (keep from M's analysis, `integer` as the
+/// last factorization left it, as Ipopt's arrays are between calls), its exact inertia
+/// checked, then solve_in: returns the backward error of one solve, s the statistics.
+double factorize_and_solve_in(const Triplets& M, std::vector<int>& keep, std::vector<double>& real,
+                              std::vector<int>& integer, KktSolver::Statistics& s) {
     const int n = M.n, nnz = static_cast<int>(M.rows.size());
-    std::vector<int> keep(3 * n), scratch(n + 1 + 2 * nnz), marks(2 * n);
-    const KktSolver::Statistics structure = KktSolver::analyse_structure(
-        n, nnz, M.rows.data(), M.cols.data(), 0, keep.data(), scratch.data(), marks.data());
-    std::vector<double> real(KktSolver::required_real(n, nnz, n),
-                             std::numeric_limits<double>::quiet_NaN());
-    std::vector<int> integer(KktSolver::required_integer(n, structure.off_diagonal, n), -7);
     std::copy(M.values.begin(), M.values.end(), real.begin());
     KktSolver::Memory memory{keep.data(), real.data(), static_cast<long>(real.size()),
                              integer.data(), static_cast<long>(integer.size())};
@@ -152,6 +148,19 @@ double factorize_in_fresh_arrays(const Triplets& M, KktSolver::Statistics& s) {
     KktSolver::solve_in(n, memory, x.data(), work.data());
     return (M.dense * x - b).cwiseAbs().maxCoeff() /
            (M.dense.cwiseAbs().maxCoeff() * x.cwiseAbs().maxCoeff() + 1.0);
+}
+
+/// factorize_and_solve_in after an analysis of M, into arrays of their own filled with garbage
+/// (NaN, -7), as Ipopt's are.
+double factorize_in_fresh_arrays(const Triplets& M, KktSolver::Statistics& s) {
+    const int n = M.n, nnz = static_cast<int>(M.rows.size());
+    std::vector<int> keep(3 * n), scratch(n + 1 + 2 * nnz), marks(2 * n);
+    const KktSolver::Statistics structure = KktSolver::analyse_structure(
+        n, nnz, M.rows.data(), M.cols.data(), 0, keep.data(), scratch.data(), marks.data());
+    std::vector<double> real(KktSolver::required_real(n, nnz, n),
+                             std::numeric_limits<double>::quiet_NaN());
+    std::vector<int> integer(KktSolver::required_integer(n, structure.off_diagonal, n), -7);
+    return factorize_and_solve_in(M, keep, real, integer, s);
 }
 
 }  // namespace
@@ -497,22 +506,9 @@ BOOST_AUTO_TEST_CASE(the_adjacency_is_kept_for_the_factorizations_of_one_analysi
     std::vector<double> real(KktSolver::required_real(n, nnz, n),
                              std::numeric_limits<double>::quiet_NaN());
     std::vector<int> integer(KktSolver::required_integer(n, structure.off_diagonal, n), -7);
-    std::vector<double> work(n);
     const auto factorize_and_solve = [&](const Triplets& M) {
-        std::copy(M.values.begin(), M.values.end(), real.begin());
-        KktSolver::Memory memory{keep.data(), real.data(), static_cast<long>(real.size()),
-                                 integer.data(), static_cast<long>(integer.size())};
-        long needed_real = 0, needed_integer = 0;
         KktSolver::Statistics s;
-        BOOST_REQUIRE(
-            (KktSolver::factorize_in(n, nnz, M.rows.data(), M.cols.data(), 0, memory, 1e-8, 0.0, &s,
-                                     &needed_real, &needed_integer) == KktSolver::Status::Success));
-        BOOST_TEST(s.negative_eigenvalues == negative_eigenvalues(M.dense));
-        const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(n, -1.0, 1.0);
-        Eigen::VectorXd x = b;
-        KktSolver::solve_in(n, memory, x.data(), work.data());
-        return (M.dense * x - b).cwiseAbs().maxCoeff() /
-               (M.dense.cwiseAbs().maxCoeff() * x.cwiseAbs().maxCoeff() + 1.0);
+        return factorize_and_solve_in(M, keep, real, integer, s);
     };
     BOOST_TEST(factorize_and_solve(K) < 1e-13);
     // Same structure, other values (as at Ipopt's next iteration): the kept adjacency serves.
